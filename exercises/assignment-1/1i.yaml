@@ -1,0 +1,17 @@
+id: 1i
+title: Projecting a 3D point with a projection matrix
+topic: geometric image formation
+points: 2
+kind: matrix_projection
+prompt: |
+  Given the projection matrix
+  $M = \begin{bmatrix} 1 & 2 & 3 & 4 \\ 5 & 6 & 7 & 8 \\ 1 & 2 & 1 & 2 \end{bmatrix}$ and the 3D
+  point $P = (1, 2, 3)$, find the coordinates of the 2D point $p$ obtained by projecting $P$
+  with $M$.
+
+  Write the point as `[x, y]`.
+params:
+  M: [[1, 2, 3, 4], [5, 6, 7, 8], [1, 2, 1, 2]]
+  P: [1, 2, 3]
+answer:
+  type: vector

@@ -1,0 +1,21 @@
+id: 2c
+title: Rotating a point about the origin
+topic: modeling transformations
+points: 1
+kind: rotate_2d
+prompt: |
+  Given the point $(1, 1)$, find its coordinates after rotating it by $45°$.
+
+  Write the point as `[x, y]`; exact values such as `sqrt(2)` are welcome.
+params:
+  point: [1, 1]
+  angle: 45
+answer:
+  type: vector
+mistakes:
+  - name: clockwise
+    params: {angle: -45}
+    credit: 0.25
+    feedback: >-
+      You rotated clockwise. A positive angle rotates counter-clockwise:
+      x' = x cos θ − y sin θ, y' = x sin θ + y cos θ.

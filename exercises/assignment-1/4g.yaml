@@ -1,0 +1,56 @@
+id: 4g
+title: The luminance component Y
+topic: color and photometric image formation
+points: 2
+kind: cie_rgb_to_xyz
+prompt: |
+  Given the CIE RGB colour model and its conversion to the XYZ model, explain the use of the
+  luminance component $Y$.
+
+  The second part is a computation added to the printed question. Answer the first part with the
+  id of one option, and the second with a number.
+params:
+  rgb: [1, 0, 0]
+answer:
+  parts:
+    use:
+      type: choice
+      label: The use of the luminance component Y
+      options:
+        - id: luminance
+          text: >-
+            Y is the perceived brightness, weighted like the eye's sensitivity (most to green), so
+            it separates brightness from chromaticity, as in grey-scale images.
+          correct: true
+          feedback: >-
+            Right. Y follows the eye's luminous efficiency, which peaks in the green; it alone gives
+            a black-and-white picture (as black-and-white TV did), while x and y carry the colour.
+        - id: green_channel
+          text: >-
+            Y is simply the amount of green in the colour: it equals the G value of the CIE RGB
+            colour.
+          feedback: >-
+            Y mixes all three channels, Y = 0.17697 R + 0.81240 G + 0.01063 B. It weighs green most
+            because the eye is most sensitive there, but it is a brightness, not a colour channel.
+        - id: yellow
+          text: >-
+            Y is the yellow component, the opposite of blue in an opponent-colour description.
+          feedback: >-
+            The Y of XYZ has nothing to do with yellow: it is the luminance. Opponent axes such as
+            blue-yellow are the a and b of LAB.
+        - id: chromaticity
+          text: >-
+            Y carries the hue and saturation of the colour, while X and Z carry its brightness.
+          feedback: >-
+            It is the other way round: Y alone is the brightness, and the chromaticity coordinates
+            x = X/(X+Y+Z), y = Y/(X+Y+Z) describe hue and saturation.
+        - id: positivity_only
+          text: >-
+            Y has no meaning of its own; it is there only to make the colour-matching functions
+            positive.
+          feedback: >-
+            Positive matching functions were one aim of XYZ, but Y was chosen on purpose to equal
+            the eye's luminous efficiency curve, so it is the luminance.
+    Y:
+      type: number
+      label: the luminance Y of the CIE RGB colour (1, 0, 0), using Y = 0.17697 R + 0.81240 G + 0.01063 B

@@ -1,0 +1,5 @@
+"""`python -m cvgrader` runs the cvgrade command."""
+
+from .cli import main
+
+main()

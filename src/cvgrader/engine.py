@@ -1,0 +1,107 @@
+"""The reference engine: an exercise's exact expected answer and the exact value of each of its mistakes."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import sympy
+
+from . import exact
+from .model import AnswerSpec, Exercise, Mistake
+
+
+@dataclass(frozen=True, slots=True)
+class LiteralAnswer:
+    """A mistake written as a student would write it; the answer type's parser reads it when grading."""
+
+    raw: Any
+
+
+@dataclass(frozen=True, slots=True)
+class Solution:
+    """The exact answer (a value, or part name -> value) and each mistake's value, by mistake name."""
+
+    expected: Any
+    mistakes: Mapping[str, Any] = field(default_factory=dict)
+
+    def part(self, name: str | None) -> Any:
+        return self.expected if name is None else self.expected[name]
+
+
+def solve(exercise: Exercise) -> Solution:
+    """Solve an exercise exactly. Raises exact.ValueProblem for a spec whose mistakes cannot be computed."""
+    computed = exercise.kind.solve(exercise.params)
+    expected = _shape(exercise, computed)
+    mistakes = {mistake.name: _mistake_value(exercise, mistake) for mistake in exercise.mistakes}
+    return Solution(expected, mistakes)
+
+
+def _shape(exercise: Exercise, computed: Any) -> Any:
+    if not exercise.has_parts:
+        assert exercise.answer is not None
+        if exercise.answer.type in ("choice", "text") and not isinstance(exercise.kind.answer, str):
+            return _spec_key(exercise.answer)
+        _check_choice(exercise.answer, computed, "answer")
+        return computed
+    expected: dict[str, Any] = {}
+    for name, spec in exercise.parts.items():
+        if isinstance(computed, Mapping) and name in computed:
+            _check_choice(spec, computed[name], f"answer.parts.{name}")
+            expected[name] = computed[name]
+        else:
+            expected[name] = _spec_key(spec)
+    return expected
+
+
+def _spec_key(spec: AnswerSpec) -> Any:
+    if spec.type == "choice":
+        return frozenset(option.id for option in spec.options if option.correct)
+    return spec.model
+
+
+def _check_choice(spec: AnswerSpec, value: Any, where: str) -> None:
+    if spec.type != "choice":
+        return
+    missing = sorted(set(value) - {option.id for option in spec.options})
+    if missing:
+        raise exact.ValueProblem(f"{where}: the kind answers {', '.join(missing)}, which is not among the options")
+
+
+def _mistake_value(exercise: Exercise, mistake: Mistake) -> Any:
+    if mistake.params is not None:
+        from .spec import convert_params  # spec imports this module lazily, so no cycle at import time
+
+        raw = {**exercise.raw_params, **mistake.params}
+        try:
+            params = convert_params(exercise.kind, raw, exercise.symbols)
+        except exact.ValueProblem as problem:
+            raise exact.ValueProblem(f"mistake {mistake.name}: {problem}") from None
+        assert params is not None
+        computed = exercise.kind.solve(params)
+        return computed[mistake.part] if mistake.part is not None and isinstance(computed, Mapping) else computed
+    if mistake.formula is not None:
+        return _formula(exercise, mistake)
+    return LiteralAnswer(mistake.answer)
+
+
+def _formula(exercise: Exercise, mistake: Mistake) -> Any:
+    """Evaluate an answer-shaped formula over the kind's names, e.g. [-f*X/Z, -f*Y/Z] for 1a."""
+    names = exercise.kind.formula_names(exercise.params)
+    placeholders = {name: sympy.Symbol(f"_formula_{name}") for name in names}
+    symbols = {**exercise.symbols, **placeholders}
+    substitution = {placeholders[name]: value for name, value in names.items()}
+
+    def value(raw: Any) -> Any:
+        if isinstance(raw, list) and raw and all(isinstance(row, list) for row in raw):
+            return sympy.ImmutableMatrix(exact.matrix(raw, symbols).subs(substitution))
+        if isinstance(raw, list):
+            return tuple(sympy.radsimp(entry.subs(substitution)) for entry in exact.vector(raw, symbols))
+        return sympy.radsimp(exact.scalar(raw, symbols).subs(substitution))
+
+    try:
+        return value(mistake.formula)
+    except exact.ValueProblem as problem:
+        known = ", ".join(sorted(names)) or "none"
+        raise exact.ValueProblem(f"mistake {mistake.name}: formula: {problem} (names you can use: {known})") from None

@@ -1,0 +1,92 @@
+"""Exact values from what an instructor writes in a spec: numbers, expressions, vectors, products."""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping
+
+import sympy
+
+from .parsing import FormatFailure, parse_expression
+from .values import Factor, Product
+
+
+class ValueProblem(ValueError):
+    """A spec value that cannot be read; the message says what was expected."""
+
+
+def scalar(raw: object, symbols: Mapping[str, sympy.Symbol]) -> sympy.Expr:
+    if isinstance(raw, bool) or raw is None:
+        raise ValueProblem(f"expected a number, got {_describe(raw)}")
+    if isinstance(raw, int):
+        return sympy.Integer(raw)
+    if isinstance(raw, float):
+        if raw != raw or raw in (float("inf"), float("-inf")):
+            raise ValueProblem(f"expected a finite number, got {raw}")
+        # repr gives the shortest decimal that reads back as this float: 0.1 -> 1/10 exactly.
+        return sympy.Rational(repr(raw))
+    if isinstance(raw, str):
+        parsed = parse_expression(raw, symbols=symbols)
+        if isinstance(parsed, FormatFailure):
+            raise ValueProblem(f"cannot read {raw!r}: {parsed.message}")
+        return parsed
+    raise ValueProblem(f"expected a number, got {_describe(raw)}")
+
+
+def vector(raw: object, symbols: Mapping[str, sympy.Symbol]) -> tuple[sympy.Expr, ...]:
+    if not isinstance(raw, list) or not raw:
+        raise ValueProblem(f"expected a list of numbers, got {_describe(raw)}")
+    return tuple(_entry(item, index, symbols) for index, item in enumerate(raw))
+
+
+def matrix(raw: object, symbols: Mapping[str, sympy.Symbol]) -> sympy.ImmutableMatrix:
+    if not isinstance(raw, list) or not raw or not all(isinstance(row, list) for row in raw):
+        raise ValueProblem(f"expected a list of rows, got {_describe(raw)}")
+    widths = {len(row) for row in raw}
+    if len(widths) != 1:
+        raise ValueProblem(f"rows have different lengths: {', '.join(str(len(row)) for row in raw)}")
+    return sympy.ImmutableMatrix([vector(row, symbols) for row in raw])
+
+
+def _entry(item: object, index: int, symbols: Mapping[str, sympy.Symbol]) -> sympy.Expr:
+    try:
+        return scalar(item, symbols)
+    except ValueProblem as problem:
+        raise ValueProblem(f"entry {index + 1}: {problem}") from None
+
+
+_FACTOR = re.compile(r"\s*([A-Za-z][A-Za-z0-9_]*)\s*(?:\(([^()]*)\))?\s*(\^\s*\{?\s*(?:-1|T)\s*\}?)?\s*")
+
+
+def product(text: str, arity: Mapping[str, int], symbols: Mapping[str, sympy.Symbol]) -> Product:
+    """Read a product of transforms written as in the course, "R(45) T(1, 2)" (degrees for R)."""
+    factors: list[Factor] = []
+    position = 0
+    while position < len(text):
+        match = _FACTOR.match(text, position)
+        if match is None or match.end() == position:
+            raise ValueProblem(f"cannot read the product {text!r} at character {position + 1}")
+        name, args, power = match.groups()
+        parsed_args = tuple(scalar(arg.strip(), symbols) for arg in args.split(",")) if args else ()
+        if name in arity and parsed_args and len(parsed_args) != arity[name]:
+            raise ValueProblem(f"{name}(...) takes {arity[name]} argument(s), got {len(parsed_args)}")
+        power = (power or "").replace(" ", "")
+        factors.append(Factor(name, parsed_args, inverse="-1" in power, transpose="T" in power))
+        position = match.end()
+        if position < len(text) and text[position] in "*·@":
+            position += 1
+    if not factors:
+        raise ValueProblem("expected a product of transforms such as R(45) T(1, 2)")
+    return Product(tuple(factors))
+
+
+def _describe(raw: object) -> str:
+    if raw is None:
+        return "nothing"
+    if isinstance(raw, bool):
+        return "true" if raw else "false"
+    if isinstance(raw, dict):
+        return "a mapping"
+    if isinstance(raw, list):
+        return "a list"
+    return repr(raw)

@@ -1,0 +1,91 @@
+"""Exact answer values as text a student would write, as LaTeX, and as decimals."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import sympy
+
+from .model import AnswerSpec, Exercise
+from .values import Dimensions, Product
+
+DECIMAL_DIGITS = 6
+
+
+def plain(value: Any) -> str:
+    """The value as a student would write it in answers.yaml."""
+    if isinstance(value, (Dimensions, Product)):
+        return str(value)
+    if isinstance(value, frozenset):
+        return ", ".join(sorted(value))
+    if isinstance(value, str):
+        return value
+    if isinstance(value, sympy.MatrixBase):
+        return "[" + ", ".join("[" + ", ".join(plain(entry) for entry in value.row(i)) + "]"
+                               for i in range(value.rows)) + "]"
+    if isinstance(value, tuple):
+        return "[" + ", ".join(plain(entry) for entry in value) + "]"
+    if isinstance(value, sympy.MatrixExpr):
+        return _matrix_expression(value)
+    return sympy.sstr(value)
+
+
+def latex(value: Any) -> str:
+    if isinstance(value, (Dimensions, Product)):
+        return value.latex()
+    if isinstance(value, frozenset):
+        return r",\ ".join(_text(option) for option in sorted(value))
+    if isinstance(value, str):
+        return _text(value)
+    if isinstance(value, tuple):
+        return r"\left(" + ", ".join(sympy.latex(entry) for entry in value) + r"\right)"
+    return sympy.latex(value)
+
+
+def decimal(value: Any) -> str | None:
+    """Decimal form of a numeric value; None where decimals say nothing (text, shapes, symbols)."""
+    if isinstance(value, tuple):
+        entries = [decimal(entry) for entry in value]
+        return None if None in entries else "[" + ", ".join(entries) + "]"  # type: ignore[arg-type]
+    if isinstance(value, sympy.MatrixBase):
+        rows = [decimal(tuple(value.row(i))) for i in range(value.rows)]
+        return None if None in rows else "[" + ", ".join(rows) + "]"  # type: ignore[arg-type]
+    if isinstance(value, sympy.Expr) and not isinstance(value, sympy.MatrixExpr) and not value.free_symbols:
+        number = sympy.N(value, DECIMAL_DIGITS)
+        if number.is_real:
+            return _trim(str(number))
+    return None
+
+
+_LATEX_SPECIALS = {ch: "\\" + ch for ch in "_&%$#{}"} | {"\\": r"\textbackslash{}", "~": r"\textasciitilde{}",
+                                                        "^": r"\textasciicircum{}"}
+
+
+def _text(value: str) -> str:
+    return r"\text{" + "".join(_LATEX_SPECIALS.get(ch, ch) for ch in value) + "}"
+
+
+def _trim(text: str) -> str:
+    if "." in text and "e" not in text:
+        text = text.rstrip("0").rstrip(".")
+    return text
+
+
+def _matrix_expression(value: sympy.MatrixExpr) -> str:
+    text = sympy.sstr(value)
+    return text.replace(".T", "^T").replace("*", " ")
+
+
+def describe(value: Any, spec: AnswerSpec | None = None) -> dict[str, Any]:
+    """Text, LaTeX and decimal forms of one expected answer; a choice adds its options' texts."""
+    forms = {"text": plain(value), "latex": latex(value), "decimal": decimal(value)}
+    if spec is not None and spec.type == "choice":
+        forms["options"] = {option_id: spec.option(option_id).text for option_id in sorted(value)
+                            if spec.option(option_id) is not None}
+    return forms
+
+
+def describe_solution(exercise: Exercise, expected: Any) -> dict[str, Any]:
+    """describe() for every part of an exercise's expected answer, keyed by part name (None if single)."""
+    return {name: describe(expected if name is None else expected[name], spec)
+            for name, spec in exercise.answer_specs().items()}

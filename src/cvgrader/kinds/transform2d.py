@@ -1,0 +1,158 @@
+"""2D transformations as 3x3 homogeneous matrices: apply, compose, identify and invert them."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import sympy
+
+from ..values import Factor, Product
+from .base import Param, Params, ParamType, as_tuple, degrees, homogeneous, kind
+
+
+def translation(tx: sympy.Expr, ty: sympy.Expr) -> sympy.ImmutableMatrix:
+    return sympy.ImmutableMatrix([[1, 0, tx], [0, 1, ty], [0, 0, 1]])
+
+
+def scaling(sx: sympy.Expr, sy: sympy.Expr) -> sympy.ImmutableMatrix:
+    return sympy.ImmutableMatrix([[sx, 0, 0], [0, sy, 0], [0, 0, 1]])
+
+
+def rotation(angle_degrees: sympy.Expr) -> sympy.ImmutableMatrix:
+    """Counter-clockwise rotation about the origin; the course states angles in degrees."""
+    c, s = sympy.cos(degrees(angle_degrees)), sympy.sin(degrees(angle_degrees))
+    return sympy.ImmutableMatrix([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+
+
+# The elementary transforms a student may write in a product, by the letter the course uses.
+ELEMENTARY: dict[str, Callable[..., sympy.ImmutableMatrix]] = {"T": translation, "R": rotation, "S": scaling}
+ELEMENTARY_ARITY = {"T": 2, "R": 1, "S": 2}
+
+
+def factor_matrix(factor: Factor) -> sympy.ImmutableMatrix:
+    """The concrete matrix of an elementary factor such as T(1, 2) or R(45)^-1."""
+    matrix = ELEMENTARY[factor.name](*factor.args)
+    if factor.transpose:
+        matrix = matrix.T
+    if factor.inverse:
+        matrix = matrix.inv()
+    return sympy.ImmutableMatrix(sympy.simplify(matrix))
+
+
+def product_matrix(product: Product) -> sympy.ImmutableMatrix:
+    result = sympy.ImmutableMatrix(sympy.eye(3))
+    for factor in product.factors:
+        result = result * factor_matrix(factor)
+    return sympy.ImmutableMatrix(sympy.simplify(result))
+
+
+def _apply(matrix: sympy.MatrixBase, point: tuple[sympy.Expr, ...]) -> tuple[sympy.Expr, ...]:
+    return as_tuple((matrix * homogeneous(point))[:2, 0])
+
+
+_POINT = Param("point", ParamType.VECTOR, "the 2D point", length=2)
+
+
+@kind(params=(_POINT, Param("t", ParamType.VECTOR, "the translation (tx, ty)", length=2)), answer="vector")
+def translate_2d(params: Params) -> tuple[sympy.Expr, ...]:
+    """Translate a point: T(tx, ty) (x, y, 1)."""
+    return _apply(translation(*params["t"]), params["point"])
+
+
+@kind(params=(_POINT, Param("s", ParamType.VECTOR, "the scale factors (sx, sy)", length=2)), answer="vector")
+def scale_2d(params: Params) -> tuple[sympy.Expr, ...]:
+    """Scale a point about the origin: S(sx, sy) (x, y, 1)."""
+    return _apply(scaling(*params["s"]), params["point"])
+
+
+_ANGLE = Param("angle", ParamType.NUMBER, "the rotation angle in degrees, counter-clockwise")
+
+
+@kind(params=(_POINT, _ANGLE), answer="vector")
+def rotate_2d(params: Params) -> tuple[sympy.Expr, ...]:
+    """Rotate a point about the origin: R(θ) (x, y, 1)."""
+    return _apply(rotation(params["angle"]), params["point"])
+
+
+@kind(params=(_POINT, _ANGLE, Param("centre", ParamType.VECTOR, "the fixed point of the rotation", length=2)),
+      answer="vector")
+def rotate_about_point(params: Params) -> tuple[sympy.Expr, ...]:
+    """Rotate about a point c: T(c) R(θ) T(-c), i.e. move c to the origin, rotate, move back."""
+    cx, cy = params["centre"]
+    about = translation(cx, cy) * rotation(params["angle"]) * translation(-cx, -cy)
+    return _apply(about, params["point"])
+
+
+@kind(
+    params=(Param("steps", ParamType.WORDS, "the transforms in the order they are applied, first first",
+                  choices=tuple("ABCDEFGHKMNPQRSTUVW")),),
+    answer="transform_product",
+)
+def composition_order(params: Params) -> Product:
+    """Transforms act on a column vector from the right, so 'first R, then T' is the product T R."""
+    return Product(tuple(Factor(name) for name in reversed(params["steps"])))
+
+
+IDENTIFIED = ("identity", "translation", "scaling", "rotation", "rigid", "affine", "projective")
+
+
+@kind(
+    params=(Param("M", ParamType.MATRIX, "a 3x3 homogeneous 2D transform", shape=(3, 3)),),
+    answer={"transform": "choice", "parameters": "vector"},
+    choice_ids={"transform": IDENTIFIED},
+)
+def identify_transform(params: Params) -> dict[str, object]:
+    """Read the type of a transform and its parameters off its matrix [[A, t], [0, 1]]."""
+    M = params["M"]
+    A, t = M[:2, :2], M[:2, 2]
+    if list(M[2, :]) != [0, 0, 1]:
+        return {"transform": frozenset({"projective"}), "parameters": tuple(M)}
+    is_rotation = sympy.simplify(A.T * A - sympy.eye(2)) == sympy.zeros(2) and sympy.simplify(A.det()) == 1
+    angle = sympy.simplify(sympy.atan2(A[1, 0], A[0, 0]) * 180 / sympy.pi) if is_rotation else None
+    if A == sympy.eye(2):
+        found = ("translation", (t[0], t[1])) if t != sympy.zeros(2, 1) else ("identity", ())
+    elif t == sympy.zeros(2, 1) and A.is_diagonal():
+        found = ("scaling", (A[0, 0], A[1, 1]))
+    elif is_rotation:
+        found = ("rotation", (angle,)) if t == sympy.zeros(2, 1) else ("rigid", (angle, t[0], t[1]))
+    else:
+        found = ("affine", tuple(M[:2, :]))
+    return {"transform": frozenset({found[0]}), "parameters": found[1]}
+
+
+@kind(
+    params=(Param("M", ParamType.MATRIX, "an invertible 3x3 homogeneous 2D transform", shape=(3, 3)),),
+    answer="matrix",
+    check=lambda params: [] if params["M"].det() != 0 else [("M", "the matrix is singular and has no inverse")],
+)
+def inverse_matrix(params: Params) -> sympy.ImmutableMatrix:
+    """The matrix that undoes M: M⁻¹, with M⁻¹ M = I."""
+    return sympy.ImmutableMatrix(sympy.simplify(params["M"].inv()))
+
+
+def _elementary_inverse(factor: Factor) -> Factor:
+    if factor.name == "T":
+        return Factor("T", tuple(-arg for arg in factor.args))
+    if factor.name == "R":
+        return Factor("R", (-factor.args[0],))
+    return Factor("S", tuple(1 / arg for arg in factor.args))
+
+
+def _invertible_product(params: Params) -> list[tuple[str, str]]:
+    product: Product = params["product"]
+    for factor in product.factors:
+        if factor.name not in ELEMENTARY or len(factor.args) != ELEMENTARY_ARITY[factor.name]:
+            return [("product", f"'{factor}' is not one of T(tx, ty), R(degrees), S(sx, sy)")]
+        if factor.name == "S" and any(arg == 0 for arg in factor.args):
+            return [("product", f"'{factor}' scales by zero and has no inverse")]
+    return []
+
+
+@kind(
+    params=(Param("product", ParamType.PRODUCT, "the transform, as a product such as R(45) T(1, 2)"),),
+    answer="transform_product",
+    check=_invertible_product,
+)
+def inverse_product(params: Params) -> Product:
+    """(AB)⁻¹ = B⁻¹A⁻¹, and each elementary inverse is elementary: T(t)⁻¹ = T(-t), R(θ)⁻¹ = R(-θ), S(s)⁻¹ = S(1/s)."""
+    return Product(tuple(_elementary_inverse(factor) for factor in reversed(params["product"].factors)))

@@ -1,0 +1,17 @@
+"""Allow-list parsing of student answers into exact SymPy values, without ever evaluating code."""
+
+from .expression import Value, parse_expression, parse_value
+from .failure import FormatFailure
+from .limits import DEFAULT_LIMITS, Limits
+from .products import degrees_argument, parse_matrix_expression
+
+__all__ = [
+    "DEFAULT_LIMITS",
+    "FormatFailure",
+    "Limits",
+    "Value",
+    "degrees_argument",
+    "parse_expression",
+    "parse_matrix_expression",
+    "parse_value",
+]

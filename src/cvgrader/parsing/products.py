@@ -1,0 +1,217 @@
+"""Read products of 2D transforms and matrix expressions such as T(-1, -2) R(-45) or R^T (P - T)."""
+
+from __future__ import annotations
+
+import inspect
+from collections.abc import Callable, Mapping
+from types import MappingProxyType
+
+import sympy
+
+from .expression import CONSTANTS, FUNCTIONS, NO_SYMBOLS, ScalarAlgebra, check_defined
+from .failure import FormatFailure, Refused
+from .limits import DEFAULT_LIMITS, Limits
+from .parser import NameKind, Operand, parse
+
+MatrixFunction = Callable[..., sympy.ImmutableMatrix]
+_NO_FUNCTIONS: Mapping[str, MatrixFunction] = MappingProxyType({})
+_MATRIX_BUILTINS = ("inv", "transpose")
+_EXACT_INVERSE_MAX_SIZE = 4  # larger concrete inverses stay unevaluated: their entries can explode
+
+
+def degrees_argument(angle: sympy.Expr) -> sympy.Expr:
+    """Return an angle argument in degrees, for constructors such as R(angle) that take degrees.
+
+    Arguments arrive as parsed expressions, and 45° parses to pi/4. So an angle that is pi times
+    something free of pi (pi/4, -pi/4, x*pi/180) is taken as radians and converted (to 45, -45, x);
+    anything else (45, x, 30.5) is taken to be in degrees already and returned unchanged.
+    """
+    ratio = sympy.simplify(angle / sympy.pi) if angle.has(sympy.pi) else None
+    if ratio is not None and not ratio.has(sympy.pi):
+        return ratio * 180
+    return angle
+
+
+def _is_matrix(value: object) -> bool:
+    return bool(getattr(value, "is_Matrix", False))
+
+
+def _shape(value: sympy.MatrixExpr) -> str:
+    rows, cols = value.shape
+    return f"{rows}×{cols}"
+
+
+class MatrixAlgebra(ScalarAlgebra):
+    """Builds matrix expressions; scalars are allowed as factors and as function arguments."""
+
+    transpose_by_caret = True
+
+    def __init__(self, text: str, matrices: Mapping[str, sympy.MatrixSymbol],
+                 functions: Mapping[str, MatrixFunction], symbols: Mapping[str, sympy.Symbol],
+                 limits: Limits) -> None:
+        super().__init__(text, symbols, limits)
+        self.matrices = matrices
+        self.functions = functions
+
+    def kind(self, name: str) -> NameKind | None:
+        if name in self.matrices:
+            return NameKind.BOTH if name in self.functions else NameKind.VALUE
+        if name in self.functions:
+            return NameKind.FUNCTION
+        if name in self.symbols or name in CONSTANTS:
+            return NameKind.VALUE
+        return NameKind.FUNCTION if name in _MATRIX_BUILTINS or name in FUNCTIONS else None
+
+    def known_names(self) -> list[str]:
+        return sorted({*self.matrices, *self.functions, *self.symbols})
+
+    def name(self, name: str) -> object:
+        return self.matrices[name] if name in self.matrices else super().name(name)
+
+    def describe(self, operand: Operand) -> str:
+        return f"{self.quote(operand)} ({_shape(operand.value)})"
+
+    def scalar(self, operand: Operand, doing: str) -> sympy.Expr:
+        if _is_matrix(operand.value):
+            raise self.fail(f"You cannot {doing} the matrix {self.describe(operand)}.", operand.start)
+        return super().scalar(operand, doing)
+
+    def call(self, name: str, spelling: str, args: list[Operand], start: int, end: int) -> object:
+        if name in self.functions:
+            return self.construct(name, spelling, args, start)
+        if name in _MATRIX_BUILTINS:
+            if len(args) != 1 or not _is_matrix(args[0].value):
+                raise self.fail(f"'{spelling}' takes one matrix.", start, f"{spelling}(R)")
+            return self.inverse(args[0]) if name == "inv" else args[0].value.T
+        return super().call(name, spelling, args, start, end)
+
+    def construct(self, name: str, spelling: str, args: list[Operand], start: int) -> sympy.ImmutableMatrix:
+        constructor = self.functions[name]
+        for arg in args:
+            if _is_matrix(arg.value):
+                raise self.fail(
+                    f"{spelling}(...) takes numbers, but you gave it the matrix {self.describe(arg)}.",
+                    arg.start, f"To multiply, write {spelling}*({self.quote(arg)}).")
+        values = [arg.value for arg in args]
+        try:
+            inspect.signature(constructor).bind(*values)
+        except TypeError:
+            wanted = len(inspect.signature(constructor).parameters)
+            raise self.fail(f"{spelling}(...) takes {wanted} values, but you gave {len(values)}.", start,
+                            f"{spelling}({', '.join(['1'] * wanted)})") from None
+        return sympy.ImmutableMatrix(constructor(*values))
+
+    def inverse(self, operand: Operand) -> sympy.MatrixExpr:
+        value = operand.value
+        rows, cols = value.shape
+        if rows != cols:
+            raise self.fail(f"Only square matrices have an inverse, but {self.describe(operand)} is not square.",
+                            operand.start)
+        if isinstance(value, sympy.ImmutableMatrix):
+            if value.det().is_zero:
+                raise self.fail(f"The matrix {self.quote(operand)} has no inverse (its determinant is 0).",
+                                operand.start)
+            if rows > _EXACT_INVERSE_MAX_SIZE:
+                return sympy.Inverse(value)
+        return value.I
+
+    def negate(self, operand: Operand) -> object:
+        return -operand.value if _is_matrix(operand.value) else super().negate(operand)
+
+    def binary(self, op: str, left: Operand, right: Operand, op_offset: int) -> object:
+        a, b = left.value, right.value
+        if not _is_matrix(a) and not _is_matrix(b):
+            return super().binary(op, left, right, op_offset)
+        if op in "+-":
+            if not (_is_matrix(a) and _is_matrix(b)):
+                matrix, number = (left, right) if _is_matrix(a) else (right, left)
+                raise self.fail(f"You cannot add or subtract the number {self.quote(number)} and the matrix "
+                                f"{self.describe(matrix)}.", op_offset)
+            if a.shape != b.shape:
+                raise self.fail(f"You cannot add or subtract {self.describe(left)} and {self.describe(right)}: "
+                                "their shapes differ.", op_offset)
+            return a + b if op == "+" else a - b
+        if op == "/":
+            if _is_matrix(b):
+                raise self.fail(f"You cannot divide by the matrix {self.quote(right)}.", op_offset,
+                                f"Multiply by its inverse: inv({self.quote(right)}) or {self.quote(right)}^-1.")
+            if b.is_zero:
+                raise self.fail("You divided by zero.", op_offset)
+            return a / b
+        if _is_matrix(a) and _is_matrix(b) and a.shape[1] != b.shape[0]:
+            raise self.fail(
+                f"You multiplied {self.describe(left)} by {self.describe(right)}; these shapes do not fit, "
+                "because the first needs as many columns as the second has rows.", op_offset,
+                "Check the order of the factors.")
+        return a * b
+
+    def power(self, base: Operand, exponent: Operand) -> object:
+        if _is_matrix(exponent.value):
+            raise self.fail("You cannot use a matrix as a power.", exponent.start)
+        if not _is_matrix(base.value):
+            return super().power(base, exponent)
+        value, power = base.value, exponent.value
+        if not power.is_Integer:
+            raise self.fail(f"A matrix can only be raised to a whole-number power, not {self.quote(exponent)}.",
+                            exponent.start, f"inv({self.quote(base)}) or {self.quote(base)}^-1 for the inverse")
+        if abs(power) > self.limits.max_exponent:
+            raise self.fail(f"The power {self.quote(exponent)} is too large; powers can be at most "
+                            f"{self.limits.max_exponent}.", exponent.start)
+        rows, cols = value.shape
+        if rows != cols:
+            raise self.fail(f"Only square matrices have powers, but {self.describe(base)} is not square.",
+                            base.start)
+        if power < 0:
+            value = self.inverse(base)
+        if abs(power) == 1:
+            return value
+        if power == 0:
+            return sympy.Identity(rows)
+        # Concrete numeric powers are cheap; symbolic entries could grow exponentially, so keep MatPow.
+        if isinstance(value, sympy.ImmutableMatrix) and all(entry.is_number for entry in value):
+            return value ** abs(power)
+        return sympy.MatPow(value, abs(power))
+
+    def transpose(self, operand: Operand) -> object:
+        if not _is_matrix(operand.value):
+            return super().transpose(operand)
+        return operand.value.T
+
+    def degrees(self, operand: Operand) -> object:
+        if _is_matrix(operand.value):
+            raise self.fail(f"You put a degree sign after the matrix {self.quote(operand)}.", operand.end)
+        return super().degrees(operand)
+
+    def group(self, items: list[Operand], bracket: str, start: int, end: int) -> object:
+        if bracket == "(" and len(items) == 1:
+            return items[0].value
+        for item in items:
+            if _is_matrix(item.value):
+                raise self.fail(
+                    f"You put the matrix {self.quote(item)} in a list; lists here are column vectors of numbers.",
+                    item.start, "Multiply matrices without commas, e.g. T*R.")
+        return sympy.ImmutableMatrix([[item.value] for item in items])
+
+
+def parse_matrix_expression(
+    text: str, *, matrices: Mapping[str, sympy.MatrixSymbol],
+    functions: Mapping[str, MatrixFunction] = _NO_FUNCTIONS,
+    symbols: Mapping[str, sympy.Symbol] = NO_SYMBOLS, limits: Limits = DEFAULT_LIMITS,
+) -> sympy.MatrixExpr | sympy.ImmutableMatrix | FormatFailure:
+    """Read a product, sum, inverse or transpose of named matrices and constructed transforms.
+
+    A name that is both in matrices and functions is the symbol when alone (T) and a call when
+    followed by '(' (T(1, 2)); to multiply a matrix by a bracket write T*(P - T).
+    Function arguments are parsed as scalars and passed as SymPy expressions (45° arrives as pi/4:
+    use degrees_argument in constructors that take degrees).
+    """
+    algebra = MatrixAlgebra(text, matrices, functions, symbols, limits)
+    try:
+        value = parse(text, algebra, limits).value
+        if not _is_matrix(value):
+            raise algebra.fail("Your answer is a single number, but a matrix expression is expected.", None,
+                               "A product of transforms, e.g. T(1, 2)*R(45).")
+        check_defined(algebra, value)
+    except Refused as refused:
+        return refused.failure
+    return value

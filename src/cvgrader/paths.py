@@ -1,0 +1,23 @@
+"""Where the bundled exercise bank, templates and keys are: inside the wheel, or at the checkout's top."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+_PACKAGE = Path(__file__).resolve().parent
+_CHECKOUT = _PACKAGE.parent.parent  # src/cvgrader -> the repository
+
+
+def bundled(name: str) -> Path:
+    """The folder `name` (exercises, templates, solutions) that ships with cvgrader."""
+    installed = _PACKAGE / "data" / name
+    if installed.is_dir():
+        return installed
+    return _CHECKOUT / name
+
+
+def assignment_dir(assignment: str = "assignment-1") -> Path:
+    return bundled("exercises") / assignment
+
+
+DEFAULT_ASSIGNMENT = "assignment-1"

@@ -1,0 +1,159 @@
+"""The JSON Schema of exercise spec files, built from the registry of kinds so the two cannot drift."""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+from .kinds import KINDS
+from .kinds.base import Kind, Param, ParamType
+from .model import ANSWER_TYPES, Reveal, ToleranceMode
+from .registry import Registry
+
+SCHEMA_ID = "https://cvgrader.invalid/schema/exercise.schema.json"
+
+_SCALAR = {"type": ["number", "string"], "description": "a number, or an exact expression such as \"sqrt(2)\""}
+_IDENTIFIER = {"type": "string", "pattern": r"^[A-Za-z_][A-Za-z0-9_]*$"}
+
+
+def _param_schema(param: Param) -> dict[str, Any]:
+    if param.type is ParamType.NUMBER:
+        schema: dict[str, Any] = dict(_SCALAR)
+    elif param.type is ParamType.VECTOR:
+        schema = {"type": "array", "items": _SCALAR, "minItems": param.length or 1}
+        if param.length:
+            schema["maxItems"] = param.length
+    elif param.type is ParamType.MATRIX:
+        rows, cols = param.shape or (None, None)
+        row: dict[str, Any] = {"type": "array", "items": _SCALAR, "minItems": cols or 1}
+        schema = {"type": "array", "items": row, "minItems": rows or 1}
+        if cols:
+            row["maxItems"] = cols
+        if rows:
+            schema["maxItems"] = rows
+    elif param.type is ParamType.WORD:
+        schema = {"type": "string", "enum": list(param.choices)} if param.choices else {"type": "string"}
+    elif param.type is ParamType.WORDS:
+        item = {"type": "string", "enum": list(param.choices)} if param.choices else {"type": "string"}
+        schema = {"type": "array", "items": item, "minItems": 1}
+    else:  # a product of transforms, written as text
+        schema = {"type": "string", "description": "a product of transforms such as \"R(45) T(1, 2)\""}
+    schema["description"] = param.doc
+    return schema
+
+
+def _kind_rule(kind: Kind) -> dict[str, Any]:
+    params = {
+        "type": "object",
+        "properties": {param.name: _param_schema(param) for param in kind.params},
+        "additionalProperties": False,
+        "required": [param.name for param in kind.params if param.required],
+    }
+    return {
+        "if": {"properties": {"kind": {"const": kind.name}}, "required": ["kind"]},
+        "then": {"properties": {"params": params}, **({"required": ["params"]} if params["required"] else {})},
+    }
+
+
+def _tolerance_schema() -> dict[str, Any]:
+    modes = {mode.value: {"type": "number", "exclusiveMinimum": 0} for mode in ToleranceMode}
+    modes["sigfigs"] = {"type": "integer", "minimum": 1, "maximum": 15}
+    modes["decimals"] = {"type": "integer", "minimum": 0, "maximum": 15}
+    return {
+        "type": "object",
+        "description": "one of relative, sigfigs or decimals, and optionally an absolute floor",
+        "properties": modes,
+        "additionalProperties": False,
+        "minProperties": 1,
+    }
+
+
+def _answer_schema(with_parts: bool) -> dict[str, Any]:
+    option = {
+        "type": "object",
+        "properties": {
+            "id": _IDENTIFIER,
+            "text": {"type": "string"},
+            "correct": {"type": "boolean"},
+            "feedback": {"type": "string"},
+        },
+        "required": ["id", "text"],
+        "additionalProperties": False,
+    }
+    properties: dict[str, Any] = {
+        "type": {"enum": list(ANSWER_TYPES)},
+        "label": {"type": "string", "description": "what this part asks for, shown beside it"},
+        "options": {"type": "array", "items": option, "minItems": 2},
+        "select": {"enum": ["one", "all"]},
+        "model": {"type": "string", "description": "the model answer of a free-text question"},
+        "up_to_scale": {"type": "boolean"},
+        "distinct_from": {"type": "string", "description": "the part this one must be another representative of"},
+        "tolerance": {"$ref": "#/$defs/tolerance"},
+    }
+    schema: dict[str, Any] = {"type": "object", "properties": properties, "additionalProperties": False}
+    if with_parts:
+        properties["parts"] = {
+            "type": "object",
+            "additionalProperties": {"$ref": "#/$defs/part"},
+            "minProperties": 1,
+            "propertyNames": {"pattern": r"^[A-Za-z0-9_]+$"},
+        }
+    else:
+        schema["required"] = ["type"]
+    return schema
+
+
+def exercise_schema(kinds: Registry[Kind] = KINDS) -> dict[str, Any]:
+    """The JSON Schema (draft 2020-12) that every file in exercises/ must satisfy."""
+    mistake = {
+        "type": "object",
+        "properties": {
+            "name": _IDENTIFIER,
+            "feedback": {"type": "string", "minLength": 1},
+            "credit": {"type": "number", "minimum": 0, "maximum": 1},
+            "part": {"type": "string"},
+            "params": {"type": "object", "minProperties": 1},
+            "formula": {"description": "an answer-shaped value of expressions over the kind's parameters"},
+            "answer": {"description": "a literal wrong answer, written as a student would"},
+        },
+        "required": ["name", "feedback"],
+        "additionalProperties": False,
+        "oneOf": [{"required": [key]} for key in ("params", "formula", "answer")],
+    }
+    return {
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "$id": SCHEMA_ID,
+        "title": "cvgrader exercise",
+        "type": "object",
+        "properties": {
+            "id": {"type": "string", "pattern": r"^[0-9]+[a-z]+$|^[A-Za-z0-9_-]+$"},
+            "title": {"type": "string", "minLength": 1},
+            "prompt": {"type": "string", "minLength": 1, "description": "Markdown with $LaTeX$"},
+            "topic": {"type": "string", "minLength": 1},
+            "points": {"type": "number", "exclusiveMinimum": 0},
+            "kind": {"enum": list(kinds), "description": "which solver computes the answer"},
+            "params": {"type": "object"},
+            "symbols": {
+                "description": "free symbols, each with the other spellings a student may use",
+                "type": "object",
+                "additionalProperties": {"type": "array", "items": {"type": "string"}},
+                "propertyNames": {"pattern": r"^[A-Za-z][A-Za-z0-9_]*$"},
+            },
+            "answer": {"$ref": "#/$defs/answer"},
+            "tolerance": {"$ref": "#/$defs/tolerance"},
+            "reveal": {"enum": [reveal.value for reveal in Reveal]},
+            "mistakes": {"type": "array", "items": mistake},
+        },
+        "required": ["id", "title", "prompt", "topic", "points", "kind", "answer"],
+        "additionalProperties": False,
+        "allOf": [_kind_rule(kind) for _, kind in kinds.items()],
+        "$defs": {
+            "answer": _answer_schema(with_parts=True),
+            "part": _answer_schema(with_parts=False),
+            "tolerance": _tolerance_schema(),
+        },
+    }
+
+
+def schema_json(kinds: Registry[Kind] = KINDS) -> str:
+    return json.dumps(exercise_schema(kinds), indent=2, ensure_ascii=False) + "\n"
