@@ -18,7 +18,7 @@ answer:
         - id: inverted
           text: >-
             Behind the COP the image is upside down (x = -fX/Z, y = -fY/Z); in front of it the
-            image is upright (x = fX/Z, y = fY/Z). Otherwise the images are the same.
+            image is upright (x = fX/Z, y = fY/Z).
           correct: true
           feedback: >-
             Right. Both planes lie at distance f from the COP, so the similar triangles are the
@@ -76,16 +76,16 @@ answer:
       options:
         - id: equivalent
           text: >-
-            It gives the same image, only turned upright, by the same similar triangles at
-            distance f; and its equations have no minus signs, so they are simpler.
+            It gives the same image turned upright, by the same similar triangles, and its
+            equations have no minus signs.
           correct: true
           feedback: >-
             Right. A virtual image plane at distance f in front of the COP is geometrically
             equivalent to the physical one, and the upright image with x = fX/Z is easier to use.
         - id: negative_values
           text: >-
-            The model behind the COP gives negative image coordinates, which are wrong, so the
-            model in front is the correct one.
+            The model behind the COP gives negative image coordinates, which cannot be right, so
+            the model in front is the correct one.
           feedback: >-
             The negative coordinates are not an error: they say the physical image is inverted.
             The front model is justified because it is equivalent (the same image turned by 180°)

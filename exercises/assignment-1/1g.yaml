@@ -13,16 +13,16 @@ answer:
   options:
     - id: up_to_scale
       text: >-
-        Homogeneous points are equal up to scale, so the matrix can output w = Z and the
-        division by Z waits for the conversion back to (x/w, y/w).
+        Points are equal up to scale, so the matrix can output w = Z and leave the division by Z
+        to the conversion (x/w, y/w).
       correct: true
       feedback: >-
         Right. Since (x, y, w) and λ(x, y, w) are the same point, the non-linear division by the
         depth moves out of the matrix into the final dehomogenisation: (fX, fY, Z) is (fX/Z, fY/Z).
     - id: plane_w1
       text: >-
-        Homogeneous points are their intersection with the plane w = 1, and intersecting with
-        that plane removes the division.
+        A homogeneous point is its intersection with the plane w = 1, and intersecting with that
+        plane is what removes the division.
       feedback: >-
         Intersecting with w = 1 is the division itself (dividing by w), not what removes it. The
         matrix is linear because points are defined only up to scale, so it can output w = Z and

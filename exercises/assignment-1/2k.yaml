@@ -20,9 +20,3 @@ mistakes:
       You divided u·v by |v| once, not by |v|² = v·v. The projection is (u·v / v·v) v; dividing
       by |v| once gives the scalar length of the projection, which must then multiply the unit
       vector v/|v|.
-  - name: scalar_projection
-    formula: "(u1*v1 + u2*v2)/sqrt(v1^2 + v2^2)"
-    credit: 0
-    feedback: >-
-      That is the length of the projection (a scalar). The question asks for the projected
-      vector, (u·v / v·v) v.

@@ -14,24 +14,24 @@ answer:
   options:
     - id: world_frame
       text: >-
-        Scene points are given in a world frame, and the camera sits somewhere in it, turned some
-        way; the model has to include that rotation and translation.
+        Scene points are given in a world frame, in which the camera has its own position and
+        orientation: a translation and a rotation.
       correct: true
       feedback: >-
         Right. The simple model K[I|0] assumes the camera frame is the world frame; a general
         camera needs its pose [R*|T*] to bring world points into camera coordinates first.
     - id: pixel_units
       text: >-
-        Images are measured in pixels from a corner, not in millimetres from the optical
-        centre, and the pixel size may differ in x and y.
+        Images are measured in pixels from a corner, not in millimetres from the optical centre,
+        with possibly different x and y scales.
       correct: true
       feedback: >-
         Right. Camera coordinates are metric with the origin on the optical axis; image
         coordinates need the scales k_u, k_v and the offset (u0, v0), held in K*.
     - id: remove_division
       text: >-
-        The simple pinhole projection is non-linear, and only the general matrix removes the
-        division by the depth.
+        The simple pinhole projection is non-linear in the depth, and only the general matrix
+        removes the division by Z from the projection.
       feedback: >-
         Homogeneous coordinates already make the simple model K[I|0] linear. The general matrix
         is needed because world, camera and image use different frames and units.

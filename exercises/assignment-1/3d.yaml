@@ -6,8 +6,9 @@ kind: conceptual
 prompt: |
   Given the transformation between world and camera coordinates
   $M = \begin{bmatrix} R^* & T^* \\ 0 & 1 \end{bmatrix}$, explain the meaning of $R^*$ and $T^*$.
+  (As in 3b, $R$ and $T$ are the camera's rotation and translation with respect to the world.)
 
-  As in 3b, $R$ and $T$ are the camera's rotation and translation with respect to the world; answer each part with the id of one option.
+  Answer each part with the id of one option.
 answer:
   parts:
     R_star:
@@ -17,13 +18,15 @@ answer:
         - id: inverse_rotation
           text: >-
             R* = Rᵀ, the inverse of the camera's rotation: the rotation of the world with
-            respect to the camera. Its rows are the camera's axes in world coordinates.
+            respect to the camera.
           correct: true
           feedback: >-
             Right. M takes world coordinates to camera coordinates, so it undoes the camera's
             rotation, and for a rotation the inverse is the transpose.
         - id: camera_rotation
-          text: R* = R, the rotation of the camera with respect to the world.
+          text: >-
+            R* = R, the rotation of the camera with respect to the world, the same matrix as in
+            3b and 3c.
           feedback: >-
             M maps world coordinates to camera coordinates, so it must undo the camera's
             rotation: R* = R⁻¹ = Rᵀ, the rotation of the world with respect to the camera.
@@ -36,8 +39,8 @@ answer:
             1), part of the camera's extrinsic pose.
         - id: any_matrix
           text: >-
-            R* is any 3×3 matrix that takes world coordinates to camera coordinates, scaling
-            included.
+            R* is any invertible 3×3 matrix that takes world coordinates to camera coordinates,
+            scaling and shear included.
           feedback: >-
             Changing from the world frame to the camera frame keeps lengths and angles, so R* is
             orthonormal, a rotation. Scaling to pixels happens later, in K*.

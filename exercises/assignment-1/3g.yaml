@@ -12,16 +12,16 @@ answer:
   options:
     - id: axes_not_perpendicular
       text: >-
-        The two axes of the sensor array may not be exactly perpendicular; skew lets K* model an
-        angle other than 90° between them.
+        The rows and columns of the sensor array may not be exactly perpendicular; skew models
+        the angle between them.
       correct: true
       feedback: >-
         Right. A manufacturing error can leave the rows and columns of pixels at an angle θ ≠ 90°;
         the skew entry of K* models that shear. For most modern cameras it is close to zero.
     - id: rectangular_pixels
       text: >-
-        The pixels may be rectangular rather than square, with a different size in the x and the
-        y direction.
+        The pixels may be rectangular rather than square, with a different size in the x
+        direction than in the y direction.
       feedback: >-
         Different pixel sizes are modelled by the two scale factors k_u ≠ k_v. Skew is the angle
         between the image axes, a shear, which is a different effect.

@@ -16,16 +16,16 @@ answer:
       options:
         - id: radial_scaling
           text: >-
-            Each image point is moved along the radius by a factor λ = 1 + κ₁d² + κ₂d⁴ + …
-            that depends on its distance d from the image centre.
+            Each image point is moved along the radius by a factor λ = 1 + κ₁d² + κ₂d⁴ + … of
+            its distance d from the centre.
           correct: true
           feedback: >-
             Right. The distortion coefficients κ join the camera's parameters, and because λ
             differs from point to point the model is no longer a single matrix.
         - id: constant_matrix
           text: >-
-            One more constant 3×3 matrix is multiplied in front of K*, and the whole model
-            stays a linear matrix product.
+            One more constant 3×3 matrix is multiplied in front of K*, and the whole model stays
+            a single linear matrix product.
           feedback: >-
             The distortion is often written as a diagonal matrix in front of K*, but its factor λ
             depends on each point's distance from the centre, so the model is no longer linear.
@@ -48,8 +48,8 @@ answer:
       options:
         - id: non_linear
           text: >-
-            The projection is no longer linear in homogeneous coordinates, so calibration needs
-            a non-linear estimation instead of a linear least-squares solution.
+            The projection is no longer linear, so calibration needs a non-linear estimation
+            rather than a linear least-squares fit.
           correct: true
           feedback: >-
             Right. The linear method that estimates M from 3D-2D point pairs no longer fits the
@@ -64,14 +64,15 @@ answer:
             non-linear, so calibration needs non-linear estimation.
         - id: depth_lost
           text: >-
-            The depth of the scene points can no longer be recovered from several images.
+            The depth of the scene points can no longer be recovered from several images of the
+            scene, even after calibration.
           feedback: >-
             Distortion only moves image points radially; once it is modelled, depth can be
             recovered as without it. The complication is that the model becomes non-linear.
         - id: centre_unknown
           text: >-
-            The distortion is strongest at the image centre, so the optical centre can no longer
-            be located.
+            The distortion is strongest at the centre of the image, so the optical centre (u0,
+            v0) can no longer be located in the image.
           feedback: >-
             Radial distortion is zero at the centre and grows towards the edges. The complication
             is the non-linearity it adds to the model.

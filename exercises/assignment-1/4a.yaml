@@ -15,16 +15,16 @@ answer:
       options:
         - id: per_solid_angle
           text: >-
-            The power leaving a surface point in a given direction, per unit foreshortened area
-            and per unit solid angle (W·m⁻²·sr⁻¹).
+            The power leaving a surface point in one direction, per unit foreshortened area per
+            unit solid angle (W·m⁻²·sr⁻¹).
           correct: true
           feedback: >-
             Right. Radiance describes the light the scene sends out and depends on the direction;
             the camera samples it along the ray from the surface point to the lens.
         - id: per_area
           text: >-
-            The total power leaving the surface per unit area, in all directions together
-            (W·m⁻²).
+            The total power leaving the surface per unit area, over all directions together,
+            measured in watts per square metre (W·m⁻²).
           feedback: >-
             That is the exitance (radiosity). Radiance is also per unit solid angle, in
             W·m⁻²·sr⁻¹: it measures the light going out in one direction.
@@ -44,8 +44,8 @@ answer:
       options:
         - id: incident_per_area
           text: >-
-            The power arriving at a point of the image plane per unit area, from all directions
-            together (W·m⁻²).
+            The power arriving at the image plane per unit area, from all directions together
+            (W·m⁻²).
           correct: true
           feedback: >-
             Right. Irradiance is incoming light on the sensor; it is what the pixel measures, and
@@ -64,8 +64,8 @@ answer:
             image plane, per unit area.
         - id: same_quantity
           text: >-
-            The same quantity as the radiance, only measured at the camera rather than at the
-            surface.
+            The same quantity as the surface radiance, only measured at the camera's image plane
+            rather than at the surface.
           feedback: >-
             They are different quantities with different units (W·m⁻² against W·m⁻²·sr⁻¹); the
             radiometry equation E = L (π/4)(d/f)² cos⁴α relates them.

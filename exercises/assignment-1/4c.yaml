@@ -12,8 +12,8 @@ answer:
   options:
     - id: reflected_fraction
       text: >-
-        The fraction of the incident light that the surface reflects, a number between 0 and 1;
-        for a Lambertian surface I = ρ I₀ cos θ.
+        The fraction of the incident light that the surface reflects, between 0 and 1 (ρ in I =
+        ρ I₀ cos θ).
       correct: true
       feedback: >-
         Right. Albedo is the ratio of reflected to received irradiance, a property of the surface
@@ -33,7 +33,8 @@ answer:
         Albedo has no unit: it is a ratio, reflected over incident light, between 0 and 1.
     - id: shininess
       text: >-
-        How shiny the surface is: the share of its reflection that is mirror-like.
+        How shiny the surface is: the share of its reflection that goes into the mirror
+        direction rather than being spread out.
       feedback: >-
         Shininess is specularity, a different property. Albedo is the total fraction of light
         reflected, for a matte (Lambertian) surface the same in all directions.

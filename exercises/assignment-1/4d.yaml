@@ -12,16 +12,16 @@ answer:
   options:
     - id: three_cones
       text: >-
-        The eye has three kinds of cones, sensitive to long, medium and short wavelengths, so a
-        mix of three primaries can match most colours we see.
+        The eye has three kinds of cones (long, medium and short wavelengths), so three
+        primaries can match most colours we see.
       correct: true
       feedback: >-
         Right. Any spectrum is reduced by the eye to three cone responses, so three numbers
         suffice; cameras and displays use three matching channels.
     - id: three_wavelengths
       text: >-
-        Every light is made of exactly three wavelengths, a red, a green and a blue one, in
-        varying amounts.
+        Every light is made of exactly three wavelengths, a red, a green and a blue one, which
+        are mixed together in varying amounts.
       feedback: >-
         Real spectra are continuous. Three numbers suffice only because the eye reduces any
         spectrum to three cone responses, so different spectra can look the same.

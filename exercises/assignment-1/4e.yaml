@@ -18,7 +18,8 @@ answer:
         Right. On the diagonal R = G = B, so there is no hue, only intensity: the grey axis of the
         cube.
     - id: all_hues
-      text: All the hues of the rainbow, from red through green to blue.
+      text: >-
+        All the hues of the rainbow, in order from red through green to blue.
       feedback: >-
         On the diagonal R = G = B, so no channel dominates and there is no hue. The hues lie
         around the diagonal, away from it.
@@ -28,7 +29,8 @@ answer:
         Cyan, magenta and yellow are corners of the cube, (0, 1, 1), (1, 0, 1) and (1, 1, 0). The
         diagonal from black to white holds the greys.
     - id: reds
-      text: Dark red at first, getting lighter until it turns into white.
+      text: >-
+        Dark red at first, getting lighter and lighter along the line until it turns into white.
       feedback: >-
         The shades of red lie on the edge from (0, 0, 0) to (1, 0, 0). On the main diagonal the
         three channels are equal, which gives grey.

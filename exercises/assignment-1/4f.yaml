@@ -12,16 +12,16 @@ answer:
   options:
     - id: colour_matching
       text: >-
-        By colour-matching experiments: observers match each spectral colour with a mix of three
-        primaries, which gives the CIE colour-matching functions r̄, ḡ, b̄.
+        By colour-matching experiments: observers match each spectral colour with three
+        primaries, giving the CIE matching functions.
       correct: true
       feedback: >-
         Right. A colour's RGB values are its spectrum weighted by the matching functions. Some
         wavelengths can only be matched by adding a primary to the test light, a negative amount.
     - id: always_positive
       text: >-
-        Every real colour can be matched by positive amounts of the three primaries, so RGB
-        values always lie in [0, 1].
+        Every real colour is matched with positive amounts of the three primaries, so the CIE
+        RGB values of real colours always lie between 0 and 1.
       feedback: >-
         Some spectral colours, especially blue-greens, cannot be matched: a primary has to be added
         to the test colour, which counts as a negative amount. That is why the CIE defined XYZ.

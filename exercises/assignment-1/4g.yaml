@@ -19,12 +19,12 @@ answer:
       options:
         - id: luminance
           text: >-
-            Y is the perceived brightness, weighted like the eye's sensitivity (most to green), so
-            it separates brightness from chromaticity, as in grey-scale images.
+            The perceived brightness, weighted like the eye's sensitivity (most to green); it
+            separates brightness from chromaticity.
           correct: true
           feedback: >-
-            Right. Y follows the eye's luminous efficiency, which peaks in the green; it alone gives
-            a black-and-white picture (as black-and-white TV did), while x and y carry the colour.
+            Right. Y follows the eye's luminous efficiency, which peaks in the green. Y alone is the
+            grey-scale image (what black-and-white TV showed), while x and y carry the colour.
         - id: green_channel
           text: >-
             Y is simply the amount of green in the colour: it equals the G value of the CIE RGB
@@ -40,14 +40,15 @@ answer:
             blue-yellow are the a and b of LAB.
         - id: chromaticity
           text: >-
-            Y carries the hue and saturation of the colour, while X and Z carry its brightness.
+            Y carries the hue and saturation of the colour, while the other two components X and
+            Z together carry its brightness.
           feedback: >-
             It is the other way round: Y alone is the brightness, and the chromaticity coordinates
             x = X/(X+Y+Z), y = Y/(X+Y+Z) describe hue and saturation.
         - id: positivity_only
           text: >-
-            Y has no meaning of its own; it is there only to make the colour-matching functions
-            positive.
+            Y has no meaning of its own: it is there only to make all three colour-matching
+            functions positive at every visible wavelength.
           feedback: >-
             Positive matching functions were one aim of XYZ, but Y was chosen on purpose to equal
             the eye's luminous efficiency curve, so it is the luminance.

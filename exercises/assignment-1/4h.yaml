@@ -13,8 +13,8 @@ answer:
   options:
     - id: perceptually_uniform
       text: >-
-        It is close to perceptually uniform: equal distances in LAB are roughly equal differences
-        in perceived colour.
+        It is close to perceptually uniform: equal LAB distances are roughly equal perceived
+        colour differences.
       correct: true
       feedback: >-
         Right. That makes Euclidean distance in LAB a meaningful measure of colour difference, which
@@ -39,7 +39,8 @@ answer:
         a reference white.
     - id: linear_mixing
       text: >-
-        It is linear in light intensity, so mixing two lights is adding their LAB values.
+        It is linear in light intensity, so mixing two lights of different colours amounts to
+        adding their LAB values together.
       feedback: >-
         LAB is a non-linear function of XYZ (it uses cube roots), so light mixing is not addition in
         LAB; additive mixing is linear in RGB and XYZ.

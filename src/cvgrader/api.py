@@ -2,16 +2,22 @@
 
 from __future__ import annotations
 
+import json
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from . import formatting, paths
 from .engine import solve
+from .grading import grade_submission
 from .model import Exercise
+from .results import GradedSubmission
 from .spec import Problem, SpecError, load_exercises
+from .submission import AnswersFileError, read_answers
 
-__all__ = ["KeyEntry", "SpecError", "ValidationResult", "exercise_sets", "key", "load_assignment", "schema", "validate"]
+__all__ = ["AnswersFileError", "KeyEntry", "SpecError", "ValidationResult", "exercise_sets", "key",
+           "load_assignment", "schema", "submit", "validate", "write_json"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -75,6 +81,34 @@ def _single_or_parts(described: dict[str | None, Any]) -> dict[str, Any]:
 def key(*, exercises: Path | None = None) -> list[KeyEntry]:
     """Each exercise's exact expected answer."""
     return [KeyEntry(exercise, solve(exercise).expected) for exercise in load_assignment(exercises=exercises)]
+
+
+def submit(*, answers: Path, exercises: Path | None = None, report: Path | None = None,
+           json_path: Path | None = None, templates: Path | None = None) -> GradedSubmission:
+    """Grade an answers file against an assignment; write the HTML report and JSON where asked.
+
+    Raises AnswersFileError when the answers file cannot be used and SpecError for a broken bank.
+    """
+    answers_file = read_answers(answers)
+    folder = exercises if exercises is not None else paths.assignment_dir()
+    graded = grade_submission(load_assignment(exercises=folder), answers_file.answers,
+                              student=answers_file.student, assignment=answers_file.assignment or folder.name)
+    if report is not None:
+        from .report.html import render_html  # Markdown and MathML rendering load only when a report is asked for
+
+        report.write_text(render_html(graded, templates=templates), encoding="utf-8")
+    if json_path is not None:
+        write_json(graded, json_path)
+    return graded
+
+
+def write_json(graded: GradedSubmission, path: Path) -> None:
+    """The results as JSON; the path "-" means standard output."""
+    text = json.dumps(graded.as_dict(), indent=2, ensure_ascii=False) + "\n"
+    if str(path) == "-":
+        sys.stdout.write(text)
+    else:
+        path.write_text(text, encoding="utf-8")
 
 
 def schema() -> str:

@@ -64,6 +64,35 @@ def key(directory: Path | None, as_json: bool) -> None:
 
 
 @main.command()
+@click.argument("answers", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--exercises", "directory", type=_DIR, help="An assignment folder of specs (default: Assignment 1).")
+@click.option("--report", type=click.Path(dir_okay=False, path_type=Path), default=Path("report.html"),
+              show_default=True, help="Where to write the HTML feedback report.")
+@click.option("--json", "json_path", type=click.Path(dir_okay=False, allow_dash=True, path_type=Path),
+              help="Also write the results as JSON to this file, or - for standard output.")
+@click.option("--templates", type=_DIR, help="A folder of report templates that override the bundled ones.")
+def submit(answers: Path, directory: Path | None, report: Path, json_path: Path | None, templates: Path | None) -> None:
+    """Grade ANSWERS (an answers.yaml) and write a feedback report."""
+    from rich.console import Console
+
+    from .terminal import print_results
+
+    try:
+        graded = api.submit(answers=answers, exercises=directory, report=report, json_path=json_path,
+                            templates=templates)
+    except api.AnswersFileError as error:
+        click.echo(f"error: {error}", err=True)
+        sys.exit(2)
+    except api.SpecError as error:
+        for problem in error.problems:
+            click.echo(str(problem), err=True)
+        sys.exit(2)
+    # With JSON on standard output, the table goes to standard error so the JSON stays parseable.
+    print_results(graded, Console(stderr=str(json_path) == "-", highlight=False))
+    click.echo(f"Report: {report}", err=str(json_path) == "-")
+
+
+@main.command()
 def schema() -> None:
     """Print the JSON Schema of exercise spec files, for editors to validate and complete them."""
     click.echo(api.schema(), nl=False)

@@ -134,7 +134,7 @@ REFUSED = [
     ("   ", "empty", 0),
     ("deg", "without an angle", 0),
     ("(1,)", "comma with no entry", 3),
-    ("x^T", "transpose", None),
+    ("x^T", "You wrote 'T'", 2),
 ]
 
 

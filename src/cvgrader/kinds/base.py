@@ -37,6 +37,7 @@ class Param:
     length: int | None = None  # vectors: exact length, when the kind needs one
     shape: tuple[int, int] | None = None  # matrices: exact shape, when the kind needs one
     choices: tuple[str, ...] = ()  # words: the allowed words
+    unit: str | None = None  # "degrees" marks an angle, for the degrees-read-as-radians detector
 
     @property
     def required(self) -> bool:

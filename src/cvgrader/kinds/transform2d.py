@@ -65,7 +65,7 @@ def scale_2d(params: Params) -> tuple[sympy.Expr, ...]:
     return _apply(scaling(*params["s"]), params["point"])
 
 
-_ANGLE = Param("angle", ParamType.NUMBER, "the rotation angle in degrees, counter-clockwise")
+_ANGLE = Param("angle", ParamType.NUMBER, "the rotation angle in degrees, counter-clockwise", unit="degrees")
 
 
 @kind(params=(_POINT, _ANGLE), answer="vector")

@@ -76,7 +76,10 @@ class ScalarAlgebra:
     def call(self, name: str, spelling: str, args: list[Operand], start: int, end: int) -> object:
         if len(args) != 1:
             raise self.fail(f"'{spelling}' takes one argument, but you gave {len(args)}.", start, f"{spelling}(x)")
-        return FUNCTIONS[name](self.scalar(args[0], f"take {spelling} of"))
+        argument = self.scalar(args[0], f"take {spelling} of")
+        if name == "sqrt":
+            self.check_root_base(argument, args[0])
+        return sympy_call(self, FUNCTIONS[name], argument)
 
     def negate(self, operand: Operand) -> object:
         return -self.scalar(operand, "negate")
@@ -88,15 +91,25 @@ class ScalarAlgebra:
             return a + b
         if op == "-":
             return a - b
-        if op == "*":
-            return a * b
-        if b.is_zero:
+        if op == "/" and b.is_zero:
             raise self.fail("You divided by zero.", op_offset)
-        return a / b
+        result = sympy_call(self, (lambda p, q: p * q) if op == "*" else (lambda p, q: p / q), a, b)
+        # SymPy merges sqrt(a)*sqrt(b) into sqrt(a*b) and factors it, so radicands must stay small.
+        for factor in sympy.Mul.make_args(result):
+            if isinstance(factor, sympy.Pow) and not factor.exp.is_Integer:
+                self.check_root_base(factor.base, right)
+        return result
 
     def power(self, base: Operand, exponent: Operand) -> object:
         return checked_power(self, base, self.scalar(base, "raise to a power"),
                              exponent, self.scalar(exponent, "use as a power"))
+
+    def check_root_base(self, base: sympy.Expr, where: Operand) -> None:
+        """Refuse roots of big exact numbers: SymPy factors them, which is slow (and can fail)."""
+        limit = 2 * self.limits.max_digits
+        if any(_digits(r) > limit for r in base.atoms(sympy.Rational)):
+            raise self.fail(f"The number under a root or fractional power near {self.quote(where)} is too "
+                            f"large to handle exactly; it may have at most {limit} digits.", where.start)
 
     def transpose(self, operand: Operand) -> object:
         raise self.fail("You wrote a transpose, which only makes sense for matrices.", operand.end)
@@ -136,12 +149,27 @@ def checked_power(algebra: ScalarAlgebra, base_operand: Operand, base: sympy.Exp
                                    f"{algebra.quote(exponent_operand)}, which gives a number with about "
                                    f"{int(digits)} digits; the limit is {limits.max_power_digits}.",
                                    exponent_operand.start)
-    result = base**exponent
+    if exponent.is_number and not exponent.is_Integer:
+        algebra.check_root_base(base, base_operand)
+    result = sympy_call(algebra, lambda b, e: b**e, base, exponent)
     # SymPy merges (x^60)^60 into x^3600, which would be slow to evaluate once x is known.
     if (isinstance(result, sympy.Pow) and result.exp.is_Number and abs(result.exp) > limits.max_exponent
             and result.base not in (sympy.S.Zero, sympy.S.One, sympy.S.NegativeOne)):
         raise algebra.fail(too_big, exponent_operand.start)
     return result
+
+
+def sympy_call(algebra: ScalarAlgebra, build, *args: sympy.Expr) -> sympy.Expr:
+    """Build a SymPy value, turning SymPy's own arithmetic errors on odd numbers into a refusal."""
+    try:
+        return build(*args)
+    except (ValueError, ArithmeticError) as error:  # e.g. SymPy's factor cache on some big radicands
+        raise algebra.fail("Your answer could not be computed exactly; try writing it more simply.",
+                           None) from error
+
+
+def _digits(number: sympy.Rational) -> float:
+    return max(abs(number.p).bit_length(), number.q.bit_length()) * _DIGITS_PER_BIT
 
 
 def assemble(entries: Sequence[Value], limits: Limits) -> tuple:
@@ -171,6 +199,9 @@ def check_defined(algebra: ScalarAlgebra, value: object) -> None:
             check_defined(algebra, entry)
         elif entry.has(*_UNDEFINED):
             raise algebra.fail("Your answer is undefined: it divides by zero or takes the log of zero.", None)
+        elif any(_digits(r) > algebra.limits.max_power_digits for r in entry.atoms(sympy.Rational)):
+            raise algebra.fail(f"Your answer contains a number with more than "
+                               f"{algebra.limits.max_power_digits} digits.", None)
 
 
 def _parse_text(text: str, symbols: Mapping[str, sympy.Symbol], limits: Limits) -> Value:
@@ -270,7 +301,7 @@ def _count_entries(value: Value) -> int:
 def _describe(raw: object) -> str:
     """A short printable rendering of a YAML value for FormatFailure.text (never huge)."""
     if isinstance(raw, (list, tuple, dict)):
-        return f"<a {type(raw).__name__} with {len(raw)} entries>"
+        return f"<a {type(raw).__name__} with {len(raw)} {'entry' if len(raw) == 1 else 'entries'}>"
     if isinstance(raw, int) and not isinstance(raw, bool) and abs(raw) >= 10**50:
         return f"<a {raw.bit_length()}-bit integer>"
     return str(raw)[:200]

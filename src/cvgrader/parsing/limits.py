@@ -15,13 +15,16 @@ class Limits:
     max_length: characters in one answer string (checked before tokenising).
     max_depth: nesting of parentheses, brackets, function calls, unary signs and powers
         (at most 100, so parsing can never reach Python's recursion limit).
-    max_digits: digits in one number literal, and in a Python int handed over by YAML.
+    max_digits: digits in one number literal, and in a Python int handed over by YAML; exact
+        numbers under a root or fractional power may have at most twice this many digits,
+        because SymPy factors them.
     max_exponent: largest |exponent| of a power whose base is not 0, 1 or -1; also the largest
         |exponent| in scientific notation such as 1e-3.
     max_nodes: tokens (numbers, names, operators, brackets) in one answer.
     max_elements: entries in one vector or matrix (all rows together).
     max_power_digits: estimated digits of an exact number a power may produce, checked before
-        the power is computed (stops (10^30)^64 nested inside further powers).
+        the power is computed (stops (10^30)^64 nested inside further powers); also the most
+        digits any exact number in a finished answer may have.
     """
 
     max_length: int = 2000

@@ -19,17 +19,17 @@ _MATRIX_BUILTINS = ("inv", "transpose")
 _EXACT_INVERSE_MAX_SIZE = 4  # larger concrete inverses stay unevaluated: their entries can explode
 
 
-def degrees_argument(angle: sympy.Expr) -> sympy.Expr:
+def degrees_argument(angle: sympy.Expr | int) -> sympy.Expr:
     """Return an angle argument in degrees, for constructors such as R(angle) that take degrees.
 
     Arguments arrive as parsed expressions, and 45° parses to pi/4. So an angle that is pi times
     something free of pi (pi/4, -pi/4, x*pi/180) is taken as radians and converted (to 45, -45, x);
     anything else (45, x, 30.5) is taken to be in degrees already and returned unchanged.
     """
-    ratio = sympy.simplify(angle / sympy.pi) if angle.has(sympy.pi) else None
-    if ratio is not None and not ratio.has(sympy.pi):
-        return ratio * 180
-    return angle
+    angle = sympy.Integer(angle) if isinstance(angle, int) else angle
+    # Plain division only: SymPy cancels pi from products itself, and simplify() could be slow.
+    ratio = angle / sympy.pi
+    return ratio * 180 if angle.has(sympy.pi) and not ratio.has(sympy.pi) else angle
 
 
 def _is_matrix(value: object) -> bool:

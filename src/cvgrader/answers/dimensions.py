@@ -1,0 +1,41 @@
+"""Matrix dimensions written as rows x columns: 3x4, 3×4, 3 by 4."""
+
+from __future__ import annotations
+
+import re
+from typing import Any
+
+from ..parsing import FormatFailure
+from ..values import Dimensions
+from .base import GENERIC, AnswerType, Context, Match, answer_type
+
+_DIMENSIONS = re.compile(r"^\s*\(?\s*(\d{1,4})\s*(?:x|X|×|\*|by|,)\s*(\d{1,4})\s*\)?\s*$")
+
+
+@answer_type
+class DimensionsAnswer(AnswerType):
+    name = "dimensions"
+    example = "Write rows x columns, e.g. 3x4."
+
+    def read(self, raw: Any, context: Context) -> Any:
+        if isinstance(raw, list) and len(raw) == 2 and all(isinstance(n, int) and not isinstance(n, bool) for n in raw):
+            rows, cols = raw
+        elif isinstance(raw, str) and len(raw) <= 40 and (match := _DIMENSIONS.match(raw)):
+            rows, cols = int(match.group(1)), int(match.group(2))
+        else:
+            return FormatFailure("You did not write dimensions as rows x columns.", str(raw)[:200], None, self.example)
+        if not (0 < rows <= 1000 and 0 < cols <= 1000):
+            return FormatFailure("Dimensions are whole numbers from 1 to 1000.", str(raw), None, self.example)
+        return Dimensions(rows, cols)
+
+    def match(self, answer: Any, target: Any, context: Context) -> Match:
+        return Match(answer == target)
+
+    def mismatch_feedback(self, answer: Any, match: Match, context: Context) -> str:
+        return f"A {answer} matrix is not right here; count the rows, then the columns."
+
+    def detectors(self, answer: Any, context: Context):
+        expected = context.expected
+        if answer == Dimensions(expected.cols, expected.rows) and expected.rows != expected.cols:
+            yield GENERIC["transposed"].__class__("transposed", "You wrote columns x rows. Dimensions are "
+                                                  "written rows x columns.", 0.0).found()

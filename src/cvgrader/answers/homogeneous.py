@@ -1,0 +1,56 @@
+"""Homogeneous points and directions: right when they are any nonzero multiple of the expected one."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from ..parsing import FormatFailure
+from .base import AnswerType, Context, Match, answer_type
+from .numeric import read_value, same, scale_between, shape_of
+
+
+class _UpToScale(AnswerType):
+    what = ""
+
+    def read(self, raw: Any, context: Context) -> Any:
+        value = read_value(raw, context)
+        if isinstance(value, FormatFailure) or shape_of(value) == "vector":
+            return value
+        return FormatFailure(f"You wrote a {shape_of(value)}, but a {self.what} is expected.", str(raw), None, self.example)
+
+    def match(self, answer: Any, target: Any, context: Context) -> Match:
+        return Match(isinstance(target, tuple) and scale_between(answer, target, context.tolerance) is not None)
+
+    def mismatch_feedback(self, answer: Any, match: Match, context: Context) -> str:
+        expected = context.expected
+        if len(answer) != len(expected):
+            return f"Your {self.what} has {len(answer)} entries; {len(expected)} are expected."
+        if all(same(entry, 0 * entry, context.tolerance) for entry in answer):
+            return f"The zero vector is not a {self.what}: at least one entry must be nonzero."
+        return f"Your {self.what} is not a multiple of the expected one: the ratios of its entries differ."
+
+
+@answer_type
+class HomogeneousAnswer(_UpToScale):
+    name = "homogeneous"
+    what = "homogeneous point"
+    example = "Write the point as [x, y, w], e.g. [2, 4, 2]."
+
+    def grade(self, answer: Any, context: Context):
+        verdict = super().grade(answer, context)
+        other = context.sibling(context.spec.distinct_from) if context.spec.distinct_from and context.sibling else None
+        if verdict.credit == 1 and isinstance(other, tuple) and len(other) == len(answer) \
+                and all(same(a, b, context.tolerance) for a, b in zip(answer, other)):
+            from ..results import Status, Verdict
+
+            return Verdict(Status.INCORRECT, 0.0, "That is the same triple as your previous answer. Another "
+                           "homogeneous form of the same point is any nonzero multiple other than 1, e.g. twice it.",
+                           "same_representative")
+        return verdict
+
+
+@answer_type
+class DirectionAnswer(_UpToScale):
+    name = "direction"
+    what = "direction"
+    example = "Write the direction as [x, y], e.g. [-3, 1]; any nonzero multiple is accepted."

@@ -1,0 +1,65 @@
+"""A matrix, compared entry by entry; entries may be expressions in the exercise's symbols."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import sympy
+
+from ..parsing import FormatFailure
+from ..results import EntryVerdict
+from .base import GENERIC, AnswerType, Context, Match, answer_type, entries_feedback
+from .numeric import common_detectors, flat, read_value, same, scale_between, shape_of
+
+
+def _rows(value: Any) -> list[tuple]:
+    if isinstance(value, sympy.MatrixBase):
+        return [tuple(value.row(i)) for i in range(value.rows)]
+    return [tuple(row) for row in value]
+
+
+@answer_type
+class MatrixAnswer(AnswerType):
+    name = "matrix"
+    example = "Write the matrix as a list of rows, e.g. [[1, 0, 0], [0, 1, 0], [0, 0, 1]]."
+
+    def read(self, raw: Any, context: Context) -> Any:
+        value = read_value(raw, context)
+        if isinstance(value, FormatFailure):
+            return value
+        if shape_of(value) != "matrix":
+            return FormatFailure(f"You wrote a {shape_of(value)}, but a matrix is expected.", str(raw), None, self.example)
+        return sympy.ImmutableMatrix([list(row) for row in value])
+
+    def match(self, answer: Any, target: Any, context: Context) -> Match:
+        target = sympy.ImmutableMatrix(target)
+        if answer.shape != target.shape:
+            return Match(False)
+        if context.spec.up_to_scale:
+            return Match(scale_between(flat(answer), flat(target), context.tolerance) is not None)
+        entries = tuple(EntryVerdict((i, j), same(answer[i, j], target[i, j], context.tolerance))
+                        for i in range(target.rows) for j in range(target.cols))
+        return Match(all(entry.correct for entry in entries), entries)
+
+    def mismatch_feedback(self, answer: Any, match: Match, context: Context) -> str:
+        expected = sympy.ImmutableMatrix(context.expected)
+        if answer.shape != expected.shape:
+            return (f"Your matrix is {answer.rows}x{answer.cols}; a {expected.rows}x{expected.cols} matrix "
+                    "is expected.")
+        return entries_feedback(match.entries)
+
+    def detectors(self, answer: Any, context: Context):
+        expected = sympy.ImmutableMatrix(context.expected)
+        if answer.shape == expected.T.shape and expected != expected.T:
+            transposed = expected.T
+            if all(same(answer[i, j], transposed[i, j], context.tolerance)
+                   for i in range(answer.rows) for j in range(answer.cols)):
+                yield GENERIC["transposed"].found()
+        if answer.shape == expected.shape:
+            yield from common_detectors(flat(answer), flat(expected), context)
+
+    def show(self, value: Any, context: Context):
+        from ..results import Shown
+
+        return Shown("[" + ", ".join("[" + ", ".join(sympy.sstr(x) for x in row) + "]" for row in _rows(value)) + "]",
+                     sympy.latex(sympy.ImmutableMatrix(value)))

@@ -1,0 +1,27 @@
+"""A single number, exact or decimal, compared within tolerance."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from ..parsing import FormatFailure
+from .base import AnswerType, Context, Match, answer_type
+from .numeric import common_detectors, read_value, same, shape_of
+
+
+@answer_type
+class NumberAnswer(AnswerType):
+    name = "number"
+    example = "Write a number, e.g. 0.177 or 34/29."
+
+    def read(self, raw: Any, context: Context) -> Any:
+        value = read_value(raw, context)
+        if isinstance(value, FormatFailure) or shape_of(value) == "scalar":
+            return value
+        return FormatFailure(f"You wrote a {shape_of(value)}, but one number is expected.", str(raw), None, self.example)
+
+    def match(self, answer: Any, target: Any, context: Context) -> Match:
+        return Match(same(answer, target, context.tolerance))
+
+    def detectors(self, answer: Any, context: Context):
+        yield from common_detectors((answer,), (context.expected,), context)

@@ -1,0 +1,123 @@
+"""Shared reading and matching of exact numbers, vectors and matrices."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import sympy
+
+from ..model import Tolerance
+from ..parsing import FormatFailure, parse_value
+from ..results import EntryVerdict
+from . import tolerance as tol
+from .base import Context, GENERIC, Diagnosis
+
+
+def read_value(raw: Any, context: Context) -> Any:
+    return parse_value(raw, symbols=context.exercise.symbols)
+
+
+def shape_of(value: Any) -> str:
+    if isinstance(value, tuple) and value and isinstance(value[0], tuple):
+        return "matrix"
+    return "vector" if isinstance(value, tuple) else "scalar"
+
+
+def same(answer: sympy.Expr, expected: sympy.Expr, tolerance: Tolerance) -> bool:
+    return tol.equivalent(answer, expected, tolerance)
+
+
+def entrywise(answer: tuple, expected: tuple, tolerance: Tolerance) -> tuple[EntryVerdict, ...]:
+    return tuple(EntryVerdict((i,), same(a, e, tolerance)) for i, (a, e) in enumerate(zip(answer, expected)))
+
+
+def scale_between(answer: tuple, expected: tuple, tolerance: Tolerance) -> sympy.Expr | None:
+    """The nonzero k with answer = k·expected (entry by entry, within tolerance), or None."""
+    if len(answer) != len(expected):
+        return None
+    values = [(tol.numeric(a), tol.numeric(e)) for a, e in zip(answer, expected)]
+    if any(a is None or e is None for a, e in values):
+        return _symbolic_scale(answer, expected, tolerance)
+    pivot = max(range(len(values)), key=lambda i: abs(values[i][1]))
+    a_pivot, e_pivot = values[pivot]
+    if abs(e_pivot) == 0:
+        return None
+    k = a_pivot / e_pivot
+    # Guard near zero: a vanishing multiple is the zero vector, which is no point or direction.
+    largest_answer = max(abs(a) for a, _ in values)
+    if abs(k) < 1e-12 or largest_answer < tolerance.absolute:
+        return None
+    scaled = Tolerance(tolerance.mode, tolerance.value, tolerance.absolute * max(1.0, abs(k)))
+    if all(tol.within(a, k * e, scaled) for a, e in values):
+        return answer[pivot] / expected[pivot]
+    return None
+
+
+def _symbolic_scale(answer: tuple, expected: tuple, tolerance: Tolerance) -> sympy.Expr | None:
+    pivot = next((i for i, e in enumerate(expected) if e != 0), None)
+    if pivot is None or answer[pivot] == 0:
+        return None
+    k = sympy.cancel(answer[pivot] / expected[pivot])
+    if k.free_symbols:
+        return None  # a factor that varies with the symbols is a different formula, not a rescaling
+    if all(same(a, k * e, tolerance) for a, e in zip(answer, expected)):
+        return k
+    return None
+
+
+def flat(value: Any) -> tuple:
+    if isinstance(value, sympy.MatrixBase):
+        return tuple(value)
+    if value and isinstance(value[0], tuple):
+        return tuple(entry for row in value for entry in row)
+    return tuple(value)
+
+
+def common_detectors(answer: tuple, expected: tuple, context: Context):
+    """Detectors shared by vectors and matrices (entries flattened)."""
+    tolerance = context.tolerance
+    if len(answer) == len(expected) and any(tol.numeric(e) not in (None, 0) or e.free_symbols for e in expected):
+        if all(same(a, -e, tolerance) for a, e in zip(answer, expected)) and any(e != 0 for e in expected):
+            yield GENERIC["sign_flip"].found()
+        if _rounded_too_coarsely(answer, expected, tolerance):
+            yield GENERIC["rounded_too_coarsely"].found()
+        # A lone number is a multiple of any other: rescaling only says something about several entries.
+        k = scale_between(answer, expected, tolerance) if len(expected) > 1 else None
+        if k is not None and not same(k, sympy.Integer(1), tolerance) and not same(k, sympy.Integer(-1), tolerance):
+            yield GENERIC["up_to_scale"].found()
+    yield from degrees_as_radians(answer, context)
+
+
+def _rounded_too_coarsely(answer: tuple, expected: tuple, tolerance: Tolerance) -> bool:
+    loose = Tolerance(tolerance.mode, 0.05, tolerance.absolute)
+    pairs = [(tol.numeric(a), tol.numeric(e)) for a, e in zip(answer, expected)]
+    if any(a is None or e is None for a, e in pairs):
+        return False
+    if not all(tol.within(a, e, loose) for a, e in pairs):
+        return False
+    # Each entry is e rounded to 1 or 2 significant figures (or is right anyway).
+    return all(tol.within(a, e, tolerance) or any(abs(a.real - tol.rounded(e, n)) < 1e-12 for n in (1, 2))
+               for a, e in pairs)
+
+
+def degrees_as_radians(answer: Any, context: Context):
+    """Re-solve with every angle in degrees taken as radians, and see whether that is the answer."""
+    angles = [param.name for param in context.exercise.kind.params if param.unit == "degrees"]
+    if not angles or context.resolve is None:
+        return
+    replaced = {name: context.exercise.params[name] * 180 / sympy.pi for name in angles}
+    try:
+        target = context.resolve(replaced)
+    except (ValueError, ArithmeticError):
+        return
+    if isinstance(target, tuple) and isinstance(answer, tuple) and len(target) == len(answer):
+        if all(same(a, e, context.tolerance) for a, e in zip(answer, target)):
+            yield GENERIC["degrees_as_radians"].found()
+
+
+def as_diagnosis(name: str) -> Diagnosis:
+    return GENERIC[name].found()
+
+
+def is_failure(value: Any) -> bool:
+    return isinstance(value, FormatFailure)

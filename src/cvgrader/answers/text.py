@@ -1,0 +1,35 @@
+"""Free text: recorded, shown beside the model answer, and left for a person to grade."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from ..parsing import FormatFailure
+from ..results import Shown, Status, Verdict
+from .base import AnswerType, Context, Match, answer_type
+
+MAX_TEXT = 5000
+
+
+@answer_type
+class TextAnswer(AnswerType):
+    name = "text"
+    example = "Write your explanation as text."
+
+    def read(self, raw: Any, context: Context) -> Any:
+        if not isinstance(raw, (str, int, float)) or isinstance(raw, bool):
+            return FormatFailure("Write your explanation as text.", str(raw)[:200], None, self.example)
+        text = str(raw).strip()
+        if len(text) > MAX_TEXT:
+            return FormatFailure(f"Your explanation has {len(text):,} characters; at most {MAX_TEXT:,} are read.",
+                                 text[:200], None)
+        return text
+
+    def match(self, answer: Any, target: Any, context: Context) -> Match:
+        return Match(False)
+
+    def grade(self, answer: Any, context: Context) -> Verdict:
+        return Verdict(Status.MANUAL, 0.0, "Recorded for your teacher to grade; compare it with the model answer.")
+
+    def show(self, value: Any, context: Context) -> Shown:
+        return Shown(value, "")

@@ -1,0 +1,102 @@
+"""Numeric closeness under a tolerance, and equivalence of expressions with free symbols."""
+
+from __future__ import annotations
+
+import math
+import random
+import time
+
+import mpmath
+import sympy
+
+from ..model import Tolerance, ToleranceMode
+
+# Expressions with free symbols are compared at random points; a fixed seed keeps a verdict
+# reproducible, and the budget keeps a pathological answer from stalling a whole class's run.
+RANDOM_POINTS = 6
+EQUIVALENCE_BUDGET_SECONDS = 0.5
+_PRECISION = 30
+
+
+def numeric(value: sympy.Expr) -> complex | None:
+    """A value as a complex number, or None if it has free symbols or is not finite."""
+    if value.free_symbols:
+        return None
+    try:
+        number = complex(sympy.N(value, _PRECISION))
+    except (TypeError, ValueError):
+        return None
+    return number if math.isfinite(number.real) and math.isfinite(number.imag) else None
+
+
+def close(answer: sympy.Expr, expected: sympy.Expr, tolerance: Tolerance) -> bool:
+    """Whether a constant answer is within tolerance of a constant expected value."""
+    if answer == expected:
+        return True
+    a, e = numeric(answer), numeric(expected)
+    if a is None or e is None:
+        return False
+    return within(a, e, tolerance)
+
+
+def within(a: complex, e: complex, tolerance: Tolerance) -> bool:
+    error = abs(a - e)
+    if error <= tolerance.absolute:
+        return True
+    if tolerance.mode is ToleranceMode.RELATIVE:
+        return error <= tolerance.value * abs(e)
+    if tolerance.mode is ToleranceMode.ABSOLUTE:
+        return error <= tolerance.value
+    if tolerance.mode is ToleranceMode.DECIMALS:
+        return error <= 0.5 * 10 ** (-int(tolerance.value)) * (1 + 1e-9)
+    # significant figures: a half unit in the last significant place of the expected value
+    if e == 0:
+        return error <= tolerance.absolute
+    place = math.floor(math.log10(abs(e))) - int(tolerance.value) + 1
+    return error <= 0.5 * 10**place * (1 + 1e-9)
+
+
+def equivalent(answer: sympy.Expr, expected: sympy.Expr, tolerance: Tolerance) -> bool:
+    """Equal as functions of their symbols: structurally, by expansion, or at every random point."""
+    if answer == expected:
+        return True
+    symbols = sorted(answer.free_symbols | expected.free_symbols, key=str)
+    if not symbols:
+        return close(answer, expected, tolerance)
+    try:
+        if sympy.expand(answer - expected) == 0:
+            return True
+    except (TypeError, ValueError, RecursionError):
+        pass
+    deadline = time.perf_counter() + EQUIVALENCE_BUDGET_SECONDS
+    generator = random.Random(20261214)
+    agreed = 0
+    for _ in range(RANDOM_POINTS * 3):
+        if time.perf_counter() > deadline or agreed == RANDOM_POINTS:
+            break
+        # Positive values between 0.5 and 1.5 keep sqrt and log real, and stay away from the
+        # special values (0, 1) where wrong formulas often agree with right ones.
+        point = {symbol: sympy.Float(generator.uniform(0.5, 1.5), _PRECISION) for symbol in symbols}
+        a, e = _at(answer, point), _at(expected, point)
+        if a is None or e is None:
+            continue
+        if not within(a, e, tolerance):
+            return False
+        agreed += 1
+    return agreed == RANDOM_POINTS
+
+
+def _at(expression: sympy.Expr, point: dict[sympy.Symbol, sympy.Float]) -> complex | None:
+    try:
+        with mpmath.workdps(_PRECISION):
+            return numeric(expression.xreplace(point))
+    except (TypeError, ValueError, ZeroDivisionError, OverflowError):
+        return None
+
+
+def rounded(value: complex, sigfigs: int) -> float:
+    """The real part of value rounded to `sigfigs` significant figures."""
+    real = value.real
+    if real == 0:
+        return 0.0
+    return round(real, sigfigs - 1 - math.floor(math.log10(abs(real))))

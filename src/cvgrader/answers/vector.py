@@ -1,0 +1,52 @@
+"""A vector or point, compared entry by entry within tolerance."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from ..parsing import FormatFailure
+from .base import GENERIC, AnswerType, Context, Match, answer_type, entries_feedback
+from .numeric import common_detectors, entrywise, read_value, same, scale_between, shape_of
+
+
+@answer_type
+class VectorAnswer(AnswerType):
+    name = "vector"
+    example = "Write the point as [x, y], e.g. [3, 4]."
+
+    def read(self, raw: Any, context: Context) -> Any:
+        value = read_value(raw, context)
+        if isinstance(value, FormatFailure) or shape_of(value) == "vector":
+            return value
+        return FormatFailure(f"You wrote a {shape_of(value)}, but a vector is expected.", str(raw), None,
+                             _example(context))
+
+    def match(self, answer: Any, target: Any, context: Context) -> Match:
+        if not isinstance(target, tuple) or len(answer) != len(target):
+            return Match(False)
+        if context.spec.up_to_scale:
+            return Match(scale_between(answer, target, context.tolerance) is not None)
+        entries = entrywise(answer, target, context.tolerance)
+        return Match(all(entry.correct for entry in entries), entries)
+
+    def mismatch_feedback(self, answer: Any, match: Match, context: Context) -> str:
+        if len(answer) != len(context.expected):
+            return f"Your vector has {len(answer)} entries; {len(context.expected)} are expected."
+        return entries_feedback(match.entries)
+
+    def detectors(self, answer: Any, context: Context):
+        expected = context.expected
+        if len(answer) == len(expected) + 1 and answer[-1] != 0:
+            w = answer[-1]
+            if all(same(a / w, e, context.tolerance) for a, e in zip(answer[:-1], expected)):
+                yield GENERIC["not_dehomogenised"].found()
+        if len(answer) == len(expected) == 2 and expected[0] != expected[1]:
+            if same(answer[0], expected[1], context.tolerance) and same(answer[1], expected[0], context.tolerance):
+                yield GENERIC["swapped_coordinates"].found()
+        yield from common_detectors(answer, expected, context)
+
+
+def _example(context: Context) -> str:
+    n = len(context.expected) if isinstance(context.expected, tuple) else 2
+    names = ["x", "y", "z", "w"][:n] if n <= 4 else [f"v{i + 1}" for i in range(n)]
+    return f"Write it as [{', '.join(names)}], e.g. [{', '.join(str(i + 1) for i in range(n))}]."

@@ -1,0 +1,112 @@
+"""Graded results: a verdict per answer or part, a result per exercise, and the whole submission."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import Enum
+from typing import Any
+
+from .model import AnswerSpec, Exercise
+from .parsing import FormatFailure
+
+
+class Status(Enum):
+    CORRECT = "correct"
+    PARTIAL = "partial"
+    INCORRECT = "incorrect"
+    MISSING = "missing"
+    INVALID = "invalid"  # the answer could not be read; FormatFailure says why and where
+    MANUAL = "manual"  # free text, recorded for a person to grade
+
+
+@dataclass(frozen=True, slots=True)
+class EntryVerdict:
+    """Whether one entry of a vector or matrix is right; index is (row, col) or (i,)."""
+
+    index: tuple[int, ...]
+    correct: bool
+
+
+@dataclass(frozen=True, slots=True)
+class Verdict:
+    """A graded answer (or part): credit is the fraction of its points earned, 0..1."""
+
+    status: Status
+    credit: float
+    feedback: str
+    diagnosis: str | None = None  # the name of the mistake recognised, e.g. image_plane_behind
+    entries: tuple[EntryVerdict, ...] = ()
+    failure: FormatFailure | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Shown:
+    """A value as a report shows it: plain text, LaTeX and presentation MathML."""
+
+    text: str
+    latex: str
+    mathml: str | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class PartResult:
+    name: str | None  # None for a single-part exercise
+    spec: AnswerSpec
+    raw: Any  # exactly what the answers file held (None when missing)
+    answer: Shown | None  # the student's answer as read, when it could be read
+    expected: Shown | None  # None where the spec's reveal setting hides it
+    verdict: Verdict
+    score: float
+    max_score: float
+
+
+@dataclass(frozen=True, slots=True)
+class ItemResult:
+    exercise: Exercise
+    status: Status
+    score: float
+    max_score: float
+    feedback: str  # one line for the terminal table
+    diagnosis: str | None
+    parts: tuple[PartResult, ...]
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            "id": self.exercise.id,
+            "status": self.status.value,
+            "score": round(self.score, 4),
+            "max_score": self.max_score,
+            "feedback": self.feedback,
+            "diagnosis": self.diagnosis,
+            "parts": [
+                {"name": part.name, "status": part.verdict.status.value, "score": round(part.score, 4),
+                 "max_score": part.max_score, "feedback": part.verdict.feedback, "diagnosis": part.verdict.diagnosis}
+                for part in self.parts if part.name is not None
+            ],
+        }
+
+
+@dataclass(frozen=True, slots=True)
+class GradedSubmission:
+    student: str | None
+    assignment: str
+    items: tuple[ItemResult, ...]
+    warnings: tuple[str, ...] = field(default=())
+
+    @property
+    def score(self) -> float:
+        return sum(item.score for item in self.items)
+
+    @property
+    def max_score(self) -> float:
+        return sum(item.max_score for item in self.items)
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            "student": self.student,
+            "assignment": self.assignment,
+            "score": round(self.score, 4),
+            "max_score": self.max_score,
+            "items": [item.as_dict() for item in self.items],
+            "warnings": list(self.warnings),
+        }

@@ -1,0 +1,35 @@
+"""The results as a terminal table: id, status, score and one line of feedback per exercise."""
+
+from __future__ import annotations
+
+from rich.console import Console
+from rich.table import Table
+from rich.text import Text
+
+from .results import GradedSubmission, Status
+
+STYLES = {Status.CORRECT: "green", Status.PARTIAL: "yellow", Status.INCORRECT: "red", Status.MISSING: "magenta",
+          Status.INVALID: "red", Status.MANUAL: "cyan"}
+
+
+def _points(value: float) -> str:
+    return f"{value:g}" if value == round(value, 2) else f"{value:.2f}"
+
+
+def print_results(graded: GradedSubmission, console: Console) -> None:
+    who = f" for {graded.student}" if graded.student else ""
+    table = Table(title=f"{graded.assignment}{who}", title_justify="left", expand=False, show_lines=False)
+    table.add_column("id", no_wrap=True)
+    table.add_column("status", no_wrap=True)
+    table.add_column("score", justify="right", no_wrap=True)
+    table.add_column("feedback", overflow="fold")
+    for item in graded.items:
+        feedback = item.feedback.splitlines()[0] if item.feedback else ""
+        if len(feedback) > 160:
+            feedback = feedback[:157] + "..."
+        table.add_row(item.exercise.id, Text(item.status.value, style=STYLES[item.status]),
+                      f"{_points(item.score)}/{_points(item.max_score)}", Text(feedback))
+    console.print(table)
+    console.print(f"Total: {_points(graded.score)} / {_points(graded.max_score)}", style="bold", highlight=False)
+    for warning in graded.warnings:
+        console.print(Text(f"warning: {warning}", style="yellow"))

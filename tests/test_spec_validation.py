@@ -1,0 +1,168 @@
+"""Spec files: the bundled bank validates, and a broken spec gives errors a user can act on."""
+
+from __future__ import annotations
+
+import json
+import textwrap
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from cvgrader import api, paths
+from cvgrader.cli import main
+from cvgrader.schema import schema_json
+from cvgrader.spec import SpecError, load_exercise
+
+REPO = Path(__file__).resolve().parent.parent
+GOOD_2D = """\
+id: 2d
+title: Rotating a point about another point
+topic: modeling transformations
+points: 2
+kind: rotate_about_point
+prompt: Rotate (1, 1) by 45° about (2, 2).
+params:
+  point: [1, 1]
+  angle: 45
+  centre: [2, 2]
+answer:
+  type: vector
+"""
+
+
+def write(tmp_path: Path, name: str, text: str) -> Path:
+    path = tmp_path / name
+    path.write_text(textwrap.dedent(text), encoding="utf-8")
+    return path
+
+
+def problems_of(path: Path) -> list[str]:
+    with pytest.raises(SpecError) as caught:
+        load_exercise(path)
+    return [str(problem) for problem in caught.value.problems]
+
+
+def test_every_bundled_spec_validates():
+    result = api.validate()
+    assert result.problems == []
+    ids = {exercise.id for exercise in result.exercises}
+    expected = {f"1{c}" for c in "abcdefghi"} | {f"2{c}" for c in "abcdefghijk"} | \
+        {f"3{c}" for c in "abcdefghi"} | {f"4{c}" for c in "abcdefgh"}
+    assert expected <= ids
+
+
+def test_good_spec_loads_with_exact_params(tmp_path):
+    exercise = load_exercise(write(tmp_path, "2d.yaml", GOOD_2D))
+    assert exercise.params["angle"] == 45 and exercise.kind.name == "rotate_about_point"
+
+
+def test_wrong_type_is_reported_with_file_line_and_path(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "exercises" / "assignment-1").mkdir(parents=True)
+    path = write(tmp_path / "exercises" / "assignment-1", "2d.yaml", GOOD_2D.replace("angle: 45", "angle: [45]"))
+    assert problems_of(path) == ["exercises/assignment-1/2d.yaml:9: params.angle: expected a number, got a list"]
+
+
+def test_an_unreadable_expression_is_reported_at_its_line(tmp_path):
+    path = write(tmp_path, "2d.yaml", GOOD_2D.replace("angle: 45", "angle: forty five"))
+    [problem] = problems_of(path)
+    assert ":9: params.angle: cannot read 'forty five'" in problem
+
+
+def test_all_problems_of_a_file_are_reported_together(tmp_path):
+    broken = GOOD_2D.replace("  angle: 45\n", "").replace("points: 2", "points: -1").replace(
+        "kind: rotate_about_point", "kind: rotate_about_point\ncolour: red")
+    problems = problems_of(write(tmp_path, "2d.yaml", broken))
+    assert len(problems) == 3, problems
+    assert any("points: expected a number > 0, got -1" in p for p in problems)
+    assert any("colour: unknown key" in p for p in problems)
+    assert any("params.angle: missing; the rotate_about_point kind needs it" in p for p in problems)
+
+
+def test_unknown_kind_lists_the_known_ones(tmp_path):
+    [problem] = problems_of(write(tmp_path, "2d.yaml", GOOD_2D.replace("rotate_about_point", "rotate_abuot_point")))
+    assert ":5: kind: unknown exercise kind 'rotate_abuot_point'; known kinds:" in problem
+    assert "rotate_about_point" in problem
+
+
+def test_parameter_a_kind_cannot_use_is_refused(tmp_path):
+    spec = """\
+    id: 1a
+    title: t
+    topic: t
+    points: 1
+    kind: pinhole_projection
+    prompt: p
+    params: {f: 10, P: [3, 2, 0]}
+    answer: {type: vector}
+    """
+    [problem] = problems_of(write(tmp_path, "1a.yaml", spec))
+    assert "params.P: the point lies in the plane of the centre of projection" in problem
+
+
+def test_id_must_match_the_file_name(tmp_path):
+    [problem] = problems_of(write(tmp_path, "2e.yaml", GOOD_2D))
+    assert "id: '2d' does not match the file name '2e.yaml'" in problem
+
+
+def test_duplicate_keys_and_bad_yaml_are_reported_not_raised(tmp_path):
+    [duplicate] = problems_of(write(tmp_path, "2d.yaml", GOOD_2D + "points: 3\n"))
+    assert ":13: duplicate key 'points'" in duplicate
+    [syntax] = problems_of(write(tmp_path, "2d.yaml", GOOD_2D + "answer: [unclosed\n"))
+    assert "2d.yaml:" in syntax and "not valid YAML" in syntax
+
+
+def test_choice_needs_a_right_option_and_answer_type_must_fit_the_kind(tmp_path):
+    spec = """\
+    id: 1c
+    title: t
+    topic: t
+    points: 1
+    kind: conceptual
+    prompt: p
+    answer:
+      type: choice
+      options:
+        - {id: a, text: A}
+        - {id: a, text: B}
+    """
+    problems = problems_of(write(tmp_path, "1c.yaml", spec))
+    assert any("answer.options.1.id: option id 'a' is used twice" in p for p in problems)
+    assert any("answer.options: no option is marked correct: true" in p for p in problems)
+    wrong_type = GOOD_2D.replace("type: vector", "type: matrix")
+    [problem] = problems_of(write(tmp_path, "2d.yaml", wrong_type))
+    assert "answer.type: the rotate_about_point kind computes a vector; grade it as:" in problem
+
+
+def test_a_mistake_formula_over_unknown_names_is_refused(tmp_path):
+    spec = GOOD_2D + "mistakes:\n  - name: m\n    feedback: f\n    formula: [\"angle + q\", 0]\n"
+    [problem] = problems_of(write(tmp_path, "2d.yaml", spec))
+    assert "mistake m: formula:" in problem and "names you can use: angle, centre1, centre2, point1, point2" in problem
+
+
+def test_validate_command_prints_problems_and_exits_1_without_traceback(tmp_path):
+    write(tmp_path, "2d.yaml", GOOD_2D.replace("angle: 45", "angle: true"))
+    write(tmp_path, "2a.yaml", GOOD_2D.replace("id: 2d", "id: 2a"))
+    result = CliRunner().invoke(main, ["validate", str(tmp_path)])
+    assert result.exit_code == 1
+    assert "params.angle: expected a number, got true" in result.output
+    assert "Traceback" not in result.output
+    assert "1 of 2 spec files have problems" in result.output
+
+
+def test_published_schema_file_is_current_and_cli_prints_it():
+    published = (REPO / "schema" / "exercise.schema.json").read_text(encoding="utf-8")
+    assert published == schema_json(), "regenerate with: cvgrade schema > schema/exercise.schema.json"
+    result = CliRunner().invoke(main, ["schema"])
+    schema = json.loads(result.output)
+    assert "rotate_about_point" in schema["properties"]["kind"]["enum"]
+
+
+def test_bundled_spec_files_satisfy_the_published_schema():
+    import jsonschema
+    import yaml
+
+    validator = jsonschema.Draft202012Validator(json.loads((REPO / "schema" / "exercise.schema.json").read_text()))
+    for path in sorted(paths.assignment_dir().glob("*.yaml")):
+        assert list(validator.iter_errors(yaml.safe_load(path.read_text(encoding="utf-8")))) == [], path.name
