@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from . import formatting, paths
+from . import bankcache, formatting, paths
 from .engine import solve
 from .grading import grade_submission
 from .model import Exercise
@@ -53,9 +53,13 @@ def validate(*, exercises: Path | None = None) -> ValidationResult:
 def load_assignment(*, exercises: Path | None = None) -> list[Exercise]:
     """The exercises of one assignment folder (default: the bundled Assignment 1); raises SpecError."""
     folder = exercises if exercises is not None else paths.assignment_dir()
+    cached = bankcache.load(folder)
+    if cached is not None:
+        return cached
     found, problems = load_exercises(folder)
     if problems:
         raise SpecError(problems)
+    bankcache.store(folder, found)
     return found
 
 

@@ -30,12 +30,31 @@ class Solution:
         return self.expected if name is None else self.expected[name]
 
 
+# Loading a spec solves it (a spec that cannot be solved is invalid), and grading needs the same
+# solution again: remember the last few hundred, keyed by identity and holding the exercise so an
+# id cannot be reused while its entry lives.
+_SOLVED: dict[int, tuple[Exercise, Solution]] = {}
+_SOLVED_MAX = 512
+
+
 def solve(exercise: Exercise) -> Solution:
     """Solve an exercise exactly. Raises exact.ValueProblem for a spec whose mistakes cannot be computed."""
+    cached = _SOLVED.get(id(exercise))
+    if cached is not None and cached[0] is exercise:
+        return cached[1]
     computed = exercise.kind.solve(exercise.params)
     expected = _shape(exercise, computed)
     mistakes = {mistake.name: _mistake_value(exercise, mistake) for mistake in exercise.mistakes}
-    return Solution(expected, mistakes)
+    solution = Solution(expected, mistakes)
+    remember(exercise, solution)
+    return solution
+
+
+def remember(exercise: Exercise, solution: Solution) -> None:
+    """Record an exercise's solution (also used to prime solutions read from the bank cache)."""
+    if len(_SOLVED) >= _SOLVED_MAX:
+        _SOLVED.pop(next(iter(_SOLVED)))
+    _SOLVED[id(exercise)] = (exercise, solution)
 
 
 def _shape(exercise: Exercise, computed: Any) -> Any:

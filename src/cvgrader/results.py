@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from enum import Enum
 from typing import Any
+
+import sympy
 
 from .model import AnswerSpec, Exercise
 from .parsing import FormatFailure
@@ -41,11 +44,37 @@ class Verdict:
 
 @dataclass(frozen=True, slots=True)
 class Shown:
-    """A value as a report shows it: plain text, LaTeX and presentation MathML."""
+    """A value as a report shows it. Its text and LaTeX are made on first use: printing SymPy
+    values costs more than grading them, and a batch run or a JSON export never shows them."""
 
-    text: str
-    latex: str
-    mathml: str | None = None
+    value: Any
+    forms: Callable[[Any], tuple[str, str]]  # value -> (plain text, LaTeX)
+    choices: tuple[str, ...] = ()  # a choice answer: the option ids chosen, in order
+    _made: dict[str, str] = field(default_factory=dict, compare=False, repr=False)
+
+    @property
+    def text(self) -> str:
+        return self._form()[0]
+
+    @property
+    def latex(self) -> str:
+        return self._form()[1]
+
+    @property
+    def entries(self) -> tuple[tuple[str, ...], ...] | None:
+        """A vector's or matrix's entries as text, one tuple per row (a vector is one row)."""
+        value = self.value
+        if hasattr(value, "tolist") and hasattr(value, "rows"):
+            value = tuple(tuple(row) for row in value.tolist())
+        if not isinstance(value, tuple) or not value:
+            return None
+        rows = value if isinstance(value[0], tuple) else (value,)
+        return tuple(tuple(sympy.sstr(entry) for entry in row) for row in rows)
+
+    def _form(self) -> tuple[str, str]:
+        if not self._made:
+            self._made["text"], self._made["latex"] = self.forms(self.value)
+        return self._made["text"], self._made["latex"]
 
 
 @dataclass(frozen=True, slots=True)

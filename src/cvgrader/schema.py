@@ -103,8 +103,13 @@ def _answer_schema(with_parts: bool) -> dict[str, Any]:
     return schema
 
 
-def exercise_schema(kinds: Registry[Kind] = KINDS) -> dict[str, Any]:
-    """The JSON Schema (draft 2020-12) that every file in exercises/ must satisfy."""
+def exercise_schema(kinds: Registry[Kind] = KINDS, *, only_kind: str | None = None) -> dict[str, Any]:
+    """The JSON Schema (draft 2020-12) that every file in exercises/ must satisfy.
+
+    With `only_kind`, the per-kind parameter rules are cut to that kind's: the same verdicts for a
+    file of that kind, at a fraction of the cost of trying every kind's rule.
+    """
+    rules = [_kind_rule(kind) for name, kind in kinds.items() if only_kind is None or name == only_kind]
     mistake = {
         "type": "object",
         "properties": {
@@ -146,7 +151,7 @@ def exercise_schema(kinds: Registry[Kind] = KINDS) -> dict[str, Any]:
         },
         "required": ["id", "title", "prompt", "topic", "points", "kind", "answer"],
         "additionalProperties": False,
-        "allOf": [_kind_rule(kind) for _, kind in kinds.items()],
+        "allOf": rules,
         "$defs": {
             "answer": _answer_schema(with_parts=True),
             "part": _answer_schema(with_parts=False),

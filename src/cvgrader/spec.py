@@ -78,7 +78,9 @@ def load_exercise(path: Path, kinds: Registry[Kind] = KINDS) -> Exercise:
     if not isinstance(data, dict):
         problems.add((), "an exercise file must be a mapping of keys such as id, title, kind")
         raise SpecError(problems.problems)
-    for error in sorted(_validator(kinds).iter_errors(data), key=lambda error: list(map(str, error.absolute_path))):
+    kind_name = data.get("kind") if isinstance(data.get("kind"), str) and data.get("kind") in kinds else None
+    validator = _validator(kinds, kind_name)
+    for error in sorted(validator.iter_errors(data), key=lambda error: list(map(str, error.absolute_path))):
         for where, message in _schema_messages(error, kinds, data):
             problems.add(where, message)
     if problems.problems:
@@ -122,14 +124,14 @@ def _by_line(problems: list[Problem]) -> list[Problem]:
     return sorted(problems, key=lambda problem: problem.line or 0)
 
 
-@lru_cache(maxsize=4)
-def _validator(kinds: Registry[Kind]) -> Any:
+@lru_cache(maxsize=256)
+def _validator(kinds: Registry[Kind], kind_name: str | None) -> Any:
     # jsonschema costs ~0.1 s to import; only loading specs needs it.
     import jsonschema
 
     from .schema import exercise_schema
 
-    return jsonschema.Draft202012Validator(exercise_schema(kinds))
+    return jsonschema.Draft202012Validator(exercise_schema(kinds, only_kind=kind_name))
 
 
 _TYPE_NAMES = {"number": "a number", "string": "text", "array": "a list", "object": "a mapping",

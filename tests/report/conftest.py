@@ -6,6 +6,7 @@ import dataclasses
 from html.parser import HTMLParser
 
 import pytest
+import sympy
 
 from cvgrader.api import load_assignment
 from cvgrader.model import AnswerSpec, Exercise
@@ -33,14 +34,19 @@ def _item(exercise: Exercise, status: Status, *parts: PartResult) -> ItemResult:
                       next((part.verdict.diagnosis for part in parts if part.verdict.diagnosis), None), parts)
 
 
+def _shown(value: object, text: str, latex: str, choices: tuple[str, ...] = ()) -> Shown:
+    return Shown(value, lambda _value: (text, latex), choices)
+
+
 def _choice(option_id: str) -> Shown:
-    return Shown(option_id, rf"\text{{{option_id}}}")
+    return _shown(frozenset({option_id}), option_id, rf"\text{{{option_id}}}", (option_id,))
 
 
-MATRIX_2H = Shown("[[1/3, 0, 0], [0, 1/2, 0], [0, 0, 1]]",
-                  r"\left[\begin{matrix}\frac{1}{3} & 0 & 0\\0 & \frac{1}{2} & 0\\0 & 0 & 1\end{matrix}\right]")
-WRONG_2H = Shown("[[-3, 0, 0], [0, -2, 0], [0, 0, 1]]",
-                 r"\left[\begin{matrix}-3 & 0 & 0\\0 & -2 & 0\\0 & 0 & 1\end{matrix}\right]")
+MATRIX_2H = _shown(sympy.ImmutableMatrix([[sympy.Rational(1, 3), 0, 0], [0, sympy.Rational(1, 2), 0], [0, 0, 1]]),
+                   "[[1/3, 0, 0], [0, 1/2, 0], [0, 0, 1]]",
+                   r"\left[\begin{matrix}\frac{1}{3} & 0 & 0\\0 & \frac{1}{2} & 0\\0 & 0 & 1\end{matrix}\right]")
+WRONG_2H = _shown(sympy.ImmutableMatrix([[-3, 0, 0], [0, -2, 0], [0, 0, 1]]), "[[-3, 0, 0], [0, -2, 0], [0, 0, 1]]",
+                  r"\left[\begin{matrix}-3 & 0 & 0\\0 & -2 & 0\\0 & 0 & 1\end{matrix}\right]")
 
 
 @pytest.fixture(scope="session")
@@ -51,8 +57,8 @@ def submission(exercises: dict[str, Exercise]) -> GradedSubmission:
     free = dataclasses.replace(ex["4d"], answer=AnswerSpec(type="text", model="The eye has three kinds of cone."))
     items = (
         _item(ex["1a"], Status.CORRECT, _part(
-            ex["1a"], None, "[30, 20]", Shown("[30, 20]", r"\left(30, 20\right)"),
-            Shown("[30, 20]", r"\left(30, 20\right)"),
+            ex["1a"], None, "[30, 20]", _shown((sympy.Integer(30), sympy.Integer(20)), "[30, 20]", r"\left(30, 20\right)"),
+            _shown((sympy.Integer(30), sympy.Integer(20)), "[30, 20]", r"\left(30, 20\right)"),
             Verdict(Status.CORRECT, 1.0, right, entries=(EntryVerdict((0,), True), EntryVerdict((1,), True))))),
         _item(ex["1b"], Status.PARTIAL,
               _part(ex["1b"], "difference", "inverted", _choice("inverted"), _choice("inverted"),
@@ -76,15 +82,15 @@ def submission(exercises: dict[str, Exercise]) -> GradedSubmission:
                                           HOSTILE_ANSWER, 0, "pi*L*d^2*cos(alpha)^4/(4*f^2)")))),
         _item(free, Status.MANUAL, _part(
             free, None, "Because the eye has three kinds of cone,\nso three primaries match most colours.",
-            Shown("Because the eye has three kinds of cone,\nso three primaries match most colours.",
-                  r"\text{Because the eye has three kinds of cone}"),
+            _shown("Because the eye has three kinds of cone,\nso three primaries match most colours.",
+                   "Because the eye has three kinds of cone,\nso three primaries match most colours.", ""),
             None, Verdict(Status.MANUAL, 0.0, "Recorded for your teacher to grade."))),
         _item(ex["1g"], Status.CORRECT, _part(
             ex["1g"], None, "up_to_scale", _choice("up_to_scale"), _choice("up_to_scale"),
             Verdict(Status.CORRECT, 1.0, right))),
         _item(ex["4g"], Status.PARTIAL,
               _part(ex["4g"], "use", "luminance", _choice("luminance"), None, Verdict(Status.CORRECT, 1.0, right)),
-              _part(ex["4g"], "Y", 0.18, Shown("0.18", "0.18"), None,
+              _part(ex["4g"], "Y", 0.18, _shown(sympy.Rational(18, 100), "0.18", "0.18"), None,
                     Verdict(Status.INCORRECT, 0.0, "Y of (1, 0, 0) is its R weight, 0.17697: round it as 0.177."))),
     )
     return GradedSubmission(HOSTILE_NAME, "Assignment 1", items, ("These answers are for exercises this "

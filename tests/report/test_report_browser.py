@@ -8,6 +8,8 @@ from pathlib import Path
 
 import pytest
 
+from cvgrader.results import GradedSubmission, Status
+
 CHROMIUM = Path("/usr/bin/chromium")
 ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking"]
 # Where a person can look at the page; the test's own copy stays in tmp_path.
@@ -18,7 +20,8 @@ pytestmark = pytest.mark.skipif(not CHROMIUM.exists(),
                                 reason="the browser test needs Debian's chromium: apt-get install -y chromium")
 
 
-def test_report_renders_in_chromium(tmp_path: Path, rendered: str, submission) -> None:
+def test_report_renders_in_chromium(tmp_path: Path, rendered: str, submission: GradedSubmission) -> None:
+    assert {item.status for item in submission.items} == set(Status)
     page_file = tmp_path / "report.html"
     page_file.write_text(rendered, encoding="utf-8")
     url = page_file.as_uri()

@@ -30,8 +30,7 @@ def test_matrix_is_a_table(parse) -> None:
     assert [name for name, _ in page.elements].count("mtd") == 4
 
 
-@pytest.mark.parametrize("latex", [r"\frac{", "^", "", r"\begin{bmatrix}", r"\begin{<b>}x\end{<b>}", "{" * 3000,
-                                   r"\href{javascript:alert(1)}{x}"])
+@pytest.mark.parametrize("latex", [r"\frac{", "^", "", r"\begin{bmatrix}", r"\begin{<b>}x\end{<b>}", "{" * 3000])
 def test_unreadable_latex_becomes_escaped_code(latex: str, parse) -> None:
     out = latex_to_mathml(latex)
     page = parse(out)
@@ -47,18 +46,19 @@ def test_text_arguments_are_escaped(parse) -> None:
 
 
 @pytest.mark.parametrize("latex", [r'\color{red" onload="alert(1)}{x}', r'\textcolor{red" onclick="alert(1)}{x}',
-                                   r"\style{background:url(http://example.com/x)}{x}", r"\class{evil}{x}"])
+                                   r"\style{background:url(http://example.com/x)}{x}", r"\class{evil}{x}",
+                                   r"\href{javascript:alert(1)}{x}"])
 def test_attribute_values_cannot_add_attributes(latex: str, parse) -> None:
     page = parse(latex_to_mathml(latex))
-    assert page.names() <= MATHML | {"code"}
-    assert not {name for name in page.attributes() if name.startswith("on")} | (page.attributes() & {"style", "class", "href"}) - (
-        {"class"} if page.names() == {"code"} else set())
+    assert page.names() <= MATHML and "mi" in page.names()
+    assert not [name for name in page.attributes() if name.startswith("on") or name in {"style", "class", "href"}]
 
 
-@given(st.text(alphabet=st.sampled_from(list("\\{}[]()^_&$<>\"'=x1 ") + ["\\text{", "\\frac", "\\color{",
-                                                                            "\\begin{matrix}", "\\end{matrix}",
-                                                                            "<script>", "\\\\", "&amp;"]),
-               max_size=40))
+PIECES = [*"\\{}[]()^_&$<>\"'=x1 ", "\\text{", "\\frac", "\\color{", "\\begin{matrix}", "\\end{matrix}", "<script>",
+          "\\\\", "&amp;", "&#x3C;"]
+
+
+@given(st.lists(st.sampled_from(PIECES), max_size=25).map("".join))
 def test_any_input_gives_only_math_or_code(latex: str) -> None:
     from html.parser import HTMLParser
 

@@ -61,9 +61,7 @@ class AnswerType:
         return iter(())
 
     def show(self, value: Any, context: Context) -> Shown:
-        from .. import formatting
-
-        return Shown(formatting.plain(value), formatting.latex(value))
+        return Shown(value, _plain_and_latex)
 
     def mismatch_feedback(self, answer: Any, match: Match, context: Context) -> str:
         return "Your answer does not match the expected one."
@@ -85,6 +83,12 @@ class AnswerType:
             if not isinstance(target, FormatFailure) and self.match(answer, target, context).equal:
                 return Diagnosis(mistake.name, mistake.feedback, mistake.credit)
         return next(self.detectors(answer, context), None)
+
+
+def _plain_and_latex(value: Any) -> tuple[str, str]:
+    from .. import formatting
+
+    return formatting.plain(value), formatting.latex(value)
 
 
 ANSWER_TYPES: Registry[AnswerType] = Registry("answer type")

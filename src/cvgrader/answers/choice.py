@@ -71,6 +71,10 @@ class ChoiceAnswer(AnswerType):
         return Verdict(Status.INCORRECT, 0.0, " ".join(feedback), f"chose_{wrong[0]}" if wrong else None)
 
     def show(self, value: Any, context: Context) -> Shown:
-        texts = [context.spec.option(option_id).text for option_id in sorted(value) if context.spec.option(option_id)]
-        return Shown("; ".join(f"{option_id}: {text}" for option_id, text in zip(sorted(value), texts)),
-                     r",\ ".join(r"\text{" + option_id.replace("_", r"\_") + "}" for option_id in sorted(value)))
+        return Shown(value, _choice_forms, choices=tuple(sorted(value)))
+
+
+def _choice_forms(value: frozenset[str]) -> tuple[str, str]:
+    from ..formatting import latex
+
+    return ", ".join(sorted(value)), latex(value)

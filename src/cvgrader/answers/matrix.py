@@ -61,5 +61,9 @@ class MatrixAnswer(AnswerType):
     def show(self, value: Any, context: Context):
         from ..results import Shown
 
-        return Shown("[" + ", ".join("[" + ", ".join(sympy.sstr(x) for x in row) + "]" for row in _rows(value)) + "]",
-                     sympy.latex(sympy.ImmutableMatrix(value)))
+        return Shown(sympy.ImmutableMatrix(value), _matrix_forms)
+
+
+def _matrix_forms(value: sympy.ImmutableMatrix) -> tuple[str, str]:
+    text = "[" + ", ".join("[" + ", ".join(sympy.sstr(x) for x in row) + "]" for row in _rows(value)) + "]"
+    return text, sympy.latex(value)

@@ -32,4 +32,4 @@ class TextAnswer(AnswerType):
         return Verdict(Status.MANUAL, 0.0, "Recorded for your teacher to grade; compare it with the model answer.")
 
     def show(self, value: Any, context: Context) -> Shown:
-        return Shown(value, "")
+        return Shown(value, lambda text: (text, ""))

@@ -116,6 +116,10 @@ class TransformProductAnswer(AnswerType):
         return "Your product is not the expected transform: it moves points differently."
 
     def show(self, value: Any, context: Context) -> Shown:
-        if isinstance(value, (Product, Factor)):
-            return Shown(str(value), value.latex())
-        return Shown(sympy.sstr(value), sympy.latex(value))
+        return Shown(value, _product_forms)
+
+
+def _product_forms(value: Any) -> tuple[str, str]:
+    if isinstance(value, (Product, Factor)):
+        return str(value), value.latex()
+    return sympy.sstr(value), sympy.latex(value)

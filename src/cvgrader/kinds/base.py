@@ -68,6 +68,10 @@ class Kind:
     namespace: Callable[[Params], dict[str, sympy.Expr]] | None = None
     choice_ids: Mapping[str, tuple[str, ...]] = field(default_factory=dict)  # part -> ids it can return
 
+    def __reduce__(self) -> tuple[Any, tuple[str]]:
+        # Solvers and checks are code: a pickled exercise refers to its kind by registered name.
+        return (_registered_kind, (self.name,))
+
     def param(self, name: str) -> Param | None:
         return next((param for param in self.params if param.name == name), None)
 
@@ -86,6 +90,10 @@ class Kind:
 
 
 KINDS: Registry[Kind] = Registry("exercise kind")
+
+
+def _registered_kind(name: str) -> Kind:
+    return KINDS[name]
 
 
 def kind(registry: Registry[Kind] = KINDS, **fields: Any) -> Callable[[Callable[[Params], Any]], Kind]:

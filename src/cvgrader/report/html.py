@@ -80,7 +80,7 @@ def status_icon(status: Status) -> str:
 
 def chosen(part: PartResult, shown: Shown) -> list[tuple[str, str | None]]:
     """(option id, option text) for each option a choice answer names; text None for an unknown id."""
-    ids = [option_id.strip() for option_id in shown.text.split(",") if option_id.strip()]
+    ids = list(shown.choices)
     return [(option_id, option.text if (option := part.spec.option(option_id)) else None) for option_id in ids]
 
 
@@ -89,8 +89,10 @@ def entry_grid(part: PartResult) -> list[list[Cell]]:
     marks = {entry.index: entry.correct for entry in part.verdict.entries}
     if not marks:
         return []
-    values = _nested(part.answer.text) if part.answer is not None else None
+    values = part.answer.entries if part.answer is not None else None
     matrix = any(len(index) == 2 for index in marks)
+    if values is not None and not matrix:
+        values = values[0]  # a vector's entries are one row
     rows = 1 + max(index[0] for index in marks) if matrix else 1
     cols = 1 + max(index[-1] for index in marks)
 
@@ -106,29 +108,3 @@ def entry_grid(part: PartResult) -> list[list[Cell]]:
     return [[Cell(value(index), marks.get(index))
              for col in range(cols) for index in [(row, col) if matrix else (col,)]] for row in range(rows)]
 
-
-def _nested(text: str) -> list | str | None:
-    """'[[1, 2], [3, f(a, b)]]' as nested lists of entry strings; None if it is not bracketed."""
-    stack: list[list] = []
-    result: list | None = None
-    entry, depth = "", 0  # depth counts brackets that belong to an entry, like f(a, b)
-    for ch in text:
-        if ch == "[" and depth == 0 and not entry.strip():
-            stack.append([])
-        elif ch == "]" and depth == 0 and stack:
-            done = stack.pop()
-            if entry.strip():
-                done.append(entry.strip())
-            entry = ""
-            if stack:
-                stack[-1].append(done)
-            else:
-                result = done
-        elif ch == "," and depth == 0 and stack:
-            if entry.strip():
-                stack[-1].append(entry.strip())
-            entry = ""
-        else:
-            depth += (ch in "([{") - (ch in ")]}")
-            entry += ch
-    return result

@@ -14,7 +14,7 @@ from mdit_py_plugins.dollarmath import dollarmath_plugin
 
 # latex2mathml's own convert() un-escapes its whole output, so `\text{<script>}` or
 # `\color{red" onload="x}` would come out as live markup. We take its element tree instead and
-# write it ourselves: only these elements and attributes, and every text and value escaped.
+# write it ourselves: only these elements (else the LaTeX as code) and attributes, all text escaped.
 _ELEMENTS = frozenset(
     "math mrow mi mn mo ms mtext mspace msub msup msubsup mfrac msqrt mroot mstyle merror mpadded "
     "mphantom mover munder munderover mtable mtr mtd mlabeledtr menclose mmultiscripts mprescripts "
@@ -32,7 +32,7 @@ _BARE_AMPERSAND = re.compile(r"&(?!#(?:x[0-9A-Fa-f]{1,6}|[0-9]{1,7});)")
 
 
 class _Unsafe(Exception):
-    """The converter produced an element or attribute outside the allow-lists."""
+    """The converter produced an element outside the allow-list."""
 
 
 def _escape(text: str, *, quote: bool = False) -> str:
@@ -45,8 +45,8 @@ def _write(element: Element, out: list[str]) -> None:
         raise _Unsafe(element.tag)
     out.append("<" + element.tag)
     for name, value in element.attrib.items():
-        if name not in _ATTRIBUTES:
-            raise _Unsafe(name)
+        if name not in _ATTRIBUTES:  # \href, \style, \class: the math still shows, without them
+            continue
         out.append(f' {name}="{_escape(str(value), quote=True)}"')
     out.append(">")
     out.append(_escape(element.text or ""))

@@ -1,0 +1,71 @@
+"""A per-user cache of validated, solved exercise folders, so grading skips re-validating an unchanged bank.
+
+Validating specs (JSON Schema) and solving them exactly costs more than grading one submission;
+both depend only on the spec files and on cvgrader itself, so their result is kept, keyed by a
+fingerprint of both. The cache is an optimisation only: any failure to read or write it is ignored.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import pickle
+import tempfile
+from pathlib import Path
+
+from . import __version__
+from .engine import Solution, remember, solve
+from .model import Exercise
+
+_PACKAGE = Path(__file__).resolve().parent
+
+
+def cache_dir() -> Path | None:
+    """$CVGRADER_CACHE_DIR, else $XDG_CACHE_HOME/cvgrader, else ~/.cache/cvgrader; None when disabled."""
+    if os.environ.get("CVGRADER_NO_CACHE"):
+        return None
+    if os.environ.get("CVGRADER_CACHE_DIR"):
+        return Path(os.environ["CVGRADER_CACHE_DIR"])
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "cvgrader"
+
+
+def fingerprint(folder: Path) -> str:
+    digest = hashlib.sha256(f"cvgrader {__version__}\n".encode())
+    # cvgrader's own code decides what a spec means: a changed solver must not serve an old key.
+    for source in sorted(_PACKAGE.rglob("*.py")):
+        stat = source.stat()
+        digest.update(f"{source.relative_to(_PACKAGE)} {stat.st_size} {stat.st_mtime_ns}\n".encode())
+    for spec in sorted(folder.glob("*.yaml")):
+        digest.update(spec.name.encode() + b"\0" + spec.read_bytes() + b"\0")
+    return digest.hexdigest()
+
+
+def load(folder: Path) -> list[Exercise] | None:
+    """The cached exercises of `folder` (their solutions primed in the engine), or None."""
+    directory = cache_dir()
+    if directory is None:
+        return None
+    try:
+        data = (directory / f"{fingerprint(folder)}.pickle").read_bytes()
+        # Only this user's own cache directory (mode 0700) is read, written by cvgrader itself.
+        pairs: list[tuple[Exercise, Solution]] = pickle.loads(data)
+    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError, TypeError, ValueError):
+        return None
+    for exercise, solution in pairs:
+        remember(exercise, solution)
+    return [exercise for exercise, _ in pairs]
+
+
+def store(folder: Path, exercises: list[Exercise]) -> None:
+    directory = cache_dir()
+    if directory is None:
+        return
+    try:
+        directory.mkdir(parents=True, exist_ok=True, mode=0o700)
+        data = pickle.dumps([(exercise, solve(exercise)) for exercise in exercises], protocol=pickle.HIGHEST_PROTOCOL)
+        with tempfile.NamedTemporaryFile(dir=directory, delete=False, suffix=".tmp") as handle:
+            handle.write(data)
+        os.replace(handle.name, directory / f"{fingerprint(folder)}.pickle")  # atomic: readers never see half a file
+    except (OSError, pickle.PicklingError, TypeError, AttributeError):
+        pass
