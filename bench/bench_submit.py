@@ -28,6 +28,7 @@ sys.path.insert(0, str(ROOT / "src"))
 
 from cvgrader.api import load_assignment  # noqa: E402
 from cvgrader.engine import solve  # noqa: E402
+from cvgrader.answers.tolerance import numeric  # noqa: E402
 from cvgrader.grading import grade_exercise  # noqa: E402
 
 KEY = ROOT / "solutions" / "assignment-1.yaml"
@@ -35,9 +36,10 @@ WRONG = ROOT / "tests" / "fixtures" / "wrong-answers.yaml"
 NUMERIC = {"number", "vector", "matrix", "homogeneous", "direction", "expression"}
 
 
-def median_time(function, runs: int) -> float:
+def median_time(function, runs: int, setup=lambda: None) -> float:
     times = []
     for _ in range(runs):
+        setup()
         start = time.perf_counter()
         function()
         times.append(time.perf_counter() - start)
@@ -103,10 +105,14 @@ def main() -> None:
         for text, target in pairs:
             sympy.simplify(parse_expr(text, local_dict=local, transformations=transformations) - target) == 0
 
-    ours(), baseline()  # warm SymPy's caches for both
-    sympy.core.cache.clear_cache()
-    ours_time = median_time(ours, args.runs)
-    base_time = median_time(baseline, args.runs)
+    ours(), baseline()  # import and initialise everything both sides use
+    # Each submission is graded in a new process, so each timed run starts with SymPy's cache, and
+    # cvgrader's own memo of numeric values, empty.
+    def cold():
+        sympy.core.cache.clear_cache()
+        numeric.cache_clear()
+    ours_time = median_time(ours, args.runs, setup=cold)
+    base_time = median_time(baseline, args.runs, setup=cold)
     print(f"checking {len(rows)} answers ({len(pairs)} entries): cvgrader median {ours_time * 1000:.1f} ms, "
           f"parse_expr+simplify baseline median {base_time * 1000:.1f} ms, ratio {base_time / ours_time:.1f}x")
 

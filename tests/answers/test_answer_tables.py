@@ -200,10 +200,12 @@ def test_deeply_nested_yaml_list_is_refused():
 
 
 def test_free_text_is_recorded_for_manual_review():
-    text_exercise = next((e for e in BANK.values() if any(s.type == "text" for s in e.answer_specs().values())), None)
-    if text_exercise is None:
-        pytest.skip("the bank has no free-text question")
-    name = next(n for n, s in text_exercise.answer_specs().items() if s.type == "text")
-    raw = "my explanation" if name is None else {name: "my explanation"}
-    result = grade_exercise(text_exercise, raw, SOLUTIONS[text_exercise.id])
-    assert any(part.verdict.status is M for part in result.parts)
+    from pathlib import Path
+
+    from cvgrader.spec import load_exercise
+
+    exercise = load_exercise(Path(__file__).parent.parent / "fixtures" / "free-text" / "1b.yaml")
+    result = grade_exercise(exercise, {"explanation": "One is upside down.", "physical": "behind"}, solve(exercise))
+    assert [part.verdict.status for part in result.parts] == [M, C]
+    assert result.status is M and result.score == 1.0  # the choice part's point; the text awaits a person
+    assert result.parts[0].expected is not None and "inverted" in result.parts[0].expected.text

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 import random
 import time
@@ -15,11 +16,18 @@ from ..model import Tolerance, ToleranceMode
 # reproducible, and the budget keeps a pathological answer from stalling a whole class's run.
 RANDOM_POINTS = 6
 EQUIVALENCE_BUDGET_SECONDS = 0.5
-_PRECISION = 30
+_PRECISION = 20  # digits; tolerances are far coarser, and more digits cost evalf time
 
 
+@functools.lru_cache(maxsize=4096)
 def numeric(value: sympy.Expr) -> complex | None:
-    """A value as a complex number, or None if it has free symbols or is not finite."""
+    """A value as a complex number, or None if it has free symbols or is not finite.
+
+    Memoised: one grading asks for the same expected entries again for every detector it tries.
+    """
+    if value.is_Rational:
+        # Most answers and keys are integers and fractions: no need for arbitrary-precision evalf.
+        return complex(value.p / value.q) if abs(value.p) < 10**300 and value.q < 10**300 else None
     if value.free_symbols:
         return None
     try:
@@ -63,27 +71,33 @@ def equivalent(answer: sympy.Expr, expected: sympy.Expr, tolerance: Tolerance) -
     symbols = sorted(answer.free_symbols | expected.free_symbols, key=str)
     if not symbols:
         return close(answer, expected, tolerance)
-    try:
-        if sympy.expand(answer - expected) == 0:
-            return True
-    except (TypeError, ValueError, RecursionError):
-        pass
     deadline = time.perf_counter() + EQUIVALENCE_BUDGET_SECONDS
     generator = random.Random(20261214)
-    agreed = 0
-    for _ in range(RANDOM_POINTS * 3):
-        if time.perf_counter() > deadline or agreed == RANDOM_POINTS:
-            break
-        # Positive values between 0.5 and 1.5 keep sqrt and log real, and stay away from the
-        # special values (0, 1) where wrong formulas often agree with right ones.
-        point = {symbol: sympy.Float(generator.uniform(0.5, 1.5), _PRECISION) for symbol in symbols}
+    agreed = tried = 0
+    # Random points first: most wrong answers differ at the first one, and agreement at several
+    # random points is what establishes equivalence of the functions that appear here.
+    while agreed < RANDOM_POINTS and tried < RANDOM_POINTS * 3 and time.perf_counter() < deadline:
+        tried += 1
+        point = _random_point(symbols, generator)
         a, e = _at(answer, point), _at(expected, point)
         if a is None or e is None:
-            continue
+            continue  # outside a domain (a log of a negative, a division by zero): try another point
         if not within(a, e, tolerance):
             return False
         agreed += 1
-    return agreed == RANDOM_POINTS
+    if agreed == RANDOM_POINTS:
+        return True
+    # The points were inconclusive (out of budget, or outside the domain): fall back on algebra.
+    try:
+        return sympy.expand(answer - expected) == 0
+    except (TypeError, ValueError, RecursionError):
+        return False
+
+
+def _random_point(symbols: list[sympy.Symbol], generator: random.Random) -> dict[sympy.Symbol, sympy.Float]:
+    # Positive values between 0.5 and 1.5 keep sqrt and log real, and stay away from the special
+    # values (0, 1) where wrong formulas often agree with right ones.
+    return {symbol: sympy.Float(generator.uniform(0.5, 1.5), _PRECISION) for symbol in symbols}
 
 
 def _at(expression: sympy.Expr, point: dict[sympy.Symbol, sympy.Float]) -> complex | None:

@@ -5,10 +5,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from jinja2 import ChoiceLoader, Environment, FileSystemLoader, StrictUndefined
+from jinja2 import ChoiceLoader, Environment, FileSystemBytecodeCache, FileSystemLoader, StrictUndefined
 from markupsafe import Markup
 
-from .. import paths
+from .. import bankcache, paths
 from ..results import GradedSubmission, PartResult, Shown, Status
 from .mathml import latex_to_mathml, markdown_to_html
 
@@ -47,6 +47,7 @@ def _environment(templates: Path | None) -> Environment:
     folders = ([templates] if templates is not None else []) + [paths.bundled("templates")]
     env = Environment(
         loader=ChoiceLoader([FileSystemLoader(folder) for folder in folders]),
+        bytecode_cache=_bytecode_cache(),
         autoescape=True,
         undefined=StrictUndefined,
         trim_blocks=True,
@@ -55,6 +56,19 @@ def _environment(templates: Path | None) -> Environment:
     env.filters.update(markdown=markdown, math=math, points=points)
     env.globals.update(status_label=status_label, status_icon=status_icon, chosen=chosen, entry_grid=entry_grid)
     return env
+
+
+def _bytecode_cache() -> FileSystemBytecodeCache | None:
+    # Compiling the template costs about as much as rendering it; Jinja2 keys its cache by the
+    # template's source, so an edited course template is recompiled.
+    directory = bankcache.cache_dir()
+    if directory is None:
+        return None
+    try:
+        (directory / "templates").mkdir(parents=True, exist_ok=True, mode=0o700)
+    except OSError:
+        return None
+    return FileSystemBytecodeCache(str(directory / "templates"))
 
 
 # Only the output of our own converters is marked safe; everything else is autoescaped.
