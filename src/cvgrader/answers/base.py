@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 from ..engine import LiteralAnswer
@@ -146,4 +146,4 @@ def entries_feedback(entries: tuple[EntryVerdict, ...]) -> str:
 
 
 __all__ = ["ANSWER_TYPES", "AnswerType", "Context", "Diagnosis", "GENERIC", "Match", "RIGHT", "answer_type",
-           "entries_feedback", "field", "invalid"]
+           "entries_feedback", "invalid"]

@@ -7,7 +7,7 @@ from typing import Any
 
 from ..parsing import FormatFailure
 from ..values import Dimensions
-from .base import GENERIC, AnswerType, Context, Match, answer_type
+from .base import AnswerType, Context, Diagnosis, Match, answer_type
 
 _DIMENSIONS = re.compile(r"^\s*\(?\s*(\d{1,4})\s*(?:x|X|×|\*|by|,)\s*(\d{1,4})\s*\)?\s*$")
 
@@ -37,5 +37,5 @@ class DimensionsAnswer(AnswerType):
     def detectors(self, answer: Any, context: Context):
         expected = context.expected
         if answer == Dimensions(expected.cols, expected.rows) and expected.rows != expected.cols:
-            yield GENERIC["transposed"].__class__("transposed", "You wrote columns x rows. Dimensions are "
-                                                  "written rows x columns.", 0.0).found()
+            # Named like the matrix detector, with feedback and credit that fit a shape.
+            yield Diagnosis("transposed", "You wrote columns x rows. Dimensions are written rows x columns.", 0.0)

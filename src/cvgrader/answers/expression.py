@@ -4,9 +4,8 @@ from __future__ import annotations
 
 from typing import Any
 
-from ..parsing import FormatFailure
 from .base import AnswerType, Context, Match, answer_type
-from .numeric import common_detectors, read_value, same, shape_of
+from .numeric import common_detectors, read_shaped, same
 
 
 @answer_type
@@ -15,10 +14,7 @@ class ExpressionAnswer(AnswerType):
     example = "Write one expression, e.g. L*pi/4*(d/f)^2*cos(alpha)^4."
 
     def read(self, raw: Any, context: Context) -> Any:
-        value = read_value(raw, context)
-        if isinstance(value, FormatFailure) or shape_of(value) == "scalar":
-            return value
-        return FormatFailure(f"You wrote a {shape_of(value)}, but one expression is expected.", str(raw), None, self.example)
+        return read_shaped(raw, context, "scalar", "one expression", self.example)
 
     def match(self, answer: Any, target: Any, context: Context) -> Match:
         return Match(same(answer, target, context.tolerance))

@@ -4,19 +4,15 @@ from __future__ import annotations
 
 from typing import Any
 
-from ..parsing import FormatFailure
 from .base import AnswerType, Context, Match, answer_type
-from .numeric import read_value, same, scale_between, shape_of
+from .numeric import read_shaped, same, scale_between
 
 
 class _UpToScale(AnswerType):
     what = ""
 
     def read(self, raw: Any, context: Context) -> Any:
-        value = read_value(raw, context)
-        if isinstance(value, FormatFailure) or shape_of(value) == "vector":
-            return value
-        return FormatFailure(f"You wrote a {shape_of(value)}, but a {self.what} is expected.", str(raw), None, self.example)
+        return read_shaped(raw, context, "vector", f"a {self.what}", self.example)
 
     def match(self, answer: Any, target: Any, context: Context) -> Match:
         return Match(isinstance(target, tuple) and scale_between(answer, target, context.tolerance) is not None)

@@ -9,7 +9,7 @@ import sympy
 from ..parsing import FormatFailure
 from ..results import EntryVerdict
 from .base import GENERIC, AnswerType, Context, Match, answer_type, entries_feedback
-from .numeric import common_detectors, flat, read_value, same, scale_between, shape_of
+from .numeric import common_detectors, flat, read_shaped, same, scale_between
 
 
 def _rows(value: Any) -> list[tuple]:
@@ -24,12 +24,8 @@ class MatrixAnswer(AnswerType):
     example = "Write the matrix as a list of rows, e.g. [[1, 0, 0], [0, 1, 0], [0, 0, 1]]."
 
     def read(self, raw: Any, context: Context) -> Any:
-        value = read_value(raw, context)
-        if isinstance(value, FormatFailure):
-            return value
-        if shape_of(value) != "matrix":
-            return FormatFailure(f"You wrote a {shape_of(value)}, but a matrix is expected.", str(raw), None, self.example)
-        return sympy.ImmutableMatrix([list(row) for row in value])
+        value = read_shaped(raw, context, "matrix", "a matrix", self.example)
+        return value if isinstance(value, FormatFailure) else sympy.ImmutableMatrix([list(row) for row in value])
 
     def match(self, answer: Any, target: Any, context: Context) -> Match:
         target = sympy.ImmutableMatrix(target)

@@ -10,11 +10,19 @@ from ..model import Tolerance
 from ..parsing import FormatFailure, parse_value
 from ..results import EntryVerdict
 from . import tolerance as tol
-from .base import Context, GENERIC, Diagnosis
+from .base import GENERIC, Context
 
 
 def read_value(raw: Any, context: Context) -> Any:
     return parse_value(raw, symbols=context.exercise.symbols)
+
+
+def read_shaped(raw: Any, context: Context, shape: str, wanted: str, example: str) -> Any:
+    """A parsed value of the given shape (scalar, vector or matrix), or a failure naming what was expected."""
+    value = read_value(raw, context)
+    if isinstance(value, FormatFailure) or shape_of(value) == shape:
+        return value
+    return FormatFailure(f"You wrote a {shape_of(value)}, but {wanted} is expected.", str(raw)[:200], None, example)
 
 
 def shape_of(value: Any) -> str:
@@ -113,11 +121,3 @@ def degrees_as_radians(answer: Any, context: Context):
     if isinstance(target, tuple) and isinstance(answer, tuple) and len(target) == len(answer):
         if all(same(a, e, context.tolerance) for a, e in zip(answer, target)):
             yield GENERIC["degrees_as_radians"].found()
-
-
-def as_diagnosis(name: str) -> Diagnosis:
-    return GENERIC[name].found()
-
-
-def is_failure(value: Any) -> bool:
-    return isinstance(value, FormatFailure)

@@ -4,9 +4,8 @@ from __future__ import annotations
 
 from typing import Any
 
-from ..parsing import FormatFailure
 from .base import GENERIC, AnswerType, Context, Match, answer_type, entries_feedback
-from .numeric import common_detectors, entrywise, read_value, same, scale_between, shape_of
+from .numeric import common_detectors, entrywise, read_shaped, same, scale_between
 
 
 @answer_type
@@ -15,11 +14,7 @@ class VectorAnswer(AnswerType):
     example = "Write the point as [x, y], e.g. [3, 4]."
 
     def read(self, raw: Any, context: Context) -> Any:
-        value = read_value(raw, context)
-        if isinstance(value, FormatFailure) or shape_of(value) == "vector":
-            return value
-        return FormatFailure(f"You wrote a {shape_of(value)}, but a vector is expected.", str(raw), None,
-                             _example(context))
+        return read_shaped(raw, context, "vector", "a vector", _example(context))
 
     def match(self, answer: Any, target: Any, context: Context) -> Match:
         if not isinstance(target, tuple) or len(answer) != len(target):
