@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import cmath
 import functools
 import math
 import random
@@ -94,18 +95,58 @@ def equivalent(answer: sympy.Expr, expected: sympy.Expr, tolerance: Tolerance) -
         return False
 
 
-def _random_point(symbols: list[sympy.Symbol], generator: random.Random) -> dict[sympy.Symbol, sympy.Float]:
+def _random_point(symbols: list[sympy.Symbol], generator: random.Random) -> dict[sympy.Symbol, float]:
     # Positive values between 0.5 and 1.5 keep sqrt and log real, and stay away from the special
     # values (0, 1) where wrong formulas often agree with right ones.
-    return {symbol: sympy.Float(generator.uniform(0.5, 1.5), _PRECISION) for symbol in symbols}
+    return {symbol: generator.uniform(0.5, 1.5) for symbol in symbols}
 
 
-def _at(expression: sympy.Expr, point: dict[sympy.Symbol, sympy.Float]) -> complex | None:
+_FLOAT_FUNCTIONS = {sympy.sin: cmath.sin, sympy.cos: cmath.cos, sympy.tan: cmath.tan, sympy.asin: cmath.asin,
+                    sympy.acos: cmath.acos, sympy.atan: cmath.atan, sympy.exp: cmath.exp, sympy.log: cmath.log,
+                    sympy.Abs: abs}
+
+
+def _at(expression: sympy.Expr, point: dict[sympy.Symbol, float]) -> complex | None:
+    """The value at a point in double precision: an order of magnitude cheaper than SymPy's evalf,
+    and at random points, away from cancellation, precise far beyond any tolerance."""
     try:
-        with mpmath.workdps(_PRECISION):
-            return numeric(expression.xreplace(point))
-    except (TypeError, ValueError, ZeroDivisionError, OverflowError):
-        return None
+        value = _float_eval(expression, point)
+    except (TypeError, ValueError, ZeroDivisionError, OverflowError, KeyError):
+        value = None
+    if value is None:  # something the float walker does not know: let SymPy evaluate it
+        try:
+            with mpmath.workdps(_PRECISION):
+                return numeric(expression.xreplace({s: sympy.Float(v, _PRECISION) for s, v in point.items()}))
+        except (TypeError, ValueError, ZeroDivisionError, OverflowError):
+            return None
+    return value if cmath.isfinite(value) else None
+
+
+def _float_eval(expression: sympy.Basic, point: dict[sympy.Symbol, float]) -> complex | None:
+    if expression.is_Symbol:
+        return complex(point[expression])
+    if expression.is_Rational:
+        return complex(expression.p / expression.q)
+    if expression.is_Number or expression.is_NumberSymbol:
+        return complex(expression)
+    if expression.is_Add or expression.is_Mul:
+        values = [_float_eval(arg, point) for arg in expression.args]
+        if None in values:
+            return None
+        result = values[0]
+        for value in values[1:]:
+            result = result + value if expression.is_Add else result * value
+        return result
+    if expression.is_Pow:
+        base, exponent = (_float_eval(arg, point) for arg in expression.args)
+        if base is None or exponent is None:
+            return None
+        return base**exponent
+    function = _FLOAT_FUNCTIONS.get(expression.func)
+    if function is not None and len(expression.args) == 1:
+        argument = _float_eval(expression.args[0], point)
+        return None if argument is None else complex(function(argument))
+    return None
 
 
 def rounded(value: complex, sigfigs: int) -> float:
