@@ -166,3 +166,19 @@ def test_bundled_spec_files_satisfy_the_published_schema():
     validator = jsonschema.Draft202012Validator(json.loads((REPO / "schema" / "exercise.schema.json").read_text()))
     for path in sorted(paths.assignment_dir().glob("*.yaml")):
         assert list(validator.iter_errors(yaml.safe_load(path.read_text(encoding="utf-8")))) == [], path.name
+
+
+def test_the_schema_lists_every_generic_detector():
+    from cvgrader.answers.base import GENERIC
+    from cvgrader.schema import GENERIC_DETECTORS
+
+    assert set(GENERIC_DETECTORS) == set(GENERIC)
+
+
+def test_printed_prompts_are_what_the_assignment_prints():
+    from cvgrader.prompts import render_prompt
+
+    bank = {exercise.id: exercise for exercise in api.load_assignment()}
+    assert "Let $f = 10$ be the focal length of a camera and $P = \\left(3, 2, 1\\right)$" in render_prompt(bank["1a"])
+    assert "rotating it by $45°$ about the point\n$\\left(2, 2\\right)$" in render_prompt(bank["2d"])
+    assert r"$M = R\left(45^\circ\right)\,T\left(1, 2\right)$" in render_prompt(bank["2i"])

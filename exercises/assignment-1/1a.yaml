@@ -4,7 +4,7 @@ topic: geometric image formation
 points: 2
 kind: pinhole_projection
 prompt: |
-  Let $f = 10$ be the focal length of a camera and $P = (3, 2, 1)$ a world point. Find the
+  Let $f = {{f}}$ be the focal length of a camera and $P = {{P}}$ a world point. Find the
   coordinates of the image point $p$ when projecting $P$ onto the image. The projection is done
   in the camera coordinate system, so no transformation is needed.
 
@@ -29,3 +29,9 @@ mistakes:
     feedback: >-
       You divided by the depth but did not scale by the focal length. The image point is
       (fX/Z, fY/Z): the image grows with f.
+variants:
+  draw:
+    f: {range: [2, 20]}
+    P: {entries: [{range: [-6, 6]}, {range: [-6, 6]}, {range: [1, 8]}]}
+  constraints:
+    - nonzero: "X^2 + Y^2"   # at (0, 0, Z) both models give the origin and the mistake is invisible

@@ -4,7 +4,7 @@ topic: geometric image formation
 points: 2
 kind: to_homogeneous
 prompt: |
-  Given the 2D point $(1, 1)$, find its coordinates in homogeneous coordinates (2DH). Find
+  Given the 2D point ${{point}}$, find its coordinates in homogeneous coordinates (2DH). Find
   another 2DH point that corresponds to the same 2D point.
 
   Answer with two points, e.g. `{homogeneous: [x, y, w], another: [x, y, w]}`.
@@ -20,3 +20,7 @@ answer:
       type: homogeneous
       label: another 2DH point for the same 2D point
       distinct_from: homogeneous
+variants:
+  draw:
+    point: {entries: [{range: [-6, 6]}, {range: [-6, 6]}]}
+    scale: {range: [2, 5]}

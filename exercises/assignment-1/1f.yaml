@@ -49,3 +49,5 @@ answer:
     direction:
       type: direction
       label: the direction it lies in, as [x, y]
+variants:
+  fixed: true   # the option texts discuss this very point

@@ -24,3 +24,5 @@ mistakes:
     feedback: >-
       M maps a 3D point in homogeneous coordinates (4 entries) to an image point in homogeneous
       coordinates (3 entries), so it is 3x4: K (3x3) times [I|0] (3x4).
+variants:
+  fixed: true   # the shapes of K[I|0] are the question

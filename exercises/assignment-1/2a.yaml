@@ -4,7 +4,7 @@ topic: modeling transformations
 points: 1
 kind: translate_2d
 prompt: |
-  Given the point $(1, 1)$, find its coordinates after translating it by $(2, 3)$. Perform the
+  Given the point ${{point}}$, find its coordinates after translating it by ${{t}}$. Perform the
   computation using a transformation matrix.
 
   Write the point as `[x, y]`.
@@ -19,3 +19,7 @@ mistakes:
     credit: 0
     feedback: >-
       You moved the point by -t. T(tx, ty) adds the translation: (x + tx, y + ty).
+variants:
+  draw:
+    point: {each: {range: [-6, 6]}, length: 2}
+    t: {each: {range: [-6, 6], exclude: [0]}, length: 2}

@@ -4,7 +4,7 @@ topic: modeling transformations
 points: 1
 kind: rotate_2d
 prompt: |
-  Given the point $(1, 1)$, find its coordinates after rotating it by $45°$.
+  Given the point ${{point}}$, find its coordinates after rotating it by ${{angle}}°$.
 
   Write the point as `[x, y]`; exact values such as `sqrt(2)` are welcome.
 params:
@@ -14,8 +14,14 @@ answer:
   type: vector
 mistakes:
   - name: clockwise
-    params: {angle: -45}
+    params: {angle: "-angle"}
     credit: 0.25
     feedback: >-
       You rotated clockwise. A positive angle rotates counter-clockwise:
       x' = x cos θ − y sin θ, y' = x sin θ + y cos θ.
+variants:
+  draw:
+    point: {each: {range: [-4, 4]}, length: 2}
+    angle: {family: readable_angles}
+  constraints:
+    - nonzero: "point1^2 + point2^2"

@@ -4,8 +4,8 @@ topic: modeling transformations
 points: 2
 kind: rotate_about_point
 prompt: |
-  Given the point $(1, 1)$, find its coordinates after rotating it by $45°$ about the point
-  $(2, 2)$.
+  Given the point ${{point}}$, find its coordinates after rotating it by ${{angle}}°$ about the point
+  ${{centre}}$.
 
   Write the point as `[x, y]`; exact values such as `2 - sqrt(2)` are welcome.
 params:
@@ -28,3 +28,11 @@ mistakes:
     feedback: >-
       You moved the centre to the origin and rotated, but did not translate back by T(c). The
       full transform is T(c) R(θ) T(−c).
+variants:
+  draw:
+    point: {each: {range: [-4, 4]}, length: 2}
+    angle: {family: readable_angles}
+    centre: {each: {range: [-4, 4]}, length: 2}
+  constraints:
+    - nonzero: "(point1 - centre1)^2 + (point2 - centre2)^2"
+    - nonzero: "centre1^2 + centre2^2"

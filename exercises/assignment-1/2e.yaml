@@ -12,3 +12,5 @@ params:
   steps: [R, T]
 answer:
   type: transform_product
+variants:
+  fixed: true   # the order of R and T is the question

@@ -5,7 +5,7 @@ points: 2
 kind: identify_transform
 prompt: |
   Let $M$ be a 2D transformation matrix in homogeneous coordinates,
-  $M = \begin{bmatrix} 3 & 0 & 0 \\ 0 & 2 & 0 \\ 0 & 0 & 1 \end{bmatrix}$. What is the effect of
+  $M = {{M}}$. What is the effect of
   applying $M$ to a point $P$?
 
   Answer with the type of transform and its parameters, e.g.
@@ -43,3 +43,6 @@ answer:
     parameters:
       type: vector
       label: its parameters
+variants:
+  draw:
+    M: {rows: [[{range: [2, 6]}, 0, 0], [0, {range: [2, 6]}, 0], [0, 0, 1]]}

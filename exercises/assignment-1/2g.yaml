@@ -5,7 +5,7 @@ points: 2
 kind: identify_transform
 prompt: |
   Let $M$ be a 2D transformation matrix in homogeneous coordinates,
-  $M = \begin{bmatrix} 1 & 0 & 1 \\ 0 & 1 & 2 \\ 0 & 0 & 1 \end{bmatrix}$. What is the effect of
+  $M = {{M}}$. What is the effect of
   applying $M$ to a point $P$?
 
   Answer with the type of transform and its parameters, e.g.
@@ -43,3 +43,6 @@ answer:
     parameters:
       type: vector
       label: its parameters
+variants:
+  draw:
+    M: {rows: [[1, 0, {range: [-6, 6], exclude: [0]}], [0, 1, {range: [-6, 6], exclude: [0]}], [0, 0, 1]]}

@@ -4,19 +4,21 @@ topic: modeling transformations
 points: 2
 kind: inverse_product
 prompt: |
-  Let $M = R(45°)\,T(1, 2)$ be a transformation in homogeneous coordinates composed of a rotation
-  by $45°$ and a translation by $(1, 2)$. Express the inverse of $M$ in terms of a rotation and a
-  translation matrix.
+  Let $M = {{product}}$ be a transformation in homogeneous coordinates composed of a rotation
+  and a translation. Express the inverse of $M$ in terms of a rotation and a translation matrix.
 
   Write a product such as `T(a, b) R(c)`, with angles in degrees.
 params:
   product: R(45) T(1, 2)
 answer:
   type: transform_product
-mistakes:
-  - name: order_kept
-    answer: R(-45) T(-1, -2)
+variants:
+  draw:
+    product: {format: "R({a}) T({x}, {y})", with: {a: {family: readable_angles}, x: {range: [-5, 5], exclude: [0]},
+                                                   y: {range: [-5, 5], exclude: [0]}}}
+detectors:
+  reversed_order:
     credit: 0.5
     feedback: >-
       You inverted each factor but kept their order. The inverse of a product reverses it:
-      (AB)⁻¹ = B⁻¹A⁻¹, so (R(45) T(1, 2))⁻¹ = T(−1, −2) R(−45).
+      (AB)⁻¹ = B⁻¹A⁻¹, so the inverse of R(θ) T(t) is T(−t) R(−θ).

@@ -24,3 +24,5 @@ mistakes:
     feedback: >-
       T is the camera's position in world coordinates, so subtract it before rotating:
       P' = Rᵀ(P − T), not RᵀP − T.
+variants:
+  fixed: true   # symbols, no numbers

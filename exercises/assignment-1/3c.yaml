@@ -25,3 +25,5 @@ params:
   z_axis: [z_1, z_2, z_3]
 answer:
   type: matrix
+variants:
+  fixed: true   # symbols, no numbers

@@ -5,7 +5,7 @@ points: 2
 kind: camera_to_image
 prompt: |
   There are $k_u$ pixels per mm in the $x$ direction and $k_v$ pixels per mm in the $y$
-  direction, and the optical centre of the camera is translated by $(u_0, v_0) = (512, 512)$
+  direction, and the optical centre of the camera is translated by $(u_0, v_0) = ({{u0}}, {{v0}})$
   pixels. Write the transformation matrix that converts camera coordinates to image coordinates.
 
   Write the 3x3 matrix as a list of rows; use `k_u` and `k_v` (or `ku`, `kv`).
@@ -32,3 +32,7 @@ mistakes:
     feedback: >-
       The optical centre lies at (u0, v0) in the image, so camera coordinates are shifted by
       +u0 and +v0 after scaling. −u0, −v0 converts image to camera coordinates.
+variants:
+  draw:
+    u0: {choices: [240, 320, 400, 512, 640]}
+    v0: {choices: [240, 320, 400, 512]}

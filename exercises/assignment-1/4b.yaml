@@ -33,3 +33,5 @@ mistakes:
     feedback: >-
       A wider aperture d gathers more light and a longer focal length f spreads it over a larger
       image: E grows with (d/f)², not (f/d)².
+variants:
+  fixed: true   # symbols, no numbers

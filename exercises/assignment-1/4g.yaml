@@ -54,4 +54,9 @@ answer:
             the eye's luminous efficiency curve, so it is the luminance.
     Y:
       type: number
-      label: the luminance Y of the CIE RGB colour (1, 0, 0), using Y = 0.17697 R + 0.81240 G + 0.01063 B
+      label: the luminance Y of the CIE RGB colour {{rgb}}, using Y = 0.17697 R + 0.81240 G + 0.01063 B
+variants:
+  draw:
+    rgb: {each: {range: [0, 1], step: "1/10"}, length: 3}
+  constraints:
+    - positive: "rgb1 + rgb2 + rgb3"

@@ -35,22 +35,35 @@ def validate(directory: Path | None) -> None:
         sys.exit(1)
 
 
+_CONFIG = click.option("--config", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+                       help="The course config (default: cvgrade.toml or cvgrade.yaml here, if any).")
+
+
+def _fail(error: Exception, code: int) -> None:
+    problems = getattr(error, "problems", None)
+    for line in ([str(problem) for problem in problems] if problems else [f"error: {error}"]):
+        click.echo(line, err=True)
+    sys.exit(code)
+
+
 @main.command()
 @click.option("--exercises", "directory", type=_DIR, help="An assignment folder of specs (default: Assignment 1).")
+@click.option("--student", help="Show this student's own parameters and answers (variants).")
+@_CONFIG
 @click.option("--json", "as_json", is_flag=True, help="Print the key as JSON.")
-def key(directory: Path | None, as_json: bool) -> None:
+def key(directory: Path | None, student: str | None, config: Path | None, as_json: bool) -> None:
     """Print each exercise's exact expected answer, with LaTeX and decimal forms."""
     try:
-        entries = api.key(exercises=directory)
-    except api.SpecError as error:
-        for problem in error.problems:
-            click.echo(str(problem), err=True)
-        sys.exit(1)
+        entries = api.key(exercises=directory, student=student, config=config)
+    except (api.SpecError, api.CourseConfigError) as error:
+        _fail(error, 1)
     if as_json:
         click.echo(json.dumps([entry.as_dict() for entry in entries], indent=2, ensure_ascii=False))
         return
     for entry in entries:
         click.echo(f"{entry.exercise.id:>4}  {entry.exercise.title}")
+        if entry.drawn:
+            click.echo("      params: " + ", ".join(f"{name} = {value}" for name, value in entry.drawn.items()))
         for name, forms in formatting.describe_solution(entry.exercise, entry.expected).items():
             label = f"{name}: " if name is not None else ""
             line = f"      {label}{forms['text']}"
@@ -71,7 +84,9 @@ def key(directory: Path | None, as_json: bool) -> None:
 @click.option("--json", "json_path", type=click.Path(dir_okay=False, allow_dash=True, path_type=Path),
               help="Also write the results as JSON to this file, or - for standard output.")
 @click.option("--templates", type=_DIR, help="A folder of report templates that override the bundled ones.")
-def submit(answers: Path, directory: Path | None, report: Path, json_path: Path | None, templates: Path | None) -> None:
+@_CONFIG
+def submit(answers: Path, directory: Path | None, report: Path, json_path: Path | None, templates: Path | None,
+           config: Path | None) -> None:
     """Grade ANSWERS (an answers.yaml) and write a feedback report."""
     from rich.console import Console
 
@@ -79,17 +94,64 @@ def submit(answers: Path, directory: Path | None, report: Path, json_path: Path 
 
     try:
         graded = api.submit(answers=answers, exercises=directory, report=report, json_path=json_path,
-                            templates=templates)
-    except api.AnswersFileError as error:
-        click.echo(f"error: {error}", err=True)
-        sys.exit(2)
-    except api.SpecError as error:
-        for problem in error.problems:
-            click.echo(str(problem), err=True)
-        sys.exit(2)
+                            templates=templates, config=config)
+    except (api.AnswersFileError, api.SpecError, api.CourseConfigError) as error:
+        _fail(error, 2)
     # With JSON on standard output, the table goes to standard error so the JSON stays parseable.
     print_results(graded, Console(stderr=str(json_path) == "-", highlight=False))
     click.echo(f"Report: {report}", err=str(json_path) == "-")
+
+
+@main.command()
+@click.option("--student", required=True, help="The student whose assignment to render.")
+@click.option("--format", "fmt", type=click.Choice(["md", "html"]), default="md", show_default=True)
+@click.option("--exercises", "directory", type=_DIR, help="An assignment folder of specs (default: Assignment 1).")
+@click.option("--output", type=click.Path(dir_okay=False, allow_dash=True, path_type=Path),
+              help="Where to write the sheet (default: sheet-STUDENT.md or .html; - for standard output).")
+@click.option("--answers", "answers_path", type=click.Path(dir_okay=False, path_type=Path), default=Path("answers.yaml"),
+              show_default=True, help="Where to write the answers template.")
+@click.option("--force", is_flag=True, help="Overwrite an existing answers template.")
+@_CONFIG
+def sheet(student: str, fmt: str, directory: Path | None, output: Path | None, answers_path: Path, force: bool,
+          config: Path | None) -> None:
+    """Render a student's personal assignment and write their answers.yaml template."""
+    if answers_path.exists() and not force:
+        # A filled-in answers file is a student's work: never overwrite it silently.
+        click.echo(f"error: {answers_path} exists; pass --force to overwrite it, or --answers PATH", err=True)
+        sys.exit(1)
+    try:
+        made = api.sheet(student=student, exercises=directory, config=config, format=fmt)
+    except (api.SpecError, api.CourseConfigError) as error:
+        _fail(error, 1)
+    output = output or Path(f"sheet-{''.join(c if c.isalnum() or c in '-_.' else '_' for c in student)}.{fmt}")
+    if str(output) == "-":
+        click.echo(made.text, nl=False)
+    else:
+        output.write_text(made.text, encoding="utf-8")
+        click.echo(f"Sheet: {output}", err=True)
+    answers_path.write_text(made.answers_template, encoding="utf-8")
+    click.echo(f"Answers template: {answers_path}", err=True)
+
+
+@main.command("check-variants")
+@click.argument("directory", required=False, type=_DIR)
+@click.option("--samples", type=click.IntRange(1, 100_000), default=100, show_default=True,
+              help="Variants to draw per spec.")
+def check_variants(directory: Path | None, samples: int) -> None:
+    """Draw variants of every spec and prove each solvable, within its constraints, and each mistake distinguishable."""
+    try:
+        checks = api.check_variants(exercises=directory, samples=samples)
+    except api.SpecError as error:
+        _fail(error, 1)
+    bad = [check for check in checks if check.problems]
+    for check in bad:
+        for problem in check.problems:
+            click.echo(f"{check.exercise_id}: {problem}", err=True)
+    varying = sum(check.samples > 1 for check in checks)
+    click.echo(f"{len(checks)} specs checked, {varying} with variants ({samples} drawn each): "
+               f"{'all sound' if not bad else f'{len(bad)} with problems'}.")
+    if bad:
+        sys.exit(1)
 
 
 @main.command()

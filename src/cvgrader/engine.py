@@ -42,12 +42,17 @@ def solve(exercise: Exercise) -> Solution:
     cached = _SOLVED.get(id(exercise))
     if cached is not None and cached[0] is exercise:
         return cached[1]
+    solution = solve_with(exercise)
+    remember(exercise, solution)
+    return solution
+
+
+def solve_with(exercise: Exercise) -> Solution:
+    """Solve without remembering: for variants, whose parameters (possibly symbols) are made per student."""
     computed = exercise.kind.solve(exercise.params)
     expected = _shape(exercise, computed)
     mistakes = {mistake.name: _mistake_value(exercise, mistake) for mistake in exercise.mistakes}
-    solution = Solution(expected, mistakes)
-    remember(exercise, solution)
-    return solution
+    return Solution(expected, mistakes)
 
 
 def remember(exercise: Exercise, solution: Solution) -> None:
@@ -90,14 +95,10 @@ def _check_choice(spec: AnswerSpec, value: Any, where: str) -> None:
 
 def _mistake_value(exercise: Exercise, mistake: Mistake) -> Any:
     if mistake.params is not None:
-        from .spec import convert_params  # spec imports this module lazily, so no cycle at import time
-
-        raw = {**exercise.raw_params, **mistake.params}
         try:
-            params = convert_params(exercise.kind, raw, exercise.symbols)
+            params = {**exercise.params, **{name: _override(exercise, name, raw) for name, raw in mistake.params.items()}}
         except exact.ValueProblem as problem:
-            raise exact.ValueProblem(f"mistake {mistake.name}: {problem}") from None
-        assert params is not None
+            raise exact.ValueProblem(f"mistake {mistake.name}: params.{problem}") from None
         computed = exercise.kind.solve(params)
         return computed[mistake.part] if mistake.part is not None and isinstance(computed, Mapping) else computed
     if mistake.formula is not None:
@@ -105,8 +106,36 @@ def _mistake_value(exercise: Exercise, mistake: Mistake) -> Any:
     return LiteralAnswer(mistake.answer)
 
 
+def _override(exercise: Exercise, name: str, raw: Any) -> Any:
+    """A mistake's replacement for one parameter. Numbers, vectors and matrices are formulas over the
+    kind's names (`angle: "-angle"` rotates the other way, whatever angle a student drew); words and
+    products are read as written."""
+    from .kinds.base import ParamType
+    from .spec import convert_param  # spec imports this module lazily, so no cycle at import time
+
+    param = exercise.kind.param(name)
+    assert param is not None  # the loader refuses overrides of parameters the kind lacks
+    try:
+        if param.type in (ParamType.NUMBER, ParamType.VECTOR, ParamType.MATRIX):
+            value = evaluate_formula(exercise, raw)
+            return sympy.ImmutableMatrix(value) if param.type is ParamType.MATRIX else value
+        return convert_param(param, raw, exercise.symbols)
+    except exact.ValueProblem as problem:
+        raise exact.ValueProblem(f"{name}: {problem}") from None
+
+
 def _formula(exercise: Exercise, mistake: Mistake) -> Any:
-    """Evaluate an answer-shaped formula over the kind's names, e.g. [-f*X/Z, -f*Y/Z] for 1a."""
+    try:
+        return evaluate_formula(exercise, mistake.formula)
+    except exact.ValueProblem as problem:
+        raise exact.ValueProblem(f"mistake {mistake.name}: formula: {problem}") from None
+
+
+def evaluate_formula(exercise: Exercise, formula: Any) -> Any:
+    """Evaluate an answer-shaped formula over the kind's names, e.g. [-f*X/Z, -f*Y/Z] for 1a.
+
+    Used by mistakes and by variant constraints; raises exact.ValueProblem naming the usable names.
+    """
     names = exercise.kind.formula_names(exercise.params)
     placeholders = {name: sympy.Symbol(f"_formula_{name}") for name in names}
     symbols = {**exercise.symbols, **placeholders}
@@ -120,7 +149,7 @@ def _formula(exercise: Exercise, mistake: Mistake) -> Any:
         return sympy.radsimp(exact.scalar(raw, symbols).subs(substitution))
 
     try:
-        return value(mistake.formula)
+        return value(formula)
     except exact.ValueProblem as problem:
         known = ", ".join(sorted(names)) or "none"
-        raise exact.ValueProblem(f"mistake {mistake.name}: formula: {problem} (names you can use: {known})") from None
+        raise exact.ValueProblem(f"{problem} (names you can use: {known})") from None

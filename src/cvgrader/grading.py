@@ -17,7 +17,10 @@ MISSING_FEEDBACK = "You gave no answer."
 
 def grade_submission(exercises: Sequence[Exercise], answers: Mapping[str, Any], *, student: str | None,
                      assignment: str, solutions: Mapping[str, Solution] | None = None) -> GradedSubmission:
-    """Grade every exercise; ids in `answers` that no exercise has become warnings."""
+    """Grade every exercise (each a student's variant, or the spec as printed) against its solution.
+
+    Ids in `answers` that no exercise has become warnings; `solutions` default to solving each one.
+    """
     known = {exercise.id for exercise in exercises}
     unknown = sorted(str(key) for key in answers if str(key) not in known)
     warnings = (f"These answers are for exercises this assignment does not have: {', '.join(unknown)}",) if unknown else ()
@@ -25,6 +28,11 @@ def grade_submission(exercises: Sequence[Exercise], answers: Mapping[str, Any], 
                                  (solutions or {}).get(exercise.id) or solve(exercise))
                   for exercise in exercises)
     return GradedSubmission(student, assignment, items, warnings)
+
+
+def right_for(exercise: Exercise, raw: Any, solution: Solution) -> bool:
+    """Whether an answer is fully right against some variant's solution (another student's, say)."""
+    return raw is not None and grade_exercise(exercise, raw, solution).status is Status.CORRECT
 
 
 def grade_exercise(exercise: Exercise, raw: Any, solution: Solution) -> ItemResult:

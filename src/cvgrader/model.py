@@ -100,6 +100,9 @@ class Exercise:
     reveal: Reveal = Reveal.ANSWER
     mistakes: tuple[Mistake, ...] = ()
     source: Path | None = None
+    variants: Any = None  # variants.VariantRules, or None: every student gets the printed numbers
+    # A spec's own feedback and credit for generic detectors: name -> (credit or None, feedback or None).
+    detectors: Mapping[str, tuple[float | None, str | None]] = field(default_factory=dict)
 
     @property
     def has_parts(self) -> bool:

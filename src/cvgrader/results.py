@@ -98,6 +98,8 @@ class ItemResult:
     feedback: str  # one line for the terminal table
     diagnosis: str | None
     parts: tuple[PartResult, ...]
+    # Other students whose variant this (wrong) answer is right for: for the instructor, never the report.
+    matches_variant_of: tuple[str, ...] = ()
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -112,6 +114,7 @@ class ItemResult:
                  "max_score": part.max_score, "feedback": part.verdict.feedback, "diagnosis": part.verdict.diagnosis}
                 for part in self.parts if part.name is not None
             ],
+            **({"matches_variant_of": list(self.matches_variant_of)} if self.matches_variant_of else {}),
         }
 
 

@@ -10,6 +10,11 @@ from .kinds.base import Kind, Param, ParamType
 from .model import ANSWER_TYPES, Reveal, ToleranceMode
 from .registry import Registry
 
+# The generic detectors' names (cvgrader.answers.base.GENERIC), listed here so the schema needs no
+# import of the answer types; a test keeps the two lists equal.
+GENERIC_DETECTORS = ("sign_flip", "not_dehomogenised", "degrees_as_radians", "transposed", "reversed_order",
+                     "swapped_coordinates", "rounded_too_coarsely", "up_to_scale")
+
 SCHEMA_ID = "https://cvgrader.invalid/schema/exercise.schema.json"
 
 _SCALAR = {"type": ["number", "string"], "description": "a number, or an exact expression such as \"sqrt(2)\""}
@@ -63,6 +68,31 @@ def _tolerance_schema() -> dict[str, Any]:
         "type": "object",
         "description": "one of relative, sigfigs or decimals, and optionally an absolute floor",
         "properties": modes,
+        "additionalProperties": False,
+        "minProperties": 1,
+    }
+
+
+def _distribution_schema() -> dict[str, Any]:
+    entry = {"anyOf": [{"type": ["number", "string"]}, {"$ref": "#/$defs/distribution"}]}
+    return {
+        "type": "object",
+        "description": "choices, a (stepped) range, the readable angle family, or a vector, matrix or "
+                       "formatted text built from other distributions",
+        "properties": {
+            "choices": {"type": "array", "minItems": 1},
+            "family": {"enum": ["readable_angles"]},
+            "range": {"type": "array", "items": {"type": ["number", "string"]}, "minItems": 2, "maxItems": 2},
+            "step": {"type": ["number", "string"]},
+            "exclude": {"type": "array"},
+            "entries": {"type": "array", "items": entry, "minItems": 1},
+            "each": entry,
+            "length": {"type": "integer", "minimum": 1, "maximum": 64},
+            "rows": {"type": "array", "minItems": 1,
+                     "items": {"anyOf": [{"type": "array", "items": entry, "minItems": 1}, entry]}},
+            "format": {"type": "string"},
+            "with": {"type": "object", "additionalProperties": entry},
+        },
         "additionalProperties": False,
         "minProperties": 1,
     }
@@ -148,6 +178,29 @@ def exercise_schema(kinds: Registry[Kind] = KINDS, *, only_kind: str | None = No
             "tolerance": {"$ref": "#/$defs/tolerance"},
             "reveal": {"enum": [reveal.value for reveal in Reveal]},
             "mistakes": {"type": "array", "items": mistake},
+            "detectors": {
+                "type": "object",
+                "description": "this exercise's own feedback and partial credit for generic mistake detectors",
+                "propertyNames": {"enum": list(GENERIC_DETECTORS)},
+                "additionalProperties": {
+                    "type": "object",
+                    "properties": {"credit": {"type": "number", "minimum": 0, "maximum": 1},
+                                   "feedback": {"type": "string", "minLength": 1}},
+                    "additionalProperties": False,
+                    "minProperties": 1,
+                },
+            },
+            "variants": {
+                "type": "object",
+                "description": "how a student's own numbers are drawn when the course turns variants on",
+                "properties": {
+                    "fixed": {"type": "boolean", "description": "the printed numbers are the question's point"},
+                    "draw": {"type": "object", "additionalProperties": {"$ref": "#/$defs/distribution"},
+                             "minProperties": 1},
+                    "constraints": {"type": "array", "items": {"$ref": "#/$defs/constraint"}},
+                },
+                "additionalProperties": False,
+            },
         },
         "required": ["id", "title", "prompt", "topic", "points", "kind", "answer"],
         "additionalProperties": False,
@@ -156,6 +209,20 @@ def exercise_schema(kinds: Registry[Kind] = KINDS, *, only_kind: str | None = No
             "answer": _answer_schema(with_parts=True),
             "part": _answer_schema(with_parts=False),
             "tolerance": _tolerance_schema(),
+            "distribution": _distribution_schema(),
+            "constraint": {
+                "type": "object",
+                "description": "one condition a drawn set of parameters must meet",
+                "properties": {
+                    "nonzero": {"type": ["string", "number"]},
+                    "positive": {"type": ["string", "number"]},
+                    "distinct": {"type": "array", "items": {"type": ["string", "number"]}, "minItems": 2},
+                    "not_collinear": {"type": "array", "items": {"type": "string"}, "minItems": 3, "maxItems": 3},
+                },
+                "additionalProperties": False,
+                "minProperties": 1,
+                "maxProperties": 1,
+            },
         },
     }
 

@@ -18,6 +18,7 @@ from .kinds.base import Kind, Param, ParamType
 from .kinds.transform2d import ELEMENTARY_ARITY
 from .model import (AnswerSpec, ChoiceOption, Exercise, Mistake, Reveal, Tolerance,
                     ToleranceMode)
+from .prompts import placeholders
 from .registry import Registry
 from .yamlio import Located, YamlError, load_file
 
@@ -96,9 +97,21 @@ def load_exercise(path: Path, kinds: Registry[Kind] = KINDS) -> Exercise:
         problems.add(("mistakes",), str(problem))
     except (ValueError, ArithmeticError, TypeError) as error:
         problems.add(("params",), f"the {exercise.kind.name} solver cannot solve these parameters: {error}")
+    if not problems.problems and exercise.variants is not None and exercise.variants.varies:
+        _sample_variant(exercise, problems)
     if problems.problems:
         raise SpecError(problems.problems)
     return exercise
+
+
+def _sample_variant(exercise: Exercise, problems: _Collector) -> None:
+    """Draw one variant with a throwaway secret, so a broken distribution fails at load, not in class."""
+    from .variants import VariantError, variant
+
+    try:
+        variant(exercise, student="spec-check", secret="spec-check")
+    except (VariantError, exact.ValueProblem, ValueError, TypeError, KeyError) as error:
+        problems.add(("variants",), f"cannot draw a variant: {error}")
 
 
 def load_exercises(directory: Path, kinds: Registry[Kind] = KINDS) -> tuple[list[Exercise], list[Problem]]:
@@ -169,8 +182,12 @@ def _schema_messages(error: Any, kinds: Registry[Kind], data: dict[str, Any]) ->
     elif check in ("minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum"):
         relation = {"minimum": ">=", "exclusiveMinimum": ">", "maximum": "<=", "exclusiveMaximum": "<"}[check]
         yield path, f"expected a number {relation} {expected}, got {instance}"
+    elif check == "anyOf" and path and path[0] == "variants":
+        yield path, "expected a literal value, a list of entries, or a distribution such as {range: [1, 5]}"
     elif check == "oneOf" and path and path[0] == "mistakes":
         yield path, "give exactly one of params, formula or answer"
+    elif check == "enum" and len(path) == 2 and path[0] == "detectors":
+        yield path, f"unknown detector; expected one of: {', '.join(expected)}"
     elif check == "pattern":
         yield path, f"{instance!r} is not a valid name (letters, digits and _ only)"
     elif check == "minProperties":
@@ -267,14 +284,61 @@ def _build(data: dict[str, Any], path: Path, kind: Kind, problems: _Collector) -
     tolerance = _tolerance(data.get("tolerance")) if "tolerance" in data else Tolerance()
     single, parts = _answers(data["answer"], kind, problems)
     mistakes = tuple(_mistake(raw, index, kind, parts, problems) for index, raw in enumerate(data.get("mistakes", [])))
+    texts = [(("prompt",), data["prompt"])] + [(("answer", "parts", part, "label"), spec.label)
+                                               for part, spec in parts.items() if spec.label]
+    for where, text in texts:
+        for name in placeholders(text):
+            if kind.param(name) is None:
+                problems.add(where, f"{{{{{name}}}}} names no parameter of the {kind.name} kind")
+    rules = _variant_rules(data.get("variants"), kind, problems)
     if params is None or problems.problems:
         return None
-    return Exercise(
+    exercise = Exercise(
         id=str(data["id"]), title=data["title"], prompt=data["prompt"], topic=data["topic"],
         points=float(data["points"]), kind=kind, params=params, raw_params=raw_params, symbols=symbols,
         answer=single, parts=parts, tolerance=tolerance, reveal=Reveal(data.get("reveal", "answer")),
-        mistakes=mistakes, source=path,
+        mistakes=mistakes, source=path, variants=rules,
+        detectors={name: (setting.get("credit"), setting.get("feedback"))
+                   for name, setting in data.get("detectors", {}).items()},
     )
+    if rules is not None and not _printed_numbers_meet_constraints(exercise, rules, problems):
+        return None
+    return exercise
+
+
+def _variant_rules(raw: Mapping[str, Any] | None, kind: Kind, problems: _Collector) -> Any:
+    if raw is None:
+        return None
+    draw = raw.get("draw", {})
+    for name, distribution in draw.items():
+        param = kind.param(name)
+        if param is None:
+            problems.add(("variants", "draw", name), f"the {kind.name} kind has no parameter {name!r}")
+            continue
+        primary = [key for key in _PRIMARY_DRAW_KEYS if key in distribution]
+        if len(primary) != 1:
+            problems.add(("variants", "draw", name), "give exactly one of " + ", ".join(_PRIMARY_DRAW_KEYS))
+    if raw.get("fixed") and draw:
+        problems.add(("variants", "draw"), "a fixed exercise draws nothing; remove draw or fixed")
+    from .variants import VariantRules
+
+    return VariantRules(fixed=bool(raw.get("fixed", False)), draw=draw, constraints=tuple(raw.get("constraints", [])))
+
+
+_PRIMARY_DRAW_KEYS = ("choices", "family", "range", "entries", "each", "rows", "format")
+
+
+def _printed_numbers_meet_constraints(exercise: Exercise, rules: Any, problems: _Collector) -> bool:
+    from .variants import VariantError, satisfies
+
+    try:
+        ok = satisfies(exercise, rules)
+    except (exact.ValueProblem, VariantError, KeyError, TypeError, ValueError) as error:
+        problems.add(("variants", "constraints"), f"cannot be evaluated: {error}")
+        return False
+    if not ok:
+        problems.add(("variants", "constraints"), "the printed parameters do not meet these constraints")
+    return ok
 
 
 def _tolerance(raw: Mapping[str, Any] | None) -> Tolerance | None:

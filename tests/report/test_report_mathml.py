@@ -93,7 +93,10 @@ def test_markdown_escapes_raw_html_and_drops_images(parse) -> None:
 
 
 def test_every_prompt_of_assignment_1_renders_its_math(exercises, parse) -> None:
+    from cvgrader.prompts import render_prompt
+
     for exercise in exercises.values():
-        out = markdown_to_html(exercise.prompt)
+        out = markdown_to_html(render_prompt(exercise))
         assert 'class="latex"' not in out and "$" not in "".join(parse(out).text), exercise.id
-    assert "mtable" in parse(markdown_to_html(exercises["2h"].prompt)).names()
+        assert "{{" not in out, exercise.id
+    assert "mtable" in parse(markdown_to_html(render_prompt(exercises["2h"]))).names()

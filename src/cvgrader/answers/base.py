@@ -82,7 +82,11 @@ class AnswerType:
             target = self.read(value.raw, context) if isinstance(value, LiteralAnswer) else value
             if not isinstance(target, FormatFailure) and self.match(answer, target, context).equal:
                 return Diagnosis(mistake.name, mistake.feedback, mistake.credit)
-        return next(self.detectors(answer, context), None)
+        found = next(self.detectors(answer, context), None)
+        if found is not None and found.name in context.exercise.detectors:
+            credit, feedback = context.exercise.detectors[found.name]
+            found = Diagnosis(found.name, feedback or found.feedback, found.credit if credit is None else credit)
+        return found
 
 
 def _plain_and_latex(value: Any) -> tuple[str, str]:

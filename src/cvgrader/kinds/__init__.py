@@ -1,6 +1,7 @@
 """The registry of exercise kinds; importing this package registers every built-in kind."""
 
-from . import camera, colour, conceptual, homogeneous, photometry, projection, transform2d, vectors  # noqa: F401
+from . import (calibration, camera, colour, conceptual, decomposition, homogeneous, perspective,  # noqa: F401
+               photometry, projection, transform2d, transform3d, vectors)
 from .base import KINDS, Kind, Param, ParamType
 
 __all__ = ["KINDS", "Kind", "Param", "ParamType"]

@@ -64,9 +64,13 @@ class Kind:
     solve: Callable[[Params], Any]
     check: Callable[[Params], list[tuple[str, str]]] = lambda params: []
     # Names a spec's mistake formulas may use, as exact values; the default offers every
-    # scalar parameter and each vector entry as name1, name2, ... (P1, P2, P3).
+    # scalar parameter, each vector entry as name1, name2, ... (P1, P2, P3) and each matrix entry
+    # as name<row><col> (M11, M12, ...), counting from 1.
     namespace: Callable[[Params], dict[str, sympy.Expr]] | None = None
     choice_ids: Mapping[str, tuple[str, ...]] = field(default_factory=dict)  # part -> ids it can return
+    # Whether the solver gives the right answer for symbolic parameters, so a spec can be solved
+    # once for all variants; False where it branches on values (identify_transform reads zeros).
+    symbolic: bool = True
 
     def __reduce__(self) -> tuple[Any, tuple[str]]:
         # Solvers and checks are code: a pickled exercise refers to its kind by registered name.
@@ -86,6 +90,10 @@ class Kind:
             elif param.type is ParamType.VECTOR:
                 for index, entry in enumerate(value, start=1):
                     names[f"{param.name}{index}"] = entry
+            elif param.type is ParamType.MATRIX:
+                for row in range(value.rows):
+                    for col in range(value.cols):
+                        names[f"{param.name}{row + 1}{col + 1}"] = value[row, col]
         return names
 
 

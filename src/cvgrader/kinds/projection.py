@@ -56,6 +56,7 @@ def matrix_projection(params: Params) -> tuple[sympy.Expr, ...]:
     params=(Param("space", ParamType.NUMBER, "dimension of the world space being projected", default=3),),
     answer={"M": "dimensions", "K": "dimensions", "I": "dimensions", "0": "dimensions"},
     check=lambda params: [] if params["space"] in (2, 3) else [("space", "expected 2 or 3")],
+    symbolic=False,
 )
 def projection_dimensions(params: Params) -> dict[str, Dimensions]:
     """The shapes in M = K[I|0]: an n-D homogeneous point (n+1 entries) maps to an image point with n entries."""

@@ -100,6 +100,7 @@ IDENTIFIED = ("identity", "translation", "scaling", "rotation", "rigid", "affine
     params=(Param("M", ParamType.MATRIX, "a 3x3 homogeneous 2D transform", shape=(3, 3)),),
     answer={"transform": "choice", "parameters": "vector"},
     choice_ids={"transform": IDENTIFIED},
+    symbolic=False,
 )
 def identify_transform(params: Params) -> dict[str, object]:
     """Read the type of a transform and its parameters off its matrix [[A, t], [0, 1]]."""

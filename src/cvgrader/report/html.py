@@ -9,6 +9,7 @@ from jinja2 import ChoiceLoader, Environment, FileSystemBytecodeCache, FileSyste
 from markupsafe import Markup
 
 from .. import bankcache, paths
+from ..prompts import render_label, render_prompt
 from ..results import GradedSubmission, PartResult, Shown, Status
 from .mathml import latex_to_mathml, markdown_to_html
 
@@ -53,7 +54,7 @@ def _environment(templates: Path | None) -> Environment:
         trim_blocks=True,
         lstrip_blocks=True,
     )
-    env.filters.update(markdown=markdown, math=math, points=points)
+    env.filters.update(markdown=markdown, math=math, points=points, prompt=render_prompt, fill=render_label)
     env.globals.update(status_label=status_label, status_icon=status_icon, chosen=chosen, entry_grid=entry_grid)
     return env
 

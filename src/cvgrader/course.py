@@ -1,0 +1,106 @@
+"""The course configuration (cvgrade.toml or cvgrade.yaml): whether variants are on, their secret, the roster."""
+
+from __future__ import annotations
+
+import os
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from .spec import display_path
+from .yamlio import YamlError, load_file
+
+CONFIG_NAMES = ("cvgrade.toml", "cvgrade.yaml")
+MIN_SECRET_LENGTH = 16  # a short secret can be brute-forced from one student's sheet
+
+
+class CourseConfigError(ValueError):
+    """A course configuration that cannot be used; str() names the file."""
+
+
+@dataclass(frozen=True, slots=True)
+class Course:
+    """What a course has set. Without a config file, variants are off: everyone gets the printed numbers."""
+
+    variants: bool = False
+    secret: str | None = None
+    roster: tuple[str, ...] = ()  # student ids, for noting answers that fit another student's variant
+    path: Path | None = None
+
+
+def find_config(start: Path | None = None) -> Path | None:
+    folder = (start or Path.cwd()).resolve()
+    for name in CONFIG_NAMES:
+        if (folder / name).is_file():
+            return folder / name
+    return None
+
+
+def load_course(path: Path | None = None) -> Course:
+    """The course at `path`, or in cvgrade.toml / cvgrade.yaml of the working directory, or no course."""
+    path = path if path is not None else find_config()
+    if path is None:
+        return Course()
+    where = display_path(path)
+    data = _read(path, where)
+    unknown = sorted(set(data) - {"variants", "class"})
+    if unknown:
+        raise CourseConfigError(f"{where}: unknown section {unknown[0]!r}; expected: variants, class")
+    variants = _section(data, "variants", {"enabled", "secret", "secret_env"}, where)
+    roster_section = _section(data, "class", {"roster", "roster_file"}, where)
+    enabled = variants.get("enabled", False)
+    if not isinstance(enabled, bool):
+        raise CourseConfigError(f"{where}: variants.enabled: expected true or false")
+    secret = variants.get("secret")
+    if "secret_env" in variants:
+        secret = os.environ.get(str(variants["secret_env"]))
+        if enabled and not secret:
+            raise CourseConfigError(f"{where}: variants.secret_env: the environment variable "
+                                    f"{variants['secret_env']} is not set")
+    if enabled and not secret:
+        raise CourseConfigError(f"{where}: variants are enabled but there is no secret; set variants.secret "
+                                "or variants.secret_env")
+    if secret is not None and len(str(secret)) < MIN_SECRET_LENGTH:
+        raise CourseConfigError(f"{where}: variants.secret: use at least {MIN_SECRET_LENGTH} characters")
+    return Course(enabled, None if secret is None else str(secret), _roster(roster_section, path, where), path)
+
+
+def _read(path: Path, where: str) -> dict[str, Any]:
+    if path.suffix == ".toml":
+        try:
+            data = tomllib.loads(path.read_text(encoding="utf-8"))
+        except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as error:
+            raise CourseConfigError(f"{where}: {error}") from None
+    else:
+        try:
+            data = load_file(path).data or {}
+        except YamlError as error:
+            raise CourseConfigError(f"{where}:{error.line}: {error.message}" if error.line else f"{where}: {error.message}") from None
+    if not isinstance(data, dict):
+        raise CourseConfigError(f"{where}: expected sections such as [variants]")
+    return data
+
+
+def _section(data: dict[str, Any], name: str, keys: set[str], where: str) -> dict[str, Any]:
+    section = data.get(name, {})
+    if not isinstance(section, dict):
+        raise CourseConfigError(f"{where}: {name}: expected a section")
+    unknown = sorted(set(section) - keys)
+    if unknown:
+        raise CourseConfigError(f"{where}: {name}.{unknown[0]}: unknown key; expected one of: {', '.join(sorted(keys))}")
+    return section
+
+
+def _roster(section: dict[str, Any], path: Path, where: str) -> tuple[str, ...]:
+    if "roster_file" in section:
+        file = path.parent / str(section["roster_file"])
+        try:
+            lines = file.read_text(encoding="utf-8").splitlines()
+        except (OSError, UnicodeDecodeError) as error:
+            raise CourseConfigError(f"{where}: class.roster_file: cannot read {file}: {error}") from None
+        return tuple(line.strip() for line in lines if line.strip() and not line.startswith("#"))
+    roster = section.get("roster", [])
+    if not isinstance(roster, list):
+        raise CourseConfigError(f"{where}: class.roster: expected a list of student ids")
+    return tuple(str(student) for student in roster)
