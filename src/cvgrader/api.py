@@ -81,8 +81,17 @@ class KeyEntry:
             "answer": _single_or_parts(formatting.describe_solution(self.exercise, self.expected)),
         }
         if self.drawn:
-            entry["params"] = self.drawn
+            entry["params"] = _json_ready(self.drawn)
         return entry
+
+
+def _json_ready(value: Any) -> Any:
+    """Drawn parameters for JSON: exact fractions as text ("3/10"), lists and mappings kept."""
+    if isinstance(value, dict):
+        return {name: _json_ready(entry) for name, entry in value.items()}
+    if isinstance(value, list):
+        return [_json_ready(entry) for entry in value]
+    return value if isinstance(value, (int, float, str)) else str(value)
 
 
 def _single_or_parts(described: dict[str | None, Any]) -> dict[str, Any]:

@@ -18,6 +18,8 @@ class ValueProblem(ValueError):
 def scalar(raw: object, symbols: Mapping[str, sympy.Symbol]) -> sympy.Expr:
     if isinstance(raw, bool) or raw is None:
         raise ValueProblem(f"expected a number, got {_describe(raw)}")
+    if isinstance(raw, sympy.Rational):
+        return raw  # drawn by a variant, already exact
     if isinstance(raw, int):
         return sympy.Integer(raw)
     if isinstance(raw, float):

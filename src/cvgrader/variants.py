@@ -10,6 +10,7 @@ that template with their numbers substituted, which keeps a class's worth of key
 from __future__ import annotations
 
 import dataclasses
+import functools
 import hashlib
 import hmac
 from collections.abc import Iterator, Mapping
@@ -20,7 +21,7 @@ from typing import Any
 import sympy
 
 from . import exact
-from .engine import Solution, evaluate_formula, solve, solve_with
+from .engine import Solution, solve, solve_with
 from .kinds.base import ParamType
 from .model import Exercise
 from .values import Dimensions, Factor, Product
@@ -81,15 +82,13 @@ def draw_value(distribution: Any, stream: Stream) -> Any:
     if "family" in distribution:
         return READABLE_ANGLES[stream.below(len(READABLE_ANGLES))]
     if "range" in distribution:
-        low, high = (Fraction(str(bound)) for bound in distribution["range"])
-        step = Fraction(str(distribution.get("step", 1)))
-        excluded = {Fraction(str(value)) for value in distribution.get("exclude", [])}
-        values = [low + i * step for i in range(int((high - low) / step) + 1)]
-        values = [value for value in values if value not in excluded]
-        if not values:
-            raise VariantError(f"the range {distribution['range']} has no values")
-        value = values[stream.below(len(values))]
-        return int(value) if value.denominator == 1 else f"{value.numerator}/{value.denominator}"
+        low, step, count, excluded = _grid(tuple(map(str, distribution["range"])), str(distribution.get("step", 1)),
+                                           tuple(map(str, distribution.get("exclude", []))))
+        for _ in range(64 * count):  # excluded values are redrawn; the grid is checked to keep some
+            value = low + stream.below(count) * step
+            if value not in excluded:
+                return int(value) if value.denominator == 1 else sympy.Rational(value.numerator, value.denominator)
+        raise VariantError(f"the range {distribution['range']} has no values")
     if "entries" in distribution:
         return [draw_value(entry, stream) for entry in distribution["entries"]]
     if "each" in distribution:
@@ -100,6 +99,20 @@ def draw_value(distribution: Any, stream: Stream) -> Any:
         fields = {name: draw_value(value, stream) for name, value in distribution["with"].items()}
         return distribution["format"].format(**fields)
     raise VariantError(f"unknown distribution {dict(distribution)}")
+
+
+@functools.lru_cache(maxsize=1024)
+def _grid(bounds: tuple[str, str], step_text: str, exclude: tuple[str, ...]) -> tuple[Fraction, Fraction, int, frozenset]:
+    """A range's first value, step, number of values and excluded values, read once per spelling."""
+    low, high = (Fraction(bound) for bound in bounds)
+    step = Fraction(step_text)
+    if step <= 0 or high < low:
+        raise VariantError(f"the range {list(bounds)} with step {step_text} has no values")
+    count = int((high - low) / step) + 1
+    excluded = frozenset(Fraction(value) for value in exclude)
+    if all(low + i * step in excluded for i in range(min(count, len(excluded) + 1))) and count <= len(excluded):
+        raise VariantError(f"the range {list(bounds)} has no values once {list(exclude)} are excluded")
+    return low, step, count, excluded
 
 
 # --- one student's variant ---------------------------------------------------------------------
@@ -274,15 +287,30 @@ def satisfies(exercise: Exercise, rules: VariantRules) -> bool:
     return all(_constraint_holds(exercise, constraint) for constraint in rules.constraints)
 
 
+def _value_of(exercise: Exercise, formula: Any) -> Any:
+    # The formula is read once per exercise kind and spelling, then evaluated by substitution:
+    # constraints are checked for every draw of every student.
+    template, placeholders = _compiled(exercise.kind, formula if isinstance(formula, str) else repr(formula),
+                                       tuple(exercise.kind.formula_names(exercise.params)))
+    names = exercise.kind.formula_names(exercise.params)
+    return template.xreplace({placeholders[name]: names[name] for name in placeholders})
+
+
+@functools.lru_cache(maxsize=1024)
+def _compiled(kind: Any, formula: str, names: tuple[str, ...]) -> tuple[Any, dict[str, sympy.Symbol]]:
+    placeholders = {name: sympy.Symbol(f"_constraint_{name}") for name in names}
+    return exact.scalar(formula, placeholders), placeholders
+
+
 def _constraint_holds(exercise: Exercise, constraint: Mapping[str, Any]) -> bool:
     (kind, argument), = constraint.items()
     if kind == "nonzero":
-        return evaluate_formula(exercise, argument) != 0
+        return _value_of(exercise, argument) != 0
     if kind == "positive":
-        return bool(evaluate_formula(exercise, argument) > 0)
+        return bool(_value_of(exercise, argument) > 0)
     if kind == "distinct":
         # Drawn values are numbers, which SymPy keeps in one canonical form: equal means identical.
-        values = [evaluate_formula(exercise, item) for item in argument]
+        values = [_value_of(exercise, item) for item in argument]
         return len(set(values)) == len(values)
     if kind == "not_collinear":
         points = [exercise.params[name] for name in argument]

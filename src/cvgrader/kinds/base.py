@@ -72,6 +72,9 @@ class Kind:
     # once for all variants; False where it branches on values (identify_transform reads zeros).
     symbolic: bool = True
 
+    def __hash__(self) -> int:
+        return hash(self.name)  # registered names are unique; the fields hold unhashable mappings
+
     def __reduce__(self) -> tuple[Any, tuple[str]]:
         # Solvers and checks are code: a pickled exercise refers to its kind by registered name.
         return (_registered_kind, (self.name,))

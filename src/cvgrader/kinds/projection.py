@@ -33,8 +33,10 @@ def pinhole_projection(params: Params) -> tuple[sympy.Expr, ...]:
 
 
 def _point_in_front(params: Params) -> list[tuple[str, str]]:
-    image = params["M"] * column((*params["P"], sympy.Integer(1)))
-    if image[-1] == 0:
+    M, P = params["M"], params["P"]
+    # Only w matters here, and this runs for every student's draw: one row, not the whole product.
+    w = sum((M[M.rows - 1, j] * P[j] for j in range(len(P))), M[M.rows - 1, M.cols - 1])
+    if w == 0:
         return [("P", "M maps this point to a point at infinity (w = 0), which has no 2D coordinates")]
     return []
 

@@ -105,19 +105,21 @@ IDENTIFIED = ("identity", "translation", "scaling", "rotation", "rigid", "affine
 def identify_transform(params: Params) -> dict[str, object]:
     """Read the type of a transform and its parameters off its matrix [[A, t], [0, 1]]."""
     M = params["M"]
-    A, t = M[:2, :2], M[:2, 2]
-    if list(M[2, :]) != [0, 0, 1]:
+    # Plain lists of the exact entries: this runs for every student's draw, and SymPy's matrix
+    # slicing costs more than the whole reading.
+    (a, b, tx), (c, d, ty), last = M.tolist()
+    if last != [0, 0, 1]:
         return {"transform": frozenset({"projective"}), "parameters": tuple(M)}
-    is_rotation = sympy.simplify(A.T * A - sympy.eye(2)) == sympy.zeros(2) and sympy.simplify(A.det()) == 1
-    angle = sympy.simplify(sympy.atan2(A[1, 0], A[0, 0]) * 180 / sympy.pi) if is_rotation else None
-    if A == sympy.eye(2):
-        found = ("translation", (t[0], t[1])) if t != sympy.zeros(2, 1) else ("identity", ())
-    elif t == sympy.zeros(2, 1) and A.is_diagonal():
-        found = ("scaling", (A[0, 0], A[1, 1]))
-    elif is_rotation:
-        found = ("rotation", (angle,)) if t == sympy.zeros(2, 1) else ("rigid", (angle, t[0], t[1]))
+    still = tx == 0 and ty == 0
+    if [a, b, c, d] == [1, 0, 0, 1]:
+        found = ("identity", ()) if still else ("translation", (tx, ty))
+    elif still and b == 0 and c == 0:
+        found = ("scaling", (a, d))
+    elif all(sympy.expand(value) == 0 for value in (a * a + c * c - 1, b * b + d * d - 1, a * b + c * d, a * d - b * c - 1)):
+        angle = sympy.simplify(sympy.atan2(c, a) * 180 / sympy.pi)
+        found = ("rotation", (angle,)) if still else ("rigid", (angle, tx, ty))
     else:
-        found = ("affine", tuple(M[:2, :]))
+        found = ("affine", (a, b, tx, c, d, ty))
     return {"transform": frozenset({found[0]}), "parameters": found[1]}
 
 

@@ -1,0 +1,182 @@
+"""Per-student variants: deterministic, different between students, within their constraints, and
+graded against each student's own numbers."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+from click.testing import CliRunner
+
+from cvgrader import api, formatting
+from cvgrader.cli import main
+from cvgrader.results import Status
+from cvgrader.variants import Stream
+
+SECRET = "a-course-secret-for-the-tests"
+
+
+@pytest.fixture()
+def course(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    config = tmp_path / "cvgrade.toml"
+    config.write_text(f'[variants]\nenabled = true\nsecret = "{SECRET}"\n\n[class]\nroster = ["alice", "bob", "carol"]\n',
+                      encoding="utf-8")
+    return config
+
+
+def answers_from_key(entries) -> dict:
+    """What a student who got everything right would write: the key's own text forms."""
+    answers = {}
+    for entry in entries:
+        forms = formatting.describe_solution(entry.exercise, entry.expected)
+        answers[entry.exercise.id] = forms[None]["text"] if None in forms else {
+            name: part["text"] for name, part in forms.items()}
+    return answers
+
+
+def write_answers(path: Path, student: str, answers: dict) -> Path:
+    path.write_text(yaml.safe_dump({"student": student, "answers": answers}, allow_unicode=True), encoding="utf-8")
+    return path
+
+
+def test_the_stream_is_a_pure_function_of_secret_student_and_exercise():
+    draws = lambda *key: [Stream(*key).below(1000) for _ in range(3)]  # noqa: E731
+    assert [Stream(SECRET, "alice", "1a").below(10**9) for _ in range(1)] == [Stream(SECRET, "alice", "1a").below(10**9)]
+    assert draws(SECRET, "alice", "1a") != draws(SECRET, "bob", "1a")
+    assert draws(SECRET, "alice", "1a") != draws(SECRET, "alice", "1e")
+    assert draws(SECRET, "alice", "1a") != draws("another-secret-entirely", "alice", "1a")
+
+
+def test_variants_are_the_same_in_another_process(course):
+    ours = [entry.as_dict() for entry in api.key(student="alice")]
+    env = {**os.environ, "PYTHONPATH": str(Path(api.__file__).parents[1]), "CVGRADER_NO_CACHE": "1",
+           "PYTHONHASHSEED": "12345"}
+    theirs = subprocess.run([sys.executable, "-m", "cvgrader", "key", "--student", "alice", "--json"],
+                            capture_output=True, text=True, env=env, cwd=course.parent, check=True)
+    assert json.loads(theirs.stdout) == json.loads(json.dumps(ours))
+
+
+def test_two_students_get_different_numbers_and_fixed_exercises_stay_printed(course):
+    alice = {entry.exercise.id: entry for entry in api.key(student="alice")}
+    bob = {entry.exercise.id: entry for entry in api.key(student="bob")}
+    printed = {entry.exercise.id: entry for entry in api.key()}
+    varying = [i for i, entry in alice.items() if entry.exercise.variants and entry.exercise.variants.varies]
+    assert len(varying) >= 15
+    differ = [i for i in varying if alice[i].drawn != bob[i].drawn]
+    assert len(differ) >= len(varying) - 2  # a few small ranges may coincide by chance
+    for exercise_id in ("1h", "2e", "3b", "1f", "1c"):  # fixed or without numbers
+        assert alice[exercise_id].expected == printed[exercise_id].expected == bob[exercise_id].expected
+        assert alice[exercise_id].drawn == {}
+
+
+def test_without_a_course_config_everyone_gets_the_printed_numbers(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert [e.as_dict() for e in api.key(student="alice")] == [e.as_dict() for e in api.key()]
+    graded = api.submit(answers=Path(api.paths.bundled("solutions")) / "assignment-1.yaml")
+    assert graded.score == 60
+
+
+def test_each_students_own_key_scores_full_marks_and_another_students_does_not(course, tmp_path):
+    alice_key = answers_from_key(api.key(student="alice"))
+    bob_key = answers_from_key(api.key(student="bob"))
+    own = api.submit(answers=write_answers(tmp_path / "alice.yaml", "alice", alice_key))
+    assert [(i.exercise.id, i.status.value) for i in own.items if i.status is not Status.CORRECT] == []
+    assert own.score == own.max_score
+    copied = api.submit(answers=write_answers(tmp_path / "copied.yaml", "alice", bob_key))
+    assert copied.score < own.score - 15
+    # wrong for alice, right for bob: noted for the instructor
+    noted = [item for item in copied.items if item.matches_variant_of]
+    assert len(noted) >= 10 and all(item.matches_variant_of == ("bob",) for item in noted)
+    as_json = copied.as_dict()["items"]
+    assert any(item.get("matches_variant_of") == ["bob"] for item in as_json)
+
+
+def test_the_report_and_table_do_not_name_other_students(course, tmp_path):
+    bob_key = answers_from_key(api.key(student="bob"))
+    report = tmp_path / "r.html"
+    api.submit(answers=write_answers(tmp_path / "copied.yaml", "alice", bob_key), report=report)
+    assert "bob" not in report.read_text(encoding="utf-8")
+
+
+def test_constraints_hold_and_mistakes_stay_distinguishable_over_many_samples():
+    checks = api.check_variants(exercises=api.paths.assignment_dir(), samples=150)
+    assert [(check.exercise_id, check.problems) for check in checks if check.problems] == []
+    assert sum(check.samples == 150 for check in checks) >= 15
+
+
+def test_check_variants_finds_a_mistake_a_variant_cannot_tell_apart(tmp_path):
+    spec = (api.paths.assignment_dir() / "2b.yaml").read_text(encoding="utf-8")
+    # without its constraint, some draws make "added the scale" equal to the right answer
+    (tmp_path / "2b.yaml").write_text(spec.split("  constraints:")[0].replace("{range: [2, 5]}", "{range: [2, 2]}")
+                                      .replace("exclude: [0]", "exclude: [0, 1, 3, 4, 5, 6, -1, -2, -3, -4, -5, -6]"),
+                                      encoding="utf-8")
+    result = CliRunner().invoke(main, ["check-variants", str(tmp_path), "--samples", "20"])
+    assert result.exit_code == 1
+    assert "mistake added_scale gives the right answer" in result.output
+
+
+def test_submit_needs_a_student_id_when_variants_are_on(course, tmp_path):
+    answers = tmp_path / "a.yaml"
+    answers.write_text("answers:\n  1a: [30, 20]\n", encoding="utf-8")
+    result = CliRunner().invoke(main, ["submit", str(answers), "--report", str(tmp_path / "r.html")])
+    assert result.exit_code == 2 and "add your student id" in result.output
+
+
+@pytest.mark.parametrize(("config", "message"), [
+    ('[variants]\nenabled = true\n', "variants are enabled but there is no secret"),
+    ('[variants]\nenabled = true\nsecret = "short"\n', "use at least 16 characters"),
+    ('[variants]\nenabled = "yes"\n', "variants.enabled: expected true or false"),
+    ('[variant]\nenabled = true\n', "unknown section 'variant'"),
+    ('[variants]\nenabled = true\nsecret_env = "CVGRADE_TEST_UNSET_SECRET"\n', "CVGRADE_TEST_UNSET_SECRET is not set"),
+    ('[variants\n', "cvgrade.toml"),
+])
+def test_a_broken_course_config_is_refused_with_its_file(tmp_path, monkeypatch, config, message):
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.delenv("CVGRADE_TEST_UNSET_SECRET", raising=False)
+    (tmp_path / "cvgrade.toml").write_text(config, encoding="utf-8")
+    result = CliRunner().invoke(main, ["key", "--student", "alice"])
+    assert result.exit_code == 1 and message in result.output and "Traceback" not in result.output
+
+
+def test_the_secret_may_come_from_the_environment(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "cvgrade.yaml").write_text("variants:\n  enabled: true\n  secret_env: CVGRADE_TEST_SECRET\n",
+                                           encoding="utf-8")
+    monkeypatch.setenv("CVGRADE_TEST_SECRET", SECRET)
+    from_env = [e.as_dict() for e in api.key(student="alice")]
+    (tmp_path / "cvgrade.yaml").unlink()
+    (tmp_path / "cvgrade.toml").write_text(f'[variants]\nenabled = true\nsecret = "{SECRET}"\n', encoding="utf-8")
+    assert from_env == [e.as_dict() for e in api.key(student="alice")]
+
+
+def test_sheet_shows_the_students_numbers_and_writes_a_template(course, tmp_path):
+    result = CliRunner().invoke(main, ["sheet", "--student", "alice", "--output", str(tmp_path / "s.md"),
+                                       "--answers", str(tmp_path / "answers.yaml")])
+    assert result.exit_code == 0, result.output
+    sheet = (tmp_path / "s.md").read_text(encoding="utf-8")
+    alice = {entry.exercise.id: entry for entry in api.key(student="alice")}
+    f = alice["1a"].drawn["f"]
+    assert f"Let $f = {f}$" in sheet and "{{" not in sheet
+    template = yaml.safe_load((tmp_path / "answers.yaml").read_text(encoding="utf-8"))
+    assert template["student"] == "alice"
+    assert set(template["answers"]) == set(alice)
+    assert set(template["answers"]["1d"]) == {"homogeneous", "another"}
+    assert set(template["answers"]["1h"]) == {"M", "K", "I", "0"}
+    # a filled-in answers file is never overwritten without --force
+    again = CliRunner().invoke(main, ["sheet", "--student", "alice", "--output", str(tmp_path / "s.md"),
+                                      "--answers", str(tmp_path / "answers.yaml")])
+    assert again.exit_code == 1 and "exists" in again.output
+
+
+def test_sheet_as_html_has_math_and_escapes_the_student_id(course, tmp_path):
+    result = CliRunner().invoke(main, ["sheet", "--student", "<b>eve</b>", "--format", "html", "--output",
+                                       str(tmp_path / "s.html"), "--answers", str(tmp_path / "a.yaml")])
+    assert result.exit_code == 0, result.output
+    page = (tmp_path / "s.html").read_text(encoding="utf-8")
+    assert "<math" in page and "<b>eve</b>" not in page and "&lt;b&gt;eve&lt;/b&gt;" in page
