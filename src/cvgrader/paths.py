@@ -16,8 +16,8 @@ def bundled(name: str) -> Path:
     return _CHECKOUT / name
 
 
-def assignment_dir(assignment: str = "assignment-1") -> Path:
-    return bundled("exercises") / assignment
-
-
 DEFAULT_ASSIGNMENT = "assignment-1"
+
+
+def assignment_dir(assignment: str = DEFAULT_ASSIGNMENT) -> Path:
+    return bundled("exercises") / assignment

@@ -222,7 +222,7 @@ def _describe(value: object) -> str:
 # --- building the exercise from schema-valid data ---------------------------------------------
 
 _GREEK = {"alpha": "α", "beta": "β", "gamma": "γ", "theta": "θ", "phi": "φ", "lambda": "λ", "sigma": "σ",
-          "omega": "ω", "delta": "δ", "mu": "μ", "pi_": "π"}
+          "omega": "ω", "delta": "δ", "mu": "μ"}
 
 
 def _symbols(raw: Mapping[str, list[str]]) -> dict[str, sympy.Symbol]:

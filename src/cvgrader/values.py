@@ -36,7 +36,7 @@ class Factor:
     def __str__(self) -> str:
         text = self.name
         if self.args:
-            text += "(" + ", ".join(_plain(arg) for arg in self.args) + ")"
+            text += "(" + ", ".join(sympy.sstr(arg) for arg in self.args) + ")"
         if self.transpose:
             text += "^T"
         if self.inverse:
@@ -66,7 +66,3 @@ class Product:
 
     def latex(self) -> str:
         return r"\,".join(factor.latex() for factor in self.factors)
-
-
-def _plain(value: sympy.Expr) -> str:
-    return sympy.sstr(value)
