@@ -102,7 +102,9 @@ def _item(exercise: Exercise, parts: tuple[PartResult, ...]) -> ItemResult:
     wrong = [part for part in parts if part.verdict.status is not Status.CORRECT]
     first = wrong[0] if wrong else parts[0]
     feedback = first.verdict.feedback
-    if first.name is not None and wrong:
+    if status is Status.MISSING:
+        feedback = MISSING_FEEDBACK
+    elif first.name is not None and wrong:
         feedback = f"{first.name}: {feedback}"
     diagnosis = next((part.verdict.diagnosis for part in parts if part.verdict.diagnosis), None)
     return ItemResult(exercise, status, score, exercise.points, feedback, diagnosis, parts)

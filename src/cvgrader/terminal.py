@@ -18,15 +18,14 @@ def _points(value: float) -> str:
 
 def print_results(graded: GradedSubmission, console: Console) -> None:
     who = f" for {graded.student}" if graded.student else ""
-    table = Table(title=f"{graded.assignment}{who}", title_justify="left", expand=False, show_lines=False)
+    table = Table(title=f"{graded.assignment}{who}", title_justify="left", expand=True, show_lines=False)
     table.add_column("id", no_wrap=True)
     table.add_column("status", no_wrap=True)
     table.add_column("score", justify="right", no_wrap=True)
-    table.add_column("feedback", overflow="fold")
+    # One line per exercise, cut to the terminal's width: the whole feedback is in the report.
+    table.add_column("feedback", no_wrap=True, overflow="ellipsis", ratio=1)
     for item in graded.items:
-        feedback = item.feedback.splitlines()[0] if item.feedback else ""
-        if len(feedback) > 160:
-            feedback = feedback[:157] + "..."
+        feedback = " ".join(item.feedback.split())
         table.add_row(item.exercise.id, Text(item.status.value, style=STYLES[item.status]),
                       f"{_points(item.score)}/{_points(item.max_score)}", Text(feedback))
     console.print(table)
