@@ -182,3 +182,21 @@ def test_printed_prompts_are_what_the_assignment_prints():
     assert "Let $f = 10$ be the focal length of a camera and $P = \\left(3, 2, 1\\right)$" in render_prompt(bank["1a"])
     assert "rotating it by $45°$ about the point\n$\\left(2, 2\\right)$" in render_prompt(bank["2d"])
     assert r"$M = R\left(45^\circ\right)\,T\left(1, 2\right)$" in render_prompt(bank["2i"])
+
+
+@pytest.mark.parametrize(("tolerance", "mode", "value", "absolute"), [
+    ("{relative: 0.01}", "relative", 0.01, 1e-9),
+    ("{sigfigs: 3}", "sigfigs", 3, 1e-9),
+    ("{decimals: 2, absolute: 0.001}", "decimals", 2, 0.001),
+    ("{absolute: 0.05}", "absolute", 0.05, 0.05),
+])
+def test_tolerance_settings_load(tmp_path, tolerance, mode, value, absolute):
+    exercise = load_exercise(write(tmp_path, "2d.yaml", GOOD_2D + f"tolerance: {tolerance}\n"))
+    assert (exercise.tolerance.mode.value, exercise.tolerance.value, exercise.tolerance.absolute) == (mode, value, absolute)
+
+
+def test_mistake_names_must_be_unique(tmp_path):
+    spec = GOOD_2D + ("mistakes:\n  - {name: m, feedback: f, formula: [0, 0]}\n"
+                      "  - {name: m, feedback: g, formula: [1, 1]}\n")
+    [problem] = problems_of(write(tmp_path, "2d.yaml", spec))
+    assert "mistakes.1.name: mistake name 'm' is used twice" in problem

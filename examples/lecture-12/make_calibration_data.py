@@ -1,4 +1,4 @@
-"""The calibration data of exercises l12-12 and l12-13: a seeded, noisy view of a two-plane checkerboard.
+"""The calibration data of exercises l12-15 and l12-16: a seeded, noisy view of a two-plane checkerboard.
 
 A known camera, in the lecture's form M = [[-f_x r1 + o_x r3, -f_x T_x + o_x T_z],
 [-f_y r2 + o_y r3, -f_y T_y + o_y T_z], [r3, T_z]], photographs the corners of an L-shaped

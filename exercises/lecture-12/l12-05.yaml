@@ -21,8 +21,8 @@ answer:
       type: choice
       label: is R orthonormal?
       options:
-        - {id: "yes", text: "Yes: each row has length 1 and the rows are mutually perpendicular.", feedback: Check the table of dot products.}
-        - {id: "no", text: "No.", feedback: Check the table of dot products.}
+        - {id: "yes", text: "Yes: each row has length 1 and the rows are mutually perpendicular.", feedback: "Each row · itself is (4 + 1 + 4)/9 = 1 and each pair of rows gives 0: R Rᵀ = I."}
+        - {id: "no", text: "No.", feedback: "Compute the dot products: (4 + 1 + 4)/9 = 1 on the diagonal, 0 off it."}
     inverse: {type: matrix, label: R⁻¹}
     determinant: {type: number, label: det R}
 mistakes:

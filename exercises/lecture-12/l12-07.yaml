@@ -18,7 +18,7 @@ answer:
 mistakes:
   - name: reversed_order
     part: rotation
-    answer: [[0, 0, 1], [1, 0, 0], [0, 1, 0]]
+    answer: "[[0, -sqrt(2)/2, sqrt(2)/2], [0, -sqrt(2)/2, -sqrt(2)/2], [1, 0, 0]]"
     credit: 0.25
     feedback: >-
       That is Rx(α) Ry(β) Rz(γ): the rotations in the opposite order. Rotations do not commute;

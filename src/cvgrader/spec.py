@@ -284,6 +284,11 @@ def _build(data: dict[str, Any], path: Path, kind: Kind, problems: _Collector) -
     tolerance = _tolerance(data.get("tolerance")) if "tolerance" in data else Tolerance()
     single, parts = _answers(data["answer"], kind, problems)
     mistakes = tuple(_mistake(raw, index, kind, parts, problems) for index, raw in enumerate(data.get("mistakes", [])))
+    seen_names: set[str] = set()
+    for index, mistake in enumerate(mistakes):
+        if mistake.name in seen_names:
+            problems.add(("mistakes", index, "name"), f"mistake name {mistake.name!r} is used twice; names must be unique")
+        seen_names.add(mistake.name)
     texts = [(("prompt",), data["prompt"])] + [(("answer", "parts", part, "label"), spec.label)
                                                for part, spec in parts.items() if spec.label]
     for where, text in texts:
@@ -344,7 +349,7 @@ def _printed_numbers_meet_constraints(exercise: Exercise, rules: Any, problems: 
 def _tolerance(raw: Mapping[str, Any] | None) -> Tolerance | None:
     if raw is None:
         return None
-    absolute = float(raw.get("absolute", Tolerance.absolute))
+    absolute = float(raw.get("absolute", Tolerance().absolute))
     for mode in (ToleranceMode.RELATIVE, ToleranceMode.SIGFIGS, ToleranceMode.DECIMALS):
         if mode.value in raw:
             return Tolerance(mode, float(raw[mode.value]), absolute)

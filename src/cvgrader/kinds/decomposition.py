@@ -21,7 +21,7 @@ def _s(value: sympy.Expr) -> sympy.Expr:
         return value
     if value.has(sympy.Float):
         return value.evalf()
-    return sympy.radsimp(sympy.simplify(value))
+    return sympy.radsimp(value)  # exact camera matrices give rationals and square roots: no simplify() needed
 
 
 def _dot(u: sympy.MatrixBase, v: sympy.MatrixBase) -> sympy.Expr:
@@ -69,10 +69,9 @@ _DECOMPOSED = {**{step: "number" for step in STEPS}, "r1": "vector", "r2": "vect
                "R": "matrix", "T": "vector", "centre": "vector"}
 
 
-def _matrix_names(params: Params) -> dict[str, sympy.Expr]:
-    M = params["M"]
-    names = {f"m{i + 1}{j + 1}": M[i, j] for i in range(M.rows) for j in range(M.cols)}
-    found = decompose(M, params.get("origin", "front"))
+def _step_names(found: dict[str, object]) -> dict[str, sympy.Expr]:
+    """Formula names for the steps: scale, sigma, T_x ..., o_x ..., r11 .. r13 (r1), ..., c1 .. c3 (centre)."""
+    names: dict[str, sympy.Expr] = {}
     for step in STEPS:
         value = found[step]
         if isinstance(value, tuple):
@@ -80,6 +79,13 @@ def _matrix_names(params: Params) -> dict[str, sympy.Expr]:
         else:
             names[step] = value
     names.update({f"c{i + 1}": entry for i, entry in enumerate(found["centre"])})
+    return names
+
+
+def _matrix_names(params: Params) -> dict[str, sympy.Expr]:
+    M = params["M"]
+    names = {f"m{i + 1}{j + 1}": M[i, j] for i in range(M.rows) for j in range(M.cols)}
+    names.update(_step_names(decompose(M, params.get("origin", "front"))))
     return names
 
 
@@ -170,8 +176,8 @@ def camera_location(params: Params) -> dict[str, object]:
     depth = _dot(M[2, :], (*params["visible"], 1))
     view = [entry * (1 if depth > 0 else -1) for entry in normal]
     horizontal = sympy.sqrt(view[0] ** 2 + view[1] ** 2)
-    heading = _s(sympy.atan2(view[1], view[0]) * 180 / sympy.pi)
-    tilt = _s(sympy.atan2(view[2], horizontal) * 180 / sympy.pi)
+    heading = sympy.expand(sympy.atan2(view[1], view[0]) * 180 / sympy.pi)
+    tilt = sympy.expand(sympy.atan2(view[2], horizontal) * 180 / sympy.pi)
     return {"centre": C, "normal": normal, "height": C[2], "heading": heading, "tilt": tilt}
 
 
@@ -181,6 +187,8 @@ def camera_location(params: Params) -> dict[str, object]:
             _ORIGIN),
     answer=_DECOMPOSED,
     check=check_correspondences,
+    namespace=lambda params: _step_names(decompose(calibrate(params["world"], params["image"], "a44"),
+                                                   params["origin"])),
 )
 def calibrate_and_decompose(params: Params) -> dict[str, object]:
     """Calibrate by least squares (a44 = 1), then decompose: the camera the correspondences recover."""

@@ -112,5 +112,6 @@ def euler_angles(params: Params) -> dict[str, sympy.ImmutableMatrix]:
     R = rotation3("z", gamma) * rotation3("y", beta) * rotation3("x", alpha)
     a, b, g = degrees(alpha), degrees(beta), degrees(gamma)
     small = sympy.ImmutableMatrix([[1, -g, b], [g, 1, -a], [-b, a, 1]])
-    return {"rotation": sympy.ImmutableMatrix(R.applyfunc(lambda x: sympy.radsimp(sympy.expand(x)))),
-            "small_angle": small}
+    # Angles such as 1° keep cos(pi/180) as it is: expanding those products costs a spec's whole budget.
+    tidy = (lambda x: x if x.has(sympy.cos, sympy.sin) else sympy.radsimp(sympy.expand(x)))
+    return {"rotation": sympy.ImmutableMatrix(R.applyfunc(tidy)), "small_angle": small}

@@ -1,0 +1,65 @@
+id: l12-12
+title: How many points does calibration need?
+topic: camera calibration
+points: 2
+kind: dlt_point_count
+prompt: |
+  A student marks $n = 5$ points of a calibration object whose world coordinates are known, and
+  finds their image coordinates. With the lecture's least squares ($a_{44} = 1$):
+
+  - `equations`: how many linear equations do the 5 points give?
+  - `unknowns`: how many unknowns are there?
+  - `minimum_points`: the fewest points that can determine the camera;
+  - `enough`: are 5 points enough? `yes` or `no`;
+  - `why`: the reason (the id of one option).
+params:
+  n: 5
+answer:
+  parts:
+    equations: {type: number, label: equations from 5 points}
+    unknowns: {type: number, label: unknowns}
+    minimum_points: {type: number, label: the minimum number of points}
+    enough:
+      type: choice
+      label: are 5 points enough?
+      options:
+        - {id: "yes", text: "Yes.", feedback: "10 equations cannot fix 11 unknowns."}
+        - {id: "no", text: "No.", feedback: "10 equations for 11 unknowns leave a family of solutions."}
+    why:
+      type: choice
+      label: why
+      options:
+        - id: underdetermined
+          text: >-
+            Each point gives two equations (one for x, one for y); the matrix has 12 entries but is
+            known only up to scale, so 11 unknowns remain after a44 = 1, and 2n ≥ 11 needs n ≥ 6.
+          correct: true
+          feedback: Right. Six points give 12 equations for 11 unknowns; more points give a least-squares fit.
+        - id: twelve_unknowns
+          text: >-
+            There are 12 unknowns, so 12 equations are needed: 6 points, and with 5 points the
+            system is homogeneous and has only the zero solution.
+          feedback: >-
+            The homogeneous system C p = 0 always has the solution 0, and any multiple of a solution
+            is one: the scale is free, so only 11 unknowns count (fix a44 = 1).
+        - id: one_per_point
+          text: Each point gives one equation, so at least 11 points are needed.
+          feedback: Each correspondence gives two equations, one from x and one from y.
+mistakes:
+  - name: scale_not_removed
+    part: unknowns
+    formula: "12"
+    credit: 0.25
+    feedback: >-
+      The twelve entries are fixed only up to scale (C p = 0 is homogeneous), so one can be set:
+      a44 = 1 leaves 11 unknowns.
+  - name: one_equation_per_point
+    part: equations
+    formula: "n"
+    credit: 0
+    feedback: Each correspondence gives two equations, one for x and one for y.
+  - name: half_a_point
+    part: minimum_points
+    formula: "11/2"
+    credit: 0.25
+    feedback: "Points come whole: 2n ≥ 11 needs n ≥ 5.5, so n = 6."
