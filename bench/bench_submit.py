@@ -11,6 +11,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
 import subprocess
 import sys
@@ -46,11 +47,16 @@ def median_time(function, runs: int, setup=lambda: None) -> float:
     return statistics.median(times)
 
 
-def bench_process(runs: int) -> float:
+def bench_process(runs: int, variants: bool = False) -> float:
     with tempfile.TemporaryDirectory() as folder:
-        command = [sys.executable, "-m", "cvgrader", "submit", str(KEY), "--report", f"{folder}/report.html"]
-        env = {"PYTHONPATH": str(ROOT / "src"), "PATH": "/usr/bin:/bin"}
-        run = lambda: subprocess.run(command, check=True, capture_output=True, env=env)  # noqa: E731
+        answers = KEY
+        if variants:  # a course with variants on: the key graded as one student's (mostly wrong) answers
+            Path(folder, "cvgrade.toml").write_text('[variants]\nenabled = true\nsecret = "bench-secret-0123456789"\n')
+            answers = Path(folder, "answers.yaml")
+            answers.write_text(KEY.read_text(encoding="utf-8").replace("student: answer-key", "student: alice"))
+        command = [sys.executable, "-m", "cvgrader", "submit", str(answers), "--report", f"{folder}/report.html"]
+        env = {"PYTHONPATH": str(ROOT / "src"), "PATH": "/usr/bin:/bin", "HOME": os.environ.get("HOME", folder)}
+        run = lambda: subprocess.run(command, check=True, capture_output=True, env=env, cwd=folder)  # noqa: E731
         run()  # warm the file-system cache and .pyc files, as a second run by a student would be
         return median_time(run, runs)
 
@@ -85,6 +91,8 @@ def main() -> None:
 
     process = bench_process(args.runs)
     print(f"cvgrade submit, full assignment, new process: median {process * 1000:.0f} ms over {args.runs} runs")
+    with_variants = bench_process(args.runs, variants=True)
+    print(f"the same with variants on (one student's own numbers): median {with_variants * 1000:.0f} ms")
 
     rows = numeric_answers()
     solutions = {exercise.id: solve(exercise) for exercise, *_ in rows}
@@ -111,10 +119,16 @@ def main() -> None:
     def cold():
         sympy.core.cache.clear_cache()
         numeric.cache_clear()
-    ours_time = median_time(ours, args.runs, setup=cold)
-    base_time = median_time(baseline, args.runs, setup=cold)
-    print(f"checking {len(rows)} answers ({len(pairs)} entries): cvgrader median {ours_time * 1000:.1f} ms, "
-          f"parse_expr+simplify baseline median {base_time * 1000:.1f} ms, ratio {base_time / ours_time:.1f}x")
+    # Interleaved, so a noisy neighbour slows both sides alike; the ratio is the median of pairs.
+    ours_times, base_times = [], []
+    for _ in range(args.runs):
+        ours_times.append(median_time(ours, 1, setup=cold))
+        base_times.append(median_time(baseline, 1, setup=cold))
+    ratios = [b / o for o, b in zip(ours_times, base_times)]
+    print(f"checking {len(rows)} answers ({len(pairs)} entries): cvgrader median "
+          f"{statistics.median(ours_times) * 1000:.1f} ms, parse_expr+simplify baseline median "
+          f"{statistics.median(base_times) * 1000:.1f} ms; ratio median {statistics.median(ratios):.1f}x "
+          f"(range {min(ratios):.1f}x to {max(ratios):.1f}x over {args.runs} interleaved pairs)")
 
 
 if __name__ == "__main__":

@@ -16,6 +16,11 @@ from pathlib import Path
 from . import __version__
 from .engine import Solution, remember, solve
 from .model import Exercise
+from .variants import Template, cached_template, remember_template
+
+
+def _varies(exercise: Exercise) -> bool:
+    return exercise.variants is not None and exercise.variants.varies
 
 _PACKAGE = Path(__file__).resolve().parent
 
@@ -49,12 +54,14 @@ def load(folder: Path) -> list[Exercise] | None:
     try:
         data = (directory / f"{fingerprint(folder)}.pickle").read_bytes()
         # Only this user's own cache directory (mode 0700) is read, written by cvgrader itself.
-        pairs: list[tuple[Exercise, Solution]] = pickle.loads(data)
+        entries: list[tuple[Exercise, Solution, Template | None]] = pickle.loads(data)
     except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError, TypeError, ValueError):
         return None
-    for exercise, solution in pairs:
+    for exercise, solution, template in entries:
         remember(exercise, solution)
-    return [exercise for exercise, _ in pairs]
+        if template is not None:
+            remember_template(exercise, template)
+    return [exercise for exercise, _, _ in entries]
 
 
 def store(folder: Path, exercises: list[Exercise]) -> None:
@@ -63,7 +70,11 @@ def store(folder: Path, exercises: list[Exercise]) -> None:
         return
     try:
         directory.mkdir(parents=True, exist_ok=True, mode=0o700)
-        data = pickle.dumps([(exercise, solve(exercise)) for exercise in exercises], protocol=pickle.HIGHEST_PROTOCOL)
+        # Templates (each varying spec solved once with symbols) cost more than the rest together,
+        # and every graded student of a course with variants needs all of them.
+        entries = [(exercise, solve(exercise), cached_template(exercise) if _varies(exercise) else None)
+                   for exercise in exercises]
+        data = pickle.dumps(entries, protocol=pickle.HIGHEST_PROTOCOL)
         with tempfile.NamedTemporaryFile(dir=directory, delete=False, suffix=".tmp") as handle:
             handle.write(data)
         os.replace(handle.name, directory / f"{fingerprint(folder)}.pickle")  # atomic: readers never see half a file

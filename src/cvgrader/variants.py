@@ -198,6 +198,12 @@ def cached_template(exercise: Exercise) -> Template:
     return found[1]
 
 
+def remember_template(exercise: Exercise, template: Template) -> None:
+    """Record a template read back from the bank cache for this loaded exercise."""
+    template.exercise = exercise
+    _TEMPLATES[id(exercise)] = (exercise, template)
+
+
 def for_student(exercise: Exercise, student: str | None, secret: str | None) -> Variant:
     """The variant a student gets: their own numbers when a secret is given and the spec varies."""
     if student is None or secret is None or exercise.variants is None or not exercise.variants.varies:
