@@ -55,3 +55,13 @@ def test_the_cache_can_be_turned_off(bank, tmp_path, monkeypatch):
     monkeypatch.setenv("CVGRADER_NO_CACHE", "1")
     api.load_assignment(exercises=bank)
     assert not (tmp_path / "cache").exists()
+
+
+def test_variants_from_cached_templates_equal_fresh_ones(bank):
+    from cvgrader.variants import for_student
+
+    fresh = [for_student(e, "alice", "a-secret-of-sixteen+") for e in api.load_assignment(exercises=bank)]
+    cached = [for_student(e, "alice", "a-secret-of-sixteen+") for e in api.load_assignment(exercises=bank)]
+    assert [v.drawn for v in cached] == [v.drawn for v in fresh]
+    assert [v.solution.expected for v in cached] == [v.solution.expected for v in fresh]
+    assert sum(bool(v.drawn) for v in cached) >= 15
