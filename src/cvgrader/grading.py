@@ -31,8 +31,29 @@ def grade_submission(exercises: Sequence[Exercise], answers: Mapping[str, Any], 
 
 
 def right_for(exercise: Exercise, raw: Any, solution: Solution) -> bool:
-    """Whether an answer is fully right against some variant's solution (another student's, say)."""
-    return raw is not None and grade_exercise(exercise, raw, solution).status is Status.CORRECT
+    """Whether an answer is fully right against some variant's solution (another student's, say).
+
+    Reads and compares only, with no diagnosis: it runs for every wrong answer against a whole roster.
+    """
+    if raw is None:
+        return False
+    specs = exercise.answer_specs()
+    if exercise.has_parts and not isinstance(raw, Mapping):
+        return False
+    for name, spec in specs.items():
+        if spec.type == "text":
+            continue  # a person grades it, and it is the same question for everyone
+        part_raw = raw if name is None else raw.get(name)
+        if part_raw is None:
+            return False
+        answer_type = ANSWER_TYPES[spec.type]
+        expected = solution.part(name)
+        context = Context(exercise=exercise, spec=spec, part=name, expected=expected,
+                          tolerance=spec.tolerance or exercise.tolerance)
+        value = answer_type.read(part_raw, context)
+        if isinstance(value, FormatFailure) or not answer_type.match(value, expected, context).equal:
+            return False
+    return True
 
 
 def grade_exercise(exercise: Exercise, raw: Any, solution: Solution) -> ItemResult:
