@@ -97,11 +97,19 @@ def test_each_students_own_key_scores_full_marks_and_another_students_does_not(c
     assert any(item.get("matches_variant_of") == ["bob"] for item in as_json)
 
 
-def test_the_report_and_table_do_not_name_other_students(course, tmp_path):
+def test_the_report_shows_the_students_own_numbers_and_names_no_other_student(course, tmp_path):
     bob_key = answers_from_key(api.key(student="bob"))
     report = tmp_path / "r.html"
-    api.submit(answers=write_answers(tmp_path / "copied.yaml", "alice", bob_key), report=report)
-    assert "bob" not in report.read_text(encoding="utf-8")
+    result = CliRunner().invoke(main, ["submit", str(write_answers(tmp_path / "copied.yaml", "alice", bob_key)),
+                                       "--report", str(report)])
+    assert result.exit_code == 0 and "bob" not in result.output
+    page = report.read_text(encoding="utf-8")
+    assert "bob" not in page
+    from cvgrader.report.mathml import markdown_to_html
+
+    alice_1a = next(entry for entry in api.key(student="alice") if entry.exercise.id == "1a")
+    f = alice_1a.drawn["f"]
+    assert markdown_to_html(f"$f = {f}$").split("<math")[1].split("</math>")[0] in page
 
 
 def test_constraints_hold_and_mistakes_stay_distinguishable_over_many_samples():
