@@ -188,3 +188,10 @@ def test_sheet_as_html_has_math_and_escapes_the_student_id(course, tmp_path):
     assert result.exit_code == 0, result.output
     page = (tmp_path / "s.html").read_text(encoding="utf-8")
     assert "<math" in page and "<b>eve</b>" not in page and "&lt;b&gt;eve&lt;/b&gt;" in page
+
+
+def test_a_student_id_not_on_the_roster_is_warned_about(course, tmp_path):
+    graded = api.submit(answers=write_answers(tmp_path / "a.yaml", "alcie", {"1a": [1, 2]}))
+    assert any("'alcie' is not on the class roster" in warning for warning in graded.warnings)
+    graded = api.submit(answers=write_answers(tmp_path / "b.yaml", "alice", {"1a": [1, 2]}))
+    assert not any("roster" in warning for warning in graded.warnings)

@@ -166,6 +166,11 @@ def submit(*, answers: Path, exercises: Path | None = None, report: Path | None 
                               solutions={v.exercise.id: v.solution for v in mine})
     if course.variants and course.roster:
         graded = _note_other_variants(graded, answers_file.answers, bank, course)
+        if answers_file.student not in course.roster:
+            # A mistyped id draws someone else's numbers: every answer would look wrong.
+            graded = dataclasses.replace(graded, warnings=(*graded.warnings, (
+                f"The student id {answers_file.student!r} is not on the class roster, so these numbers may not "
+                "be the ones on your sheet; check the student: line of your answers file.")))
     if report is not None:
         from .report.html import render_html  # Markdown and MathML rendering load only when a report is asked for
 
