@@ -4,7 +4,7 @@ topic: 3D transformations
 points: 2
 kind: translation_3d
 prompt: |
-  A point $(x_1, y_1, z_1)$ is translated by $d_x = 2$, $d_y = -3$, $d_z = 5$ to
+  A point $(x_1, y_1, z_1)$ is translated by $(d_x, d_y, d_z) = {{t}}$ to
   $(x_2, y_2, z_2)$. In homogeneous coordinates (column vectors $(x, y, z, 1)$) write
 
   - `matrix`: the $4 \times 4$ translation matrix $T$ with $(x_2, y_2, z_2, 1)^T = T\,(x_1, y_1, z_1, 1)^T$;
@@ -25,3 +25,6 @@ mistakes:
     feedback: >-
       That is T itself. The inverse moves the point back: it translates by −dx, −dy, −dz, and
       T⁻¹ T = I.
+variants:
+  draw:
+    t: {each: {range: [-6, 6], exclude: [0]}, length: 3}

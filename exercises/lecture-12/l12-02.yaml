@@ -4,7 +4,7 @@ topic: 3D transformations
 points: 2
 kind: scaling_3d
 prompt: |
-  A point is scaled about the origin by $S_x = 2$, $S_y = 4$, $S_z = 1/2$. In homogeneous
+  A point is scaled about the origin by $(S_x, S_y, S_z) = {{s}}$. In homogeneous
   coordinates write
 
   - `matrix`: the $4 \times 4$ scaling matrix $S$;
@@ -30,3 +30,7 @@ mistakes:
     formula: [[s1, 0, 0, 0], [0, s2, 0, 0], [0, 0, s3, 0], [0, 0, 0, 1]]
     credit: 0
     feedback: That is S itself. Its inverse divides by each factor instead of multiplying.
+variants:
+  draw:
+    # no factor of 1 or -1: then S is its own inverse and inverse_is_itself would be right
+    s: {each: {choices: [2, 3, 4, 5, "1/2", "1/3", "1/4", "1/5"]}, length: 3}

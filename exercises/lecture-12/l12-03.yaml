@@ -4,7 +4,7 @@ topic: 3D transformations
 points: 2
 kind: rotation_3d
 prompt: |
-  A point is rotated about the $z$ axis by $\theta = 30°$, counter-clockwise (looking down the
+  A point is rotated about the $z$ axis by $\theta = {{angle}}°$, counter-clockwise (looking down the
   $z$ axis towards the origin, $x$ turns towards $y$). In homogeneous coordinates write
 
   - `matrix`: the $4 \times 4$ rotation matrix $R_\theta$;
@@ -23,15 +23,18 @@ answer:
 mistakes:
   - name: clockwise_rotation
     part: matrix
-    params: {angle: -30}
+    params: {angle: "-angle"}
     credit: 0.25
     feedback: >-
-      This is the transpose: a rotation by −30° (clockwise). Counter-clockwise about z the first
+      This is the transpose: a rotation by −θ (clockwise). Counter-clockwise about z the first
       row is (cos θ, −sin θ, 0, 0) and the second (sin θ, cos θ, 0, 0).
   - name: inverse_not_transposed
     part: inverse
-    params: {angle: -30}
+    params: {angle: "-angle"}
     credit: 0
     feedback: >-
       That is R_θ itself. Its inverse turns back by −θ, which is the transpose: the rows of R_θ
       become its columns, and R_θᵀ R_θ = I because cos²θ + sin²θ = 1.
+variants:
+  draw:
+    angle: {family: readable_angles}

@@ -4,7 +4,7 @@ topic: 3D transformations
 points: 2
 kind: rotation_3d
 prompt: |
-  Rotate about the $y$ axis by $\beta = 45°$, counter-clockwise looking down the $y$ axis towards
+  Rotate about the $y$ axis by $\beta = {{angle}}°$, counter-clockwise looking down the $y$ axis towards
   the origin (so $z$ turns towards $x$). In homogeneous coordinates write
 
   - `matrix`: the $4 \times 4$ rotation matrix $R_\beta$;
@@ -21,7 +21,7 @@ answer:
 mistakes:
   - name: sign_pattern_of_x_and_z
     part: matrix
-    params: {angle: -45}
+    params: {angle: "-angle"}
     credit: 0.25
     feedback: >-
       You used the sign pattern of the rotations about x and z, which here gives the clockwise
@@ -29,6 +29,9 @@ mistakes:
       and the third (−sin β, 0, cos β, 0).
   - name: inverse_not_transposed
     part: inverse
-    params: {angle: -45}
+    params: {angle: "-angle"}
     credit: 0
     feedback: That is the rotation itself. Its inverse is its transpose, the rotation by −β.
+variants:
+  draw:
+    angle: {family: readable_angles}

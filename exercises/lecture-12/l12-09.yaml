@@ -9,7 +9,7 @@ prompt: |
   With homogeneous coordinates $(kX, kY, kZ, k)$ this becomes a $4 \times 4$ matrix, the identity
   except for its last row.
 
-  Let $f = 50$ and $W = (100, 200, 1050)$. Give
+  Let $f = {{f}}$ and $W = {{P}}$. Give
 
   - `matrix`: the perspective matrix $P$ (its last row holds $-1/f$);
   - `homogeneous`: $C_h = P\,(X, Y, Z, 1)^T$, four entries (any nonzero multiple is accepted);
@@ -36,10 +36,18 @@ mistakes:
     credit: 0.25
     feedback: >-
       The image of a point beyond the lens is inverted: ch4 = 1 − Z/f is negative here, and
-      x = fX/(f − Z) comes out negative.
+      x = fX/(f − Z) has the opposite sign of X.
   - name: plus_one_over_f
     part: matrix
     formula: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, "1/f", 1]]
     credit: 0.25
     feedback: >-
       The last row is (0, 0, −1/f, 1), so that ch4 = k − kZ/f and x = kX/(k − kZ/f) = fX/(f − Z).
+variants:
+  draw:
+    f: {choices: [10, 20, 25, 40, 50]}
+    P: {entries: [{range: [-300, 300], step: 50, exclude: [0]}, {range: [-300, 300], step: 50, exclude: [0]},
+                  {range: [100, 1200], step: 50}]}
+  constraints:
+    - positive: "Z - f"       # beyond the lens, as printed: the image is inverted
+    - nonzero: "2*Z - f"      # at Z = f/2, fX/Z = fX/(f − Z) and pinhole_without_lens_offset would be right

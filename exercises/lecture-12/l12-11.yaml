@@ -7,7 +7,7 @@ prompt: |
   In the lecture's calibration a world point $(X, Y, Z)$ and its image $(x, y)$ give
   $c_{h1} - x\,c_{h4} = 0$ and $c_{h2} - y\,c_{h4} = 0$, two linear equations in the twelve
   unknowns $p = (a_{11}, a_{12}, a_{13}, a_{14}, a_{21}, \dots, a_{24}, a_{41}, \dots, a_{44})$.
-  For the world point $(2, 1, 3)$ imaged at $(4, 5)$ give
+  For the world point ${{world}}$ imaged at ${{image}}$ give
 
   - `homogeneous`: the two rows this correspondence adds to $C p = 0$ (a $2 \times 12$ matrix,
     columns in the order of $p$);
@@ -37,3 +37,7 @@ mistakes:
     feedback: >-
       With a44 = 1 the term −x·a44 = −x is known and moves to the right-hand side as +x: the
       right side is b = (x, y), not (−x, −y).
+variants:
+  draw:
+    world: {each: {range: [-5, 5], exclude: [0]}, length: 3}
+    image: {each: {range: [-6, 6], exclude: [0]}, length: 2}   # x = y = 0 would hide both sign mistakes

@@ -4,27 +4,27 @@ topic: camera calibration
 points: 2
 kind: dlt_point_count
 prompt: |
-  A student marks $n = 5$ points of a calibration object whose world coordinates are known, and
+  A student marks $n = {{n}}$ points of a calibration object whose world coordinates are known, and
   finds their image coordinates. With the lecture's least squares ($a_{44} = 1$):
 
-  - `equations`: how many linear equations do the 5 points give?
+  - `equations`: how many linear equations do the {{n}} points give?
   - `unknowns`: how many unknowns are there?
   - `minimum_points`: the fewest points that can determine the camera;
-  - `enough`: are 5 points enough? `yes` or `no`;
+  - `enough`: are {{n}} points enough? `yes` or `no`;
   - `why`: the reason (the id of one option).
 params:
   n: 5
 answer:
   parts:
-    equations: {type: number, label: equations from 5 points}
+    equations: {type: number, label: "equations from {{n}} points"}
     unknowns: {type: number, label: unknowns}
     minimum_points: {type: number, label: the minimum number of points}
     enough:
       type: choice
-      label: are 5 points enough?
+      label: "are {{n}} points enough?"
       options:
-        - {id: "yes", text: "Yes.", feedback: "10 equations cannot fix 11 unknowns."}
-        - {id: "no", text: "No.", feedback: "10 equations for 11 unknowns leave a family of solutions."}
+        - {id: "yes", text: "Yes.", feedback: "Enough only when the 2n equations reach the 11 unknowns: n ≥ 6."}
+        - {id: "no", text: "No.", feedback: "Fewer than 11 equations leave a family of solutions; 2n ≥ 11 needs n ≥ 6."}
     why:
       type: choice
       label: why
@@ -63,3 +63,6 @@ mistakes:
     formula: "11/2"
     credit: 0.25
     feedback: "Points come whole: 2n ≥ 11 needs n ≥ 5.5, so n = 6."
+variants:
+  draw:
+    n: {choices: [3, 4, 5, 7, 8, 9, 10]}

@@ -31,3 +31,4 @@ mistakes:
     feedback: >-
       You solved for the 11 unknowns but left a44 out of the matrix. It was fixed, not dropped:
       a44 = 1 belongs in the last entry.
+variants: {fixed: true}  # a data set: the cube's eight correspondences are the question, and l12-14 reuses them

@@ -29,3 +29,4 @@ mistakes:
     feedback: >-
       −p is as much a unit-norm solution as p (the singular vector's sign is arbitrary); the
       question asked for the one with a44 > 0.
+variants: {fixed: true}  # the data set of l12-13, which this question refers to; drawn here it would no longer be that cube

@@ -215,3 +215,4 @@ mistakes:
     feedback: >-
       You solved for the 11 unknowns but left a44 out of the matrix. It was fixed, not dropped:
       a44 = 1 belongs in the last entry.
+variants: {fixed: true}  # generated data: 60 correspondences with 0.5 px noise, the tolerance set by that noise

@@ -239,3 +239,4 @@ mistakes:
     credit: 0.25
     feedback: >-
       q1·q1 = f_x² + o_x², so f_x = sqrt(q1·q1 − o_x²): subtract o_x² before taking the root.
+variants: {fixed: true}  # generated data (the same noisy checkerboard as l12-15), tolerances set by its noise

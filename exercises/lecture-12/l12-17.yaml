@@ -5,8 +5,8 @@ points: 2
 kind: camera_centre_from_pose
 prompt: |
   A camera's extrinsic parameters map world to camera coordinates by $P_c = R\,P_w + T$ with
-  $R = \frac{1}{3}\begin{bmatrix} 2 & -1 & 2 \\ 2 & 2 & -1 \\ -1 & 2 & 2 \end{bmatrix}$ and
-  $T = (30, -60, 900)$ (mm). Where is the camera's centre in world coordinates? Write it as
+  $R = {{R}}$ and
+  $T = {{T}}$ (mm). Where is the camera's centre in world coordinates? Write it as
   `[X, Y, Z]`.
 params:
   R: [["2/3", "-1/3", "2/3"], ["2/3", "2/3", "-1/3"], ["-1/3", "2/3", "2/3"]]
@@ -26,8 +26,21 @@ mistakes:
     feedback: >-
       −T would be the centre only if R were the identity. Undo the rotation too: C = −Rᵀ T.
   - name: transposed_rotation
-    params: {R: [["2/3", "2/3", "-1/3"], ["-1/3", "2/3", "2/3"], ["2/3", "-1/3", "2/3"]]}
+    params: {R: [[R11, R21, R31], [R12, R22, R32], [R13, R23, R33]]}   # Rᵀ in place of R
     credit: 0.25
     feedback: >-
       You multiplied by R where its inverse is needed: C = −R⁻¹ T, and for a rotation R⁻¹ = Rᵀ
       (you computed −R T).
+variants:
+  draw:
+    # exact rotations with entries in thirds, none symmetric (a half turn has R = Rᵀ, hiding transposed_rotation)
+    R: {choices: [[["2/3", "-1/3", "2/3"], ["2/3", "2/3", "-1/3"], ["-1/3", "2/3", "2/3"]],
+                  [["2/3", "2/3", "-1/3"], ["-1/3", "2/3", "2/3"], ["2/3", "-1/3", "2/3"]],
+                  [["2/3", "-2/3", "-1/3"], ["2/3", "1/3", "2/3"], ["-1/3", "-2/3", "2/3"]],
+                  [["1/3", "2/3", "2/3"], ["-2/3", "2/3", "-1/3"], ["-2/3", "-1/3", "2/3"]]]}
+    T: {entries: [{range: [-90, 90], step: 30, exclude: [0]}, {range: [-90, 90], step: 30, exclude: [0]},
+                  {range: [300, 1200], step: 30}]}   # multiples of 30, so C = −Rᵀ T is whole millimetres
+  constraints:
+    # T off the rotation axis, (R − Rᵀ) T ≠ 0: on it Rᵀ T = R T = T, and rotation_not_undone and
+    # transposed_rotation would both give the right centre
+    - positive: "((R12 - R21)*T2 + (R13 - R31)*T3)^2 + ((R21 - R12)*T1 + (R23 - R32)*T3)^2 + ((R31 - R13)*T1 + (R32 - R23)*T2)^2"

@@ -6,7 +6,7 @@ kind: camera_location
 prompt: |
   A calibration gave the camera matrix (rows $a_1$, $a_2$, $a_4$ of the lecture's $A$, known up
   to scale)
-  $$M = \begin{bmatrix} 1920 & -1440 & 960 & -792000 \\ 1440 & 720 & -1080 & -756000 \\ 1 & -2 & -2 & -2700 \end{bmatrix}.$$
+  $$M = {{M}}.$$
 
   - `centre`: where is the camera? Every back-projected ray passes through the camera centre,
     so it is the point where they meet: the null space of $M$, $M\,(X, Y, Z, 1)^T = 0$. Write
@@ -24,10 +24,13 @@ answer:
 mistakes:
   - name: centre_given_as_translation
     part: centre
-    answer: [30, -60, 900]
+    # T of M = γ M_int [R | T] with the world origin in front (T_z > 0), by the steps of l12-19
+    formula: ["a44/abs(a44)*((a11*a41 + a12*a42 + a13*a43)*a44/(a41^2 + a42^2 + a43^2) - a14)/sqrt(a11^2 + a12^2 + a13^2 - (a11*a41 + a12*a42 + a13*a43)^2/(a41^2 + a42^2 + a43^2))",
+              "a44/abs(a44)*((a21*a41 + a22*a42 + a23*a43)*a44/(a41^2 + a42^2 + a43^2) - a24)/sqrt(a21^2 + a22^2 + a23^2 - (a21*a41 + a22*a42 + a23*a43)^2/(a41^2 + a42^2 + a43^2))",
+              "abs(a44)/sqrt(a41^2 + a42^2 + a43^2)"]
     credit: 0
     feedback: >-
-      (30, −60, 900) is the translation T of M = M_int [R | T]: the world origin in camera
+      That is the translation T of M = M_int [R | T]: the world origin in camera
       coordinates. The camera centre is where M (X, Y, Z, 1) = 0, which is C = −Rᵀ T.
   - name: fourth_column
     part: centre
@@ -42,3 +45,13 @@ mistakes:
     feedback: >-
       The image goes to infinity where ch4 = 0, and ch4 comes from the last row: the normal is
       (a41, a42, a43).
+variants:
+  draw:
+    # four consistent cameras γ M_int [R | T] (γ = ±3, R in thirds, T in multiples of 30), so every
+    # step comes out exact: the printed one (f = 800, 600; o = 320, 240; T = (30, −60, 900); γ = −3),
+    # (800, 800; 400, 300; (−60, 30, 1200); 3), (640, 480; 320, 240; (90, 60, 600); −3) and
+    # (1000, 900; 512, 384; (−30, −90, 1500); 3)
+    M: {choices: [[[1920, -1440, 960, -792000], [1440, 720, -1080, -756000], [1, -2, -2, -2700]],
+                  [[-800, -2000, 1600, 1584000], [1400, -1900, -1000, 1008000], [2, -1, 2, 3600]],
+                  [[1600, -640, -1280, -403200], [1200, 960, 480, -345600], [1, 2, -2, -1800]],
+                  [[-2024, -2512, -976, 2394000], [1032, -2184, 1668, 1971000], [-2, -1, 2, 4500]]]}

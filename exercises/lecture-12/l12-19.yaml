@@ -8,7 +8,7 @@ prompt: |
   with $f_x = f/s_x$, $f_y = f/s_y$ the camera matrix is
   $$M = \begin{bmatrix} -f_x r_1^T + o_x r_3^T & -f_x T_x + o_x T_z \\ -f_y r_2^T + o_y r_3^T & -f_y T_y + o_y T_z \\ r_3^T & T_z \end{bmatrix}$$
   ($r_i^T$ the rows of $R$). A calibration recovered it up to a factor $\gamma$:
-  $$\hat M = \begin{bmatrix} 1920 & -1440 & 960 & -792000 \\ 1440 & 720 & -1080 & -756000 \\ 1 & -2 & -2 & -2700 \end{bmatrix} = \gamma M.$$
+  $$\hat M = {{M}} = \gamma M.$$
   The world origin is in front of the camera ($T_z > 0$). Write $q_1, q_2, q_3$ for the first
   three entries of the rows of $\hat M / |\gamma|$. Give the steps:
 
@@ -44,49 +44,56 @@ mistakes:
     credit: 0
     feedback: >-
       Your sign σ is wrong. T_z = σ m34 must be positive, since the world origin is in front of
-      the camera; here m34 < 0, so σ = −1, and it multiplies T_z, r3, r1, r2, T_x and T_y.
+      the camera: σ is the sign of m34 (for the printed M̂, m34 < 0 and σ = −1), and it multiplies T_z,
+      r3, r1, r2, T_x and T_y.
   - name: sigma_wrong_T_z
     part: T_z
     params: {origin: behind}
     credit: 0
     feedback: >-
       Your sign σ is wrong. T_z = σ m34 must be positive, since the world origin is in front of
-      the camera; here m34 < 0, so σ = −1, and it multiplies T_z, r3, r1, r2, T_x and T_y.
+      the camera: σ is the sign of m34 (for the printed M̂, m34 < 0 and σ = −1), and it multiplies T_z,
+      r3, r1, r2, T_x and T_y.
   - name: sigma_wrong_r3
     part: r3
     params: {origin: behind}
     credit: 0
     feedback: >-
       Your sign σ is wrong. T_z = σ m34 must be positive, since the world origin is in front of
-      the camera; here m34 < 0, so σ = −1, and it multiplies T_z, r3, r1, r2, T_x and T_y.
+      the camera: σ is the sign of m34 (for the printed M̂, m34 < 0 and σ = −1), and it multiplies T_z,
+      r3, r1, r2, T_x and T_y.
   - name: sigma_wrong_r1
     part: r1
     params: {origin: behind}
     credit: 0
     feedback: >-
       Your sign σ is wrong. T_z = σ m34 must be positive, since the world origin is in front of
-      the camera; here m34 < 0, so σ = −1, and it multiplies T_z, r3, r1, r2, T_x and T_y.
+      the camera: σ is the sign of m34 (for the printed M̂, m34 < 0 and σ = −1), and it multiplies T_z,
+      r3, r1, r2, T_x and T_y.
   - name: sigma_wrong_r2
     part: r2
     params: {origin: behind}
     credit: 0
     feedback: >-
       Your sign σ is wrong. T_z = σ m34 must be positive, since the world origin is in front of
-      the camera; here m34 < 0, so σ = −1, and it multiplies T_z, r3, r1, r2, T_x and T_y.
+      the camera: σ is the sign of m34 (for the printed M̂, m34 < 0 and σ = −1), and it multiplies T_z,
+      r3, r1, r2, T_x and T_y.
   - name: sigma_wrong_T_x
     part: T_x
     params: {origin: behind}
     credit: 0
     feedback: >-
       Your sign σ is wrong. T_z = σ m34 must be positive, since the world origin is in front of
-      the camera; here m34 < 0, so σ = −1, and it multiplies T_z, r3, r1, r2, T_x and T_y.
+      the camera: σ is the sign of m34 (for the printed M̂, m34 < 0 and σ = −1), and it multiplies T_z,
+      r3, r1, r2, T_x and T_y.
   - name: sigma_wrong_T_y
     part: T_y
     params: {origin: behind}
     credit: 0
     feedback: >-
       Your sign σ is wrong. T_z = σ m34 must be positive, since the world origin is in front of
-      the camera; here m34 < 0, so σ = −1, and it multiplies T_z, r3, r1, r2, T_x and T_y.
+      the camera: σ is the sign of m34 (for the printed M̂, m34 < 0 and σ = −1), and it multiplies T_z,
+      r3, r1, r2, T_x and T_y.
   - name: scale_squared
     part: scale
     formula: "scale^2"
@@ -114,3 +121,13 @@ mistakes:
     formula: "sqrt(f_y^2 + o_y^2)"
     credit: 0.25
     feedback: "q2·q2 = f_y² + o_y²: subtract o_y² before taking the root."
+variants:
+  draw:
+    # four consistent cameras γ M_int [R | T] (γ = ±3, R in thirds, T in multiples of 30), so every
+    # step comes out exact: the printed one (f = 800, 600; o = 320, 240; T = (30, −60, 900); γ = −3),
+    # (800, 800; 400, 300; (−60, 30, 1200); 3), (640, 480; 320, 240; (90, 60, 600); −3) and
+    # (1000, 900; 512, 384; (−30, −90, 1500); 3)
+    M: {choices: [[[1920, -1440, 960, -792000], [1440, 720, -1080, -756000], [1, -2, -2, -2700]],
+                  [[-800, -2000, 1600, 1584000], [1400, -1900, -1000, 1008000], [2, -1, 2, 3600]],
+                  [[1600, -640, -1280, -403200], [1200, 960, 480, -345600], [1, 2, -2, -1800]],
+                  [[-2024, -2512, -976, 2394000], [1032, -2184, 1668, 1971000], [-2, -1, 2, 4500]]]}

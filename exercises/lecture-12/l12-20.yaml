@@ -4,10 +4,10 @@ topic: camera calibration
 points: 3
 kind: compose_camera
 prompt: |
-  A camera has focal length $f = 16$ mm and pixels $s_x = 0.02$ mm wide and $s_y = 0.025$ mm
-  high; the image centre is $(o_x, o_y) = (320, 240)$ pixels. Its pose is $P_c = R\,P_w + T$
-  with $R = \begin{bmatrix} 1 & 0 & 0 \\ 0 & 0 & -1 \\ 0 & 1 & 0 \end{bmatrix}$ and
-  $T = (0, 100, 500)$ mm. With the lecture's $x_{im} = -x/s_x + o_x$, $y_{im} = -y/s_y + o_y$ give
+  A camera has focal length $f = {{f}}$ mm and pixels $s_x = 0.02$ mm wide and $s_y = 0.025$ mm
+  high; the image centre is $(o_x, o_y) = ({{o_x}}, {{o_y}})$ pixels. Its pose is $P_c = R\,P_w + T$
+  with $R = {{R}}$ and
+  $T = {{T}}$ mm. With the lecture's $x_{im} = -x/s_x + o_x$, $y_{im} = -y/s_y + o_y$ give
 
   - `f_x`, `f_y`: the focal length in pixels along x and along y;
   - `M_int`: $\begin{bmatrix} -f_x & 0 & o_x \\ 0 & -f_y & o_y \\ 0 & 0 & 1 \end{bmatrix}$ with these numbers;
@@ -54,7 +54,16 @@ mistakes:
       −f_y (OpenCV's K has +f_x, +f_y because its image axes point the other way).
   - name: transposed_rotation
     part: M
-    params: {R: [[1, 0, 0], [0, 0, 1], [0, -1, 0]]}
+    params: {R: [[R11, R21, R31], [R12, R22, R32], [R13, R23, R33]]}   # Rᵀ in place of R
     credit: 0.25
     feedback: >-
       You used Rᵀ: [R | T] takes world to camera coordinates, with the rows of R as given.
+variants:
+  draw:
+    f: {choices: [8, 12, 16, 20, 24]}   # mm; with the fixed pixel sizes f_x = 50 f and f_y = 40 f
+    o_x: {choices: [320, 400, 512]}
+    o_y: {choices: [240, 300, 384]}
+    # quarter turns that keep M in integers; none symmetric, or transposed_rotation would be right
+    R: {choices: [[[1, 0, 0], [0, 0, -1], [0, 1, 0]], [[1, 0, 0], [0, 0, 1], [0, -1, 0]],
+                  [[0, 0, 1], [1, 0, 0], [0, 1, 0]], [[0, 1, 0], [0, 0, 1], [1, 0, 0]]]}
+    T: {entries: [{range: [-200, 200], step: 50}, {range: [-200, 200], step: 50}, {range: [300, 1000], step: 100}]}

@@ -48,3 +48,4 @@ mistakes:
     formula: ["a14/a44", "a24/a44", "1"]
     credit: 0
     feedback: The camera centre is the null space of M, the point with M (X, Y, Z, 1) = 0.
+variants: {fixed: true}  # the lecture's "where was the camera" matrix (its San Francisco example), and its mistakes are its own angles

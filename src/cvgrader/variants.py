@@ -338,20 +338,23 @@ def check_spec(exercise: Exercise, *, samples: int, secret: str) -> Any:
     for index in range(count):
         student = f"sample-{index:05d}"
         try:
-            mine = for_student(exercise, student, secret)
+            problems += [f"{student}: {problem}" for problem in _problems_of(for_student(exercise, student, secret), rules)]
         except (VariantError, ArithmeticError, ValueError, TypeError) as error:
             problems.append(f"{student}: cannot draw or solve a variant: {error}")
-            continue
-        if rules is not None and not satisfies(mine.exercise, rules):
-            problems.append(f"{student}: the drawn parameters break a constraint: {dict(mine.drawn)}")
-        broken = mine.exercise.kind.check(mine.exercise.params)
-        if broken:
-            problems.append(f"{student}: {broken[0][0]}: {broken[0][1]} ({dict(mine.drawn)})")
-        problems += [f"{student}: {problem}" for problem in _indistinguishable(mine)]
         if len(problems) >= 10:
             problems.append("… (stopped after 10 problems)")
             break
     return VariantCheck(exercise.id, count, tuple(problems))
+
+
+def _problems_of(mine: Variant, rules: VariantRules | None) -> list[str]:
+    problems = []
+    if rules is not None and not satisfies(mine.exercise, rules):
+        problems.append(f"the drawn parameters break a constraint: {dict(mine.drawn)}")
+    broken = mine.exercise.kind.check(mine.exercise.params)
+    if broken:
+        problems.append(f"{broken[0][0]}: {broken[0][1]} ({dict(mine.drawn)})")
+    return problems + _indistinguishable(mine)
 
 
 def _indistinguishable(mine: Variant) -> list[str]:

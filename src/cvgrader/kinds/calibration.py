@@ -223,6 +223,7 @@ def dlt_equations(params: Params) -> dict[str, sympy.ImmutableMatrix]:
     answer={"equations": "number", "unknowns": "number", "minimum_points": "number", "enough": "choice"},
     choice_ids={"enough": ("yes", "no")},
     check=lambda params: [] if params["n"].is_Integer and params["n"] > 0 else [("n", "expected a positive whole number")],
+    symbolic=False,  # `enough` compares n with 6
 )
 def dlt_point_count(params: Params) -> dict[str, object]:
     """2n equations for the 11 unknowns left once a44 = 1: at least 6 points are needed."""
