@@ -195,3 +195,9 @@ def test_a_student_id_not_on_the_roster_is_warned_about(course, tmp_path):
     assert any("'alcie' is not on the class roster" in warning for warning in graded.warnings)
     graded = api.submit(answers=write_answers(tmp_path / "b.yaml", "alice", {"1a": [1, 2]}))
     assert not any("roster" in warning for warning in graded.warnings)
+
+
+def test_the_lecture_set_draws_sound_variants_too():
+    checks = api.check_variants(exercises=api.paths.bundled("exercises") / "lecture-12", samples=30)
+    assert [(check.exercise_id, check.problems) for check in checks if check.problems] == []
+    assert sum(check.samples == 30 for check in checks) >= 15
