@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import sys
-import dataclasses
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -19,8 +19,9 @@ from .spec import Problem, SpecError, display_path, load_exercises
 from .submission import AnswersFileError, read_answers
 from .variants import Variant, for_student
 
-__all__ = ["AnswersFileError", "CourseConfigError", "Sheet", "VariantCheck", "check_variants", "sheet", "KeyEntry", "SpecError", "ValidationResult", "exercise_sets", "key",
-           "load_assignment", "schema", "submit", "validate", "write_json"]
+__all__ = ["AnswersFileError", "CourseConfigError", "KeyEntry", "Sheet", "SpecError", "ValidationResult", "VariantCheck",
+           "check_variants", "exercise_sets", "key", "load_assignment", "schema", "sheet", "student_variants", "submit",
+           "validate", "write_json"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -38,8 +39,9 @@ def exercise_sets(directory: Path | None = None) -> list[Path]:
     root = directory if directory is not None else paths.bundled("exercises")
     if any(root.glob("*.yaml")):
         return [root]
-    return sorted(folder for folder in root.iterdir() if folder.is_dir() and any(folder.glob("*.yaml"))) \
-        if root.is_dir() else [root]
+    if not root.is_dir():
+        return [root]  # load_exercises reports that it holds no specs
+    return sorted(folder for folder in root.iterdir() if folder.is_dir() and any(folder.glob("*.yaml")))
 
 
 def validate(*, exercises: Path | None = None) -> ValidationResult:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Sequence
+from html import escape
 
 from .model import AnswerSpec, Exercise
 from .prompts import render_label, render_prompt
@@ -37,8 +38,6 @@ def sheet_markdown(exercises: Sequence[Exercise], *, student: str, assignment: s
 
 def sheet_html(exercises: Sequence[Exercise], *, student: str, assignment: str) -> str:
     from .report.mathml import markdown_to_html  # the report's converter: MathML, raw HTML escaped
-
-    from html import escape
 
     body = markdown_to_html(sheet_markdown(exercises, student=student, assignment=assignment))
     return (f'<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8"><title>{escape(assignment)}: '
