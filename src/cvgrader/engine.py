@@ -137,19 +137,34 @@ def evaluate_formula(exercise: Exercise, formula: Any) -> Any:
     Used by mistakes and by variant constraints; raises exact.ValueProblem naming the usable names.
     """
     names = exercise.kind.formula_names(exercise.params)
-    placeholders = {name: sympy.Symbol(f"_formula_{name}") for name in names}
-    symbols = {**exercise.symbols, **placeholders}
+    template, placeholders = _compiled_formula(exercise, formula, names)
     substitution = {placeholders[name]: value for name, value in names.items()}
+    # Exact values, compared by value, never shown: no simplification is owed them.
+    if isinstance(template, tuple):
+        return tuple(entry.xreplace(substitution) for entry in template)
+    return template.xreplace(substitution)
 
-    def value(raw: Any) -> Any:
-        if isinstance(raw, list) and raw and all(isinstance(row, list) for row in raw):
-            return sympy.ImmutableMatrix(exact.matrix(raw, symbols).subs(substitution))
-        if isinstance(raw, list):
-            return tuple(sympy.radsimp(entry.subs(substitution)) for entry in exact.vector(raw, symbols))
-        return sympy.radsimp(exact.scalar(raw, symbols).subs(substitution))
 
-    try:
-        return value(formula)
-    except exact.ValueProblem as problem:
-        known = ", ".join(sorted(names)) or "none"
-        raise exact.ValueProblem(f"{problem} (names you can use: {known})") from None
+# A formula is read once per kind, spelling and set of names, then evaluated by substitution:
+# variant constraints are checked for every draw of every student.
+_COMPILED: dict[tuple, tuple[Any, dict[str, sympy.Symbol]]] = {}
+
+
+def _compiled_formula(exercise: Exercise, formula: Any, names: Mapping[str, Any]) -> tuple[Any, dict[str, sympy.Symbol]]:
+    key = (exercise.kind.name, repr(formula), tuple(names), tuple(sorted(exercise.symbols.items())))
+    found = _COMPILED.get(key)
+    if found is None:
+        placeholders = {name: sympy.Symbol(f"_formula_{name}") for name in names}
+        symbols = {**exercise.symbols, **placeholders}
+        try:
+            if isinstance(formula, list) and formula and all(isinstance(row, list) for row in formula):
+                template: Any = exact.matrix(formula, symbols)
+            elif isinstance(formula, list):
+                template = exact.vector(formula, symbols)
+            else:
+                template = exact.scalar(formula, symbols)
+        except exact.ValueProblem as problem:
+            known = ", ".join(sorted(names)) or "none"
+            raise exact.ValueProblem(f"{problem} (names you can use: {known})") from None
+        found = _COMPILED[key] = (template, placeholders)
+    return found

@@ -21,7 +21,7 @@ from typing import Any
 import sympy
 
 from . import exact
-from .engine import Solution, solve, solve_with
+from .engine import Solution, evaluate_formula, solve, solve_with
 from .kinds.base import ParamType
 from .model import Exercise
 from .values import Dimensions, Factor, Product
@@ -293,30 +293,15 @@ def satisfies(exercise: Exercise, rules: VariantRules) -> bool:
     return all(_constraint_holds(exercise, constraint) for constraint in rules.constraints)
 
 
-def _value_of(exercise: Exercise, formula: Any) -> Any:
-    # The formula is read once per exercise kind and spelling, then evaluated by substitution:
-    # constraints are checked for every draw of every student.
-    template, placeholders = _compiled(exercise.kind, formula if isinstance(formula, str) else repr(formula),
-                                       tuple(exercise.kind.formula_names(exercise.params)))
-    names = exercise.kind.formula_names(exercise.params)
-    return template.xreplace({placeholders[name]: names[name] for name in placeholders})
-
-
-@functools.lru_cache(maxsize=1024)
-def _compiled(kind: Any, formula: str, names: tuple[str, ...]) -> tuple[Any, dict[str, sympy.Symbol]]:
-    placeholders = {name: sympy.Symbol(f"_constraint_{name}") for name in names}
-    return exact.scalar(formula, placeholders), placeholders
-
-
 def _constraint_holds(exercise: Exercise, constraint: Mapping[str, Any]) -> bool:
     (kind, argument), = constraint.items()
     if kind == "nonzero":
-        return _value_of(exercise, argument) != 0
+        return evaluate_formula(exercise, argument) != 0
     if kind == "positive":
-        return bool(_value_of(exercise, argument) > 0)
+        return bool(evaluate_formula(exercise, argument) > 0)
     if kind == "distinct":
         # Drawn values are numbers, which SymPy keeps in one canonical form: equal means identical.
-        values = [_value_of(exercise, item) for item in argument]
+        values = [evaluate_formula(exercise, item) for item in argument]
         return len(set(values)) == len(values)
     if kind == "not_collinear":
         points = [exercise.params[name] for name in argument]
