@@ -99,11 +99,15 @@ def _mistake_value(exercise: Exercise, mistake: Mistake) -> Any:
             params = {**exercise.params, **{name: _override(exercise, name, raw) for name, raw in mistake.params.items()}}
         except exact.ValueProblem as problem:
             raise exact.ValueProblem(f"mistake {mistake.name}: params.{problem}") from None
-        computed = exercise.kind.solve(params)
-        return computed[mistake.part] if mistake.part is not None and isinstance(computed, Mapping) else computed
+        return part_of(exercise.kind.solve(params), mistake.part)
     if mistake.formula is not None:
         return _formula(exercise, mistake)
     return LiteralAnswer(mistake.answer)
+
+
+def part_of(computed: Any, part: str | None) -> Any:
+    """One part of what a kind's solver returned (the whole of a single answer)."""
+    return computed[part] if part is not None and isinstance(computed, Mapping) else computed
 
 
 def _override(exercise: Exercise, name: str, raw: Any) -> Any:

@@ -17,7 +17,7 @@ class ValueProblem(ValueError):
 
 def scalar(raw: object, symbols: Mapping[str, sympy.Symbol]) -> sympy.Expr:
     if isinstance(raw, bool) or raw is None:
-        raise ValueProblem(f"expected a number, got {_describe(raw)}")
+        raise ValueProblem(f"expected a number, got {describe(raw)}")
     if isinstance(raw, sympy.Rational):
         return raw  # drawn by a variant, already exact
     if isinstance(raw, int):
@@ -32,18 +32,18 @@ def scalar(raw: object, symbols: Mapping[str, sympy.Symbol]) -> sympy.Expr:
         if isinstance(parsed, FormatFailure):
             raise ValueProblem(f"cannot read {raw!r}: {parsed.message}")
         return parsed
-    raise ValueProblem(f"expected a number, got {_describe(raw)}")
+    raise ValueProblem(f"expected a number, got {describe(raw)}")
 
 
 def vector(raw: object, symbols: Mapping[str, sympy.Symbol]) -> tuple[sympy.Expr, ...]:
     if not isinstance(raw, list) or not raw:
-        raise ValueProblem(f"expected a list of numbers, got {_describe(raw)}")
+        raise ValueProblem(f"expected a list of numbers, got {describe(raw)}")
     return tuple(_entry(item, index, symbols) for index, item in enumerate(raw))
 
 
 def matrix(raw: object, symbols: Mapping[str, sympy.Symbol]) -> sympy.ImmutableMatrix:
     if not isinstance(raw, list) or not raw or not all(isinstance(row, list) for row in raw):
-        raise ValueProblem(f"expected a list of rows, got {_describe(raw)}")
+        raise ValueProblem(f"expected a list of rows, got {describe(raw)}")
     widths = {len(row) for row in raw}
     if len(widths) != 1:
         raise ValueProblem(f"rows have different lengths: {', '.join(str(len(row)) for row in raw)}")
@@ -82,7 +82,8 @@ def product(text: str, arity: Mapping[str, int], symbols: Mapping[str, sympy.Sym
     return Product(tuple(factors))
 
 
-def _describe(raw: object) -> str:
+def describe(raw: object) -> str:
+    """A value as an error message names it: nothing, true, a mapping, a list, or its repr."""
     if raw is None:
         return "nothing"
     if isinstance(raw, bool):

@@ -89,3 +89,8 @@ def describe_solution(exercise: Exercise, expected: Any) -> dict[str, Any]:
     """describe() for every part of an exercise's expected answer, keyed by part name (None if single)."""
     return {name: describe(expected if name is None else expected[name], spec)
             for name, spec in exercise.answer_specs().items()}
+
+
+def points(value: float) -> str:
+    """A score as people write it: 2, 1.5, 0.67."""
+    return f"{value:.2f}".rstrip("0").rstrip(".")

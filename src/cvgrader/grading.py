@@ -7,7 +7,7 @@ from typing import Any
 
 from .answers import ANSWER_TYPES, Context
 from .answers.base import invalid
-from .engine import Solution, solve
+from .engine import Solution, part_of, solve
 from .model import Exercise, Reveal
 from .parsing import FormatFailure
 from .results import GradedSubmission, ItemResult, PartResult, Status, Verdict
@@ -48,8 +48,7 @@ def right_for(exercise: Exercise, raw: Any, solution: Solution) -> bool:
             return False
         answer_type = ANSWER_TYPES[spec.type]
         expected = solution.part(name)
-        context = Context(exercise=exercise, spec=spec, part=name, expected=expected,
-                          tolerance=spec.tolerance or exercise.tolerance)
+        context = Context.for_part(exercise, name, expected)
         value = answer_type.read(part_raw, context)
         if isinstance(value, FormatFailure) or not answer_type.match(value, expected, context).equal:
             return False
@@ -77,8 +76,8 @@ def _grade_part(exercise: Exercise, name: str | None, raw: Any, solution: Soluti
     spec = exercise.answer_specs()[name]
     answer_type = ANSWER_TYPES[spec.type]
     expected = solution.part(name)
-    context = Context(
-        exercise=exercise, spec=spec, part=name, expected=expected, tolerance=spec.tolerance or exercise.tolerance,
+    context = Context.for_part(
+        exercise, name, expected,
         mistakes=tuple((mistake, solution.mistakes[mistake.name]) for mistake in exercise.mistakes
                        if mistake.part == name),
         resolve=lambda replaced: _resolve(exercise, name, replaced),
@@ -100,9 +99,7 @@ def _grade_part(exercise: Exercise, name: str | None, raw: Any, solution: Soluti
 
 
 def _resolve(exercise: Exercise, part: str | None, replaced: dict[str, Any]) -> Any:
-    params = {**exercise.params, **replaced}
-    computed = exercise.kind.solve(params)
-    return computed[part] if part is not None and isinstance(computed, Mapping) else computed
+    return part_of(exercise.kind.solve({**exercise.params, **replaced}), part)
 
 
 def _item(exercise: Exercise, parts: tuple[PartResult, ...]) -> ItemResult:

@@ -160,7 +160,7 @@ def _schema_messages(error: Any, kinds: Registry[Kind], data: dict[str, Any]) ->
             wanted = "a number"
         else:
             wanted = " or ".join(_TYPE_NAMES.get(name, name) for name in names)
-        yield path, f"expected {wanted}, got {_describe(instance)}"
+        yield path, f"expected {wanted}, got {exact.describe(instance)}"
     elif check == "required":
         present = set(instance) if isinstance(instance, dict) else set()
         for name in expected:
@@ -205,18 +205,6 @@ def _required_hint(path: tuple, name: str, kind: Kind | None) -> str:
         needed = ", ".join(param.name for param in kind.params if param.required)
         return f"the {kind.name} kind needs the parameters {needed}"
     return "this key is required"
-
-
-def _describe(value: object) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if value is None:
-        return "nothing"
-    if isinstance(value, dict):
-        return "a mapping"
-    if isinstance(value, list):
-        return "a list"
-    return repr(value)
 
 
 # --- building the exercise from schema-valid data ---------------------------------------------

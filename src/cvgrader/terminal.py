@@ -6,14 +6,11 @@ from rich.console import Console
 from rich.table import Table
 from rich.text import Text
 
+from .formatting import points
 from .results import GradedSubmission, Status
 
 STYLES = {Status.CORRECT: "green", Status.PARTIAL: "yellow", Status.INCORRECT: "red", Status.MISSING: "magenta",
           Status.INVALID: "red", Status.MANUAL: "cyan"}
-
-
-def _points(value: float) -> str:
-    return f"{value:g}" if value == round(value, 2) else f"{value:.2f}"
 
 
 def print_results(graded: GradedSubmission, console: Console) -> None:
@@ -27,8 +24,8 @@ def print_results(graded: GradedSubmission, console: Console) -> None:
     for item in graded.items:
         feedback = " ".join(item.feedback.split())
         table.add_row(item.exercise.id, Text(item.status.value, style=STYLES[item.status]),
-                      f"{_points(item.score)}/{_points(item.max_score)}", Text(feedback))
+                      f"{points(item.score)}/{points(item.max_score)}", Text(feedback))
     console.print(table)
-    console.print(f"Total: {_points(graded.score)} / {_points(graded.max_score)}", style="bold", highlight=False)
+    console.print(f"Total: {points(graded.score)} / {points(graded.max_score)}", style="bold", highlight=False)
     for warning in graded.warnings:
         console.print(Text(f"warning: {warning}", style="yellow"))

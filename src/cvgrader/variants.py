@@ -353,7 +353,7 @@ def _indistinguishable(mine: Variant) -> list[str]:
         spec = exercise.answer_specs()[mistake.part]
         answer_type = ANSWER_TYPES[spec.type]
         expected = solution.part(mistake.part)
-        context = Context(exercise, spec, mistake.part, expected, spec.tolerance or exercise.tolerance)
+        context = Context.for_part(exercise, mistake.part, expected)
         value = solution.mistakes[mistake.name]
         if isinstance(value, LiteralAnswer):
             value = answer_type.read(value.raw, context)

@@ -27,6 +27,13 @@ class Context:
     resolve: Callable[[dict[str, Any]], Any] | None = None
     sibling: Callable[[str], Any] | None = None  # another part's parsed answer, or None
 
+    @classmethod
+    def for_part(cls, exercise: Exercise, part: str | None, expected: Any, **more: Any) -> Context:
+        """The context of one part, with the part's own tolerance where it sets one."""
+        spec = exercise.answer_specs()[part]
+        return cls(exercise=exercise, spec=spec, part=part, expected=expected,
+                   tolerance=spec.tolerance or exercise.tolerance, **more)
+
 
 @dataclass(frozen=True, slots=True)
 class Match:

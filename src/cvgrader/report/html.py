@@ -9,6 +9,7 @@ from jinja2 import ChoiceLoader, Environment, FileSystemBytecodeCache, FileSyste
 from markupsafe import Markup
 
 from .. import bankcache, paths
+from ..formatting import points
 from ..prompts import render_label, render_prompt
 from ..results import GradedSubmission, PartResult, Shown, Status
 from .mathml import latex_to_mathml, markdown_to_html
@@ -79,10 +80,6 @@ def markdown(text: str) -> Markup:
 
 def math(shown: Shown, display: bool = False) -> Markup:
     return Markup(latex_to_mathml(shown.latex, display=display))
-
-
-def points(value: float) -> str:
-    return f"{value:.2f}".rstrip("0").rstrip(".")
 
 
 def status_label(status: Status) -> str:
