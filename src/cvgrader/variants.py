@@ -110,7 +110,7 @@ def _grid(bounds: tuple[str, str], step_text: str, exclude: tuple[str, ...]) -> 
         raise VariantError(f"the range {list(bounds)} with step {step_text} has no values")
     count = int((high - low) / step) + 1
     excluded = frozenset(Fraction(value) for value in exclude)
-    if all(low + i * step in excluded for i in range(min(count, len(excluded) + 1))) and count <= len(excluded):
+    if count <= len(excluded) and all(low + i * step in excluded for i in range(count)):
         raise VariantError(f"the range {list(bounds)} has no values once {list(exclude)} are excluded")
     return low, step, count, excluded
 
