@@ -68,7 +68,7 @@ def numeric_answers():
     for path in (KEY, WRONG):
         for exercise_id, raw in yaml.safe_load(path.read_text(encoding="utf-8"))["answers"].items():
             exercise = bank[exercise_id]
-            for name, spec in exercise.answer_specs().items():
+            for name, spec in exercise.answer_settings().items():
                 if spec.type in NUMERIC:
                     part_raw = raw if name is None else raw.get(name)
                     if part_raw is not None:

@@ -11,7 +11,7 @@ from click.testing import CliRunner
 
 from cvgrader import api, paths
 from cvgrader.cli import main
-from cvgrader.schema import schema_json
+from cvgrader.spec import schema_json
 from cvgrader.spec import SpecError, load_exercise
 
 REPO = Path(__file__).resolve().parent.parent
@@ -170,9 +170,9 @@ def test_bundled_spec_files_satisfy_the_published_schema():
 
 def test_the_schema_lists_every_generic_detector():
     from cvgrader.answers.base import GENERIC
-    from cvgrader.schema import GENERIC_DETECTORS
+    from cvgrader.spec import exercise_schema
 
-    assert set(GENERIC_DETECTORS) == set(GENERIC)
+    assert set(exercise_schema()["properties"]["detectors"]["propertyNames"]["enum"]) == set(GENERIC)
 
 
 def test_printed_prompts_are_what_the_assignment_prints():

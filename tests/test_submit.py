@@ -22,7 +22,7 @@ KEY = paths.bundled("solutions") / "assignment-1.yaml"
 
 
 def test_the_answer_key_scores_full_marks(tmp_path):
-    graded = api.submit(answers=KEY, report=tmp_path / "report.html", json_path=tmp_path / "out.json")
+    graded = api.submit(answers=KEY, outputs={"html": tmp_path / "report.html", "json": tmp_path / "out.json"})
     not_right = [(item.exercise.id, item.status.value, item.feedback) for item in graded.items
                  if item.status is not Status.CORRECT]
     assert not_right == []

@@ -3,25 +3,30 @@
 from __future__ import annotations
 
 import dataclasses
-import json
-import sys
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from . import bankcache, formatting, paths
+from .answers_file import AnswersFileError, read_answers
+from .copies import note_other_variants
 from .course import Course, CourseConfigError, load_course
 from .engine import solve
-from .grading import grade_submission, right_for
+from .extensions import ExtensionError, load_extensions
+from .grading import grade_submission
 from .model import Exercise
-from .results import GradedSubmission, Status
-from .spec import Problem, SpecError, display_path, load_exercises
-from .submission import AnswersFileError, read_answers
+from .paths import display_path
+from .results import GradedSubmission
+from .soundness import VariantCheck, check_spec
+from .spec import Problem, SpecError, load_exercises, schema_json
 from .variants import Variant, for_student
+from .writers import STDOUT, WRITERS, OutputError, OutputOptions, Writer
+from .registry import Registry
 
-__all__ = ["AnswersFileError", "CourseConfigError", "KeyEntry", "Sheet", "SpecError", "ValidationResult", "VariantCheck",
-           "check_variants", "exercise_sets", "key", "load_assignment", "schema", "sheet", "student_variants", "submit",
-           "validate", "write_json"]
+__all__ = ["AnswersFileError", "CourseConfigError", "ExtensionError", "KeyEntry", "OutputError", "Sheet", "SpecError",
+           "ValidationResult", "VariantCheck", "check_variants", "exercise_sets", "key", "load_assignment", "schema",
+           "sheet", "student_variants", "submit", "validate", "write_outputs"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -44,8 +49,12 @@ def exercise_sets(directory: Path | None = None) -> list[Path]:
     return sorted(folder for folder in root.iterdir() if folder.is_dir() and any(folder.glob("*.yaml")))
 
 
-def validate(*, exercises: Path | None = None) -> ValidationResult:
-    """Load every spec under `exercises` (default: the bundled bank) and collect every problem."""
+def validate(*, exercises: Path | None = None, config: Path | None = None) -> ValidationResult:
+    """Load every spec under `exercises` (default: the bundled bank) and collect every problem.
+
+    Raises CourseConfigError or ExtensionError when the course config or its extensions are unusable.
+    """
+    load_extensions(load_course(config))
     loaded: list[Exercise] = []
     problems: list[Problem] = []
     for folder in exercise_sets(exercises):
@@ -55,8 +64,10 @@ def validate(*, exercises: Path | None = None) -> ValidationResult:
     return ValidationResult(loaded, problems)
 
 
-def load_assignment(*, exercises: Path | None = None) -> list[Exercise]:
-    """The exercises of one assignment folder (default: the bundled Assignment 1); raises SpecError."""
+def load_assignment(*, exercises: Path | None = None, course: Course | None = None) -> list[Exercise]:
+    """The exercises of one assignment folder (default: the bundled Assignment 1), with the course's
+    extensions loaded first. Raises SpecError for a broken bank, ExtensionError for a broken extension."""
+    load_extensions(course if course is not None else Course())
     folder = exercises if exercises is not None else paths.assignment_dir()
     cached = bankcache.load(folder)
     if cached is not None:
@@ -102,11 +113,12 @@ def _single_or_parts(described: dict[str | None, Any]) -> dict[str, Any]:
 
 def key(*, exercises: Path | None = None, student: str | None = None, config: Path | None = None) -> list[KeyEntry]:
     """Each exercise's exact expected answer; with `student`, for that student's own numbers."""
-    bank = load_assignment(exercises=exercises)
+    course = load_course(config)
+    bank = load_assignment(exercises=exercises, course=course)
     if student is None:
         return [KeyEntry(exercise, solve(exercise).expected) for exercise in bank]
     return [KeyEntry(v.exercise, v.solution.expected, v.drawn)
-            for v in student_variants(bank, student=student, course=load_course(config))]
+            for v in student_variants(bank, student=student, course=course)]
 
 
 @dataclass(frozen=True, slots=True)
@@ -117,27 +129,22 @@ class Sheet:
 
 def sheet(*, student: str, exercises: Path | None = None, config: Path | None = None, format: str = "md") -> Sheet:
     """A student's personal assignment (their numbers in every prompt) and their answers.yaml template."""
-    from .sheets import answers_template, sheet_html, sheet_markdown
+    from .sheets import answers_template, sheet_html, sheet_markdown  # lazy for start-up: Markdown and MathML
 
     folder = exercises if exercises is not None else paths.assignment_dir()
-    mine = [v.exercise for v in student_variants(load_assignment(exercises=folder), student=student,
-                                                  course=load_course(config))]
+    course = load_course(config)
+    mine = [v.exercise for v in student_variants(load_assignment(exercises=folder, course=course), student=student,
+                                                  course=course)]
     render = sheet_html if format == "html" else sheet_markdown
     return Sheet(render(mine, student=student, assignment=folder.name), answers_template(mine, student=student))
 
 
-@dataclass(frozen=True, slots=True)
-class VariantCheck:
-    exercise_id: str
-    samples: int  # variants drawn (1 for a spec that does not vary)
-    problems: tuple[str, ...]
-
-
-def check_variants(*, exercises: Path | None = None, samples: int = 100, secret: str = "check-variants") -> list[VariantCheck]:
+def check_variants(*, exercises: Path | None = None, samples: int = 100, secret: str = "check-variants",
+                   config: Path | None = None) -> list[VariantCheck]:
     """Draw `samples` variants of every spec: each must solve, meet its constraints, and keep every
-    mistake distinguishable from the right answer."""
-    from .variants import check_spec
-
+    mistake distinguishable from the right answer. Returns one check per spec; raises SpecError
+    when a spec does not even load (or a folder holds none)."""
+    load_extensions(load_course(config))
     checks = []
     for folder in exercise_sets(exercises):
         found, problems = load_exercises(folder)
@@ -147,39 +154,71 @@ def check_variants(*, exercises: Path | None = None, samples: int = 100, secret:
     return checks
 
 
-def submit(*, answers: Path, exercises: Path | None = None, report: Path | None = None,
-           json_path: Path | None = None, templates: Path | None = None, config: Path | None = None) -> GradedSubmission:
-    """Grade an answers file against an assignment; write the HTML report and JSON where asked.
+def submit(*, answers: Path, exercises: Path | None = None, outputs: Mapping[str, Path | str] | None = None,
+           templates: Path | None = None, config: Path | None = None,
+           writers: Registry[Writer] = WRITERS) -> GradedSubmission:
+    """Grade an answers file against an assignment and write each output asked for.
 
-    With a course config that turns variants on, each answer is graded against the student's own
-    numbers. Raises AnswersFileError for an unusable answers file, SpecError for a broken bank and
-    CourseConfigError for a broken course config.
+    `outputs` maps a writer's name (html, json, table, or a course's own) to a destination: a
+    path, or "-" for standard output. With a course config that turns variants on, each answer
+    is graded against the student's own numbers. Returns the graded submission (an item cvgrader
+    failed to grade has status error). Raises AnswersFileError for an unusable answers file,
+    SpecError for a broken bank, CourseConfigError for a broken course config, ExtensionError for
+    a broken extension, OutputError for a destination that would overwrite the answers or go
+    through a symlink.
     """
     answers_file = read_answers(answers)
     course = load_course(config)
     folder = exercises if exercises is not None else paths.assignment_dir()
+    outputs = dict(outputs or {})
+    _check_destinations(outputs, answers, writers)
     if course.variants and not answers_file.student:
         raise AnswersFileError(display_path(answers), None, "this course gives every student their own numbers: "
                                "add your student id to the answers file, e.g. student: jdoe")
-    bank = load_assignment(exercises=folder)
+    bank = load_assignment(exercises=folder, course=course)
     mine = student_variants(bank, student=answers_file.student, course=course)
     graded = grade_submission([v.exercise for v in mine], answers_file.answers, student=answers_file.student,
                               assignment=answers_file.assignment or folder.name,
                               solutions={v.exercise.id: v.solution for v in mine})
     if course.variants and course.roster:
-        graded = _note_other_variants(graded, answers_file.answers, bank, course)
+        assert course.secret is not None
+        graded = note_other_variants(graded, answers_file.answers, bank, roster=course.roster, secret=course.secret)
         if answers_file.student not in course.roster:
             # A mistyped id draws someone else's numbers: every answer would look wrong.
             graded = dataclasses.replace(graded, warnings=(*graded.warnings, (
                 f"The student id {answers_file.student!r} is not on the class roster, so these numbers may not "
                 "be the ones on your sheet; check the student: line of your answers file.")))
-    if report is not None:
-        from .report.html import render_html  # Markdown and MathML rendering load only when a report is asked for
-
-        report.write_text(render_html(graded, templates=templates), encoding="utf-8")
-    if json_path is not None:
-        write_json(graded, json_path)
+    write_outputs(graded, outputs, OutputOptions(templates=templates, answers_path=answers, lines=answers_file.lines),
+                  writers=writers)
     return graded
+
+
+def write_outputs(graded: GradedSubmission, outputs: Mapping[str, Path | str], options: OutputOptions | None = None,
+                  *, writers: Registry[Writer] = WRITERS) -> None:
+    """Write `graded` with each named writer to its destination ("-": standard output).
+
+    Raises RegistryError for an unknown output format, OutputError for a refused destination,
+    OSError when a file cannot be written.
+    """
+    for name, destination in outputs.items():
+        writers[name].write_to(graded, destination, options)
+
+
+def _check_destinations(outputs: Mapping[str, Path | str], answers: Path, writers: Registry[Writer]) -> None:
+    """Refuse, before grading, what could only fail or destroy work afterwards."""
+    to_stdout = [name for name, destination in outputs.items() if str(destination) == STDOUT]
+    if len(to_stdout) > 1:
+        raise OutputError(f"only one output can go to standard output, not {' and '.join(to_stdout)}")
+    for name, destination in outputs.items():
+        writers[name]  # an unknown format is refused before any work
+        if str(destination) == STDOUT:
+            continue
+        path = Path(destination)
+        if path.exists() and answers.exists() and path.resolve() == answers.resolve():
+            raise OutputError(f"the {name} output {display_path(path)} is the answers file being graded; "
+                              "choose another file")
+        if path.is_symlink():
+            raise OutputError(f"{display_path(path)} is a symbolic link; cvgrader does not write through links")
 
 
 def student_variants(exercises: list[Exercise], *, student: str | None, course: Course) -> list[Variant]:
@@ -188,32 +227,6 @@ def student_variants(exercises: list[Exercise], *, student: str | None, course: 
     return [for_student(exercise, student, secret) for exercise in exercises]
 
 
-def _note_other_variants(graded: GradedSubmission, answers: dict[str, Any], bank: list[Exercise],
-                         course: Course) -> GradedSubmission:
-    """Mark wrong answers that are right for another student's numbers (a sign of copying)."""
-    specs = {exercise.id: exercise for exercise in bank}
-    items = []
-    for item in graded.items:
-        raw, spec = answers.get(item.exercise.id), specs[item.exercise.id]
-        others: tuple[str, ...] = ()
-        if item.status is not Status.CORRECT and raw is not None and spec.variants is not None and spec.variants.varies:
-            theirs = ((other, for_student(spec, other, course.secret)) for other in course.roster if other != graded.student)
-            others = tuple(other for other, variant in theirs if right_for(variant.exercise, raw, variant.solution))
-        items.append(dataclasses.replace(item, matches_variant_of=others) if others else item)
-    return dataclasses.replace(graded, items=tuple(items))
-
-
-def write_json(graded: GradedSubmission, path: Path) -> None:
-    """The results as JSON; the path "-" means standard output."""
-    text = json.dumps(graded.as_dict(), indent=2, ensure_ascii=False) + "\n"
-    if str(path) == "-":
-        sys.stdout.write(text)
-    else:
-        path.write_text(text, encoding="utf-8")
-
-
 def schema() -> str:
-    """The JSON Schema of exercise spec files."""
-    from .schema import schema_json
-
+    """The JSON Schema of exercise spec files, as JSON text."""
     return schema_json()

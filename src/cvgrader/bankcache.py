@@ -8,14 +8,17 @@ fingerprint of both. The cache is an optimisation only: any failure to read or w
 from __future__ import annotations
 
 import hashlib
+import io
 import os
 import pickle
 import tempfile
 from pathlib import Path
 
 from . import __version__
+from .cachedir import cache_dir
 from .engine import Solution, remember, solve
-from .model import Exercise
+from .kinds import KINDS
+from .model import Exercise, Kind
 from .variants import Template, cached_template, remember_template
 
 
@@ -25,14 +28,18 @@ def _varies(exercise: Exercise) -> bool:
 _PACKAGE = Path(__file__).resolve().parent
 
 
-def cache_dir() -> Path | None:
-    """$CVGRADER_CACHE_DIR, else $XDG_CACHE_HOME/cvgrader, else ~/.cache/cvgrader; None when disabled."""
-    if os.environ.get("CVGRADER_NO_CACHE"):
-        return None
-    if os.environ.get("CVGRADER_CACHE_DIR"):
-        return Path(os.environ["CVGRADER_CACHE_DIR"])
-    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
-    return Path(base) / "cvgrader"
+class _BankPickler(pickle.Pickler):
+    # Solvers and checks are code: a pickled exercise refers to its kind by registered name.
+    def persistent_id(self, obj: object) -> tuple[str, str] | None:
+        return ("kind", obj.name) if isinstance(obj, Kind) else None
+
+
+class _BankUnpickler(pickle.Unpickler):
+    def persistent_load(self, pid: tuple[str, str]) -> Kind:
+        kind, name = pid
+        if kind != "kind" or name not in KINDS:
+            raise pickle.UnpicklingError(f"unknown kind {name!r}")
+        return KINDS[name]
 
 
 def fingerprint(folder: Path) -> str:
@@ -54,7 +61,7 @@ def load(folder: Path) -> list[Exercise] | None:
     try:
         data = (directory / f"{fingerprint(folder)}.pickle").read_bytes()
         # Only this user's own cache directory (mode 0700) is read, written by cvgrader itself.
-        entries: list[tuple[Exercise, Solution, Template | None]] = pickle.loads(data)
+        entries: list[tuple[Exercise, Solution, Template | None]] = _BankUnpickler(io.BytesIO(data)).load()
     except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError, TypeError, ValueError):
         return None
     for exercise, solution, template in entries:
@@ -74,7 +81,9 @@ def store(folder: Path, exercises: list[Exercise]) -> None:
         # and every graded student of a course with variants needs all of them.
         entries = [(exercise, solve(exercise), cached_template(exercise) if _varies(exercise) else None)
                    for exercise in exercises]
-        data = pickle.dumps(entries, protocol=pickle.HIGHEST_PROTOCOL)
+        buffer = io.BytesIO()
+        _BankPickler(buffer, protocol=pickle.HIGHEST_PROTOCOL).dump(entries)
+        data = buffer.getvalue()
         with tempfile.NamedTemporaryFile(dir=directory, delete=False, suffix=".tmp") as handle:
             handle.write(data)
         os.replace(handle.name, directory / f"{fingerprint(folder)}.pickle")  # atomic: readers never see half a file

@@ -9,8 +9,12 @@ from pathlib import Path
 import click
 
 from . import api, formatting
+from .results import Status
+from .writers import WRITERS, OutputOptions
 
 _DIR = click.Path(exists=True, file_okay=False, path_type=Path)
+_CONFIG = click.option("--config", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+                       help="The course config (default: cvgrade.toml or cvgrade.yaml here, if any).")
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
@@ -21,9 +25,13 @@ def main() -> None:
 
 @main.command()
 @click.argument("directory", required=False, type=_DIR)
-def validate(directory: Path | None) -> None:
+@_CONFIG
+def validate(directory: Path | None, config: Path | None) -> None:
     """Check every exercise spec in DIRECTORY (default: the bundled bank); exit 1 if any is invalid."""
-    result = api.validate(exercises=directory)
+    try:
+        result = api.validate(exercises=directory, config=config)
+    except (api.CourseConfigError, api.ExtensionError) as error:
+        _fail(error, 1)
     for problem in result.problems:
         click.echo(str(problem), err=True)
     files = len(result.exercises) + len({problem.file for problem in result.problems})
@@ -35,8 +43,6 @@ def validate(directory: Path | None) -> None:
         sys.exit(1)
 
 
-_CONFIG = click.option("--config", type=click.Path(exists=True, dir_okay=False, path_type=Path),
-                       help="The course config (default: cvgrade.toml or cvgrade.yaml here, if any).")
 
 
 def _fail(error: Exception, code: int) -> None:
@@ -55,7 +61,7 @@ def key(directory: Path | None, student: str | None, config: Path | None, as_jso
     """Print each exercise's exact expected answer, with LaTeX and decimal forms."""
     try:
         entries = api.key(exercises=directory, student=student, config=config)
-    except (api.SpecError, api.CourseConfigError) as error:
+    except (api.SpecError, api.CourseConfigError, api.ExtensionError) as error:
         _fail(error, 1)
     if as_json:
         click.echo(json.dumps([entry.as_dict() for entry in entries], indent=2, ensure_ascii=False))
@@ -76,30 +82,54 @@ def key(directory: Path | None, student: str | None, config: Path | None, as_jso
                 click.echo(f"      {' ' * len(label)}LaTeX: {forms['latex']}")
 
 
+EXIT_GRADED, EXIT_UNUSABLE, EXIT_GRADER_FAULT = 0, 2, 3
+
+
+class _Destination(click.ParamType):
+    """A file path, "-" for standard output, or "none" for no output."""
+
+    name = "PATH|-|none"
+
+    def convert(self, value, param, ctx):  # noqa: ANN001, ANN201 - click's signature
+        if isinstance(value, Path) or value is None:
+            return value
+        if value.lower() == "none":
+            return None
+        return value if value == "-" else Path(value)
+
+
 @main.command()
 @click.argument("answers", type=click.Path(dir_okay=False, path_type=Path))
 @click.option("--exercises", "directory", type=_DIR, help="An assignment folder of specs (default: Assignment 1).")
-@click.option("--report", type=click.Path(dir_okay=False, path_type=Path), default=Path("report.html"),
-              show_default=True, help="Where to write the HTML feedback report.")
-@click.option("--json", "json_path", type=click.Path(dir_okay=False, allow_dash=True, path_type=Path),
-              help="Also write the results as JSON to this file, or - for standard output.")
+@click.option("--report", type=_Destination(), default="report.html", show_default=True,
+              help="Where to write the HTML feedback report: a file, - for standard output, or none.")
+@click.option("--json", "json_path", type=_Destination(), help="Also write the results as JSON to this file, or - "
+              "for standard output.")
 @click.option("--templates", type=_DIR, help="A folder of report templates that override the bundled ones.")
 @_CONFIG
-def submit(answers: Path, directory: Path | None, report: Path, json_path: Path | None, templates: Path | None,
-           config: Path | None) -> None:
-    """Grade ANSWERS (an answers.yaml) and write a feedback report."""
-    from rich.console import Console
+def submit(answers: Path, directory: Path | None, report: Path | str | None, json_path: Path | str | None,
+           templates: Path | None, config: Path | None) -> None:
+    """Grade ANSWERS (an answers.yaml) and write a feedback report.
 
-    from .terminal import print_results
-
+    Exit status: 0 once graded, 2 when the answers file (or the bank, or the course config) is
+    unusable, 3 when cvgrader failed to grade some answer (its fault: see the table and the JSON).
+    """
+    outputs = {name: destination for name, destination in (("html", report), ("json", json_path))
+               if destination is not None}
+    # The table goes to standard output unless another output does; then to standard error.
+    table_stream = sys.stderr if any(str(d) == "-" for d in outputs.values()) else sys.stdout
     try:
-        graded = api.submit(answers=answers, exercises=directory, report=report, json_path=json_path,
-                            templates=templates, config=config)
-    except (api.AnswersFileError, api.SpecError, api.CourseConfigError) as error:
-        _fail(error, 2)
-    # With JSON on standard output, the table goes to standard error so the JSON stays parseable.
-    print_results(graded, Console(stderr=str(json_path) == "-", highlight=False))
-    click.echo(f"Report: {report}", err=str(json_path) == "-")
+        graded = api.submit(answers=answers, exercises=directory, outputs=outputs, templates=templates, config=config)
+    except (api.AnswersFileError, api.SpecError, api.CourseConfigError, api.ExtensionError, api.OutputError) as error:
+        _fail(error, EXIT_UNUSABLE)
+    except OSError as error:
+        _fail(error, EXIT_UNUSABLE)
+    WRITERS["table"].write(graded, table_stream, OutputOptions())
+    if isinstance(report, Path):
+        click.echo(f"Report: {report}", err=table_stream is sys.stderr)
+    if any(item.status is Status.ERROR for item in graded.items):
+        click.echo("error: cvgrader failed to grade some answers (status error); tell your teacher", err=True)
+        sys.exit(EXIT_GRADER_FAULT)
 
 
 @main.command()
@@ -121,7 +151,7 @@ def sheet(student: str, fmt: str, directory: Path | None, output: Path | None, a
         sys.exit(1)
     try:
         made = api.sheet(student=student, exercises=directory, config=config, format=fmt)
-    except (api.SpecError, api.CourseConfigError) as error:
+    except (api.SpecError, api.CourseConfigError, api.ExtensionError) as error:
         _fail(error, 1)
     output = output or Path(f"sheet-{''.join(c if c.isalnum() or c in '-_.' else '_' for c in student)}.{fmt}")
     if str(output) == "-":
@@ -137,11 +167,12 @@ def sheet(student: str, fmt: str, directory: Path | None, output: Path | None, a
 @click.argument("directory", required=False, type=_DIR)
 @click.option("--samples", type=click.IntRange(1, 100_000), default=100, show_default=True,
               help="Variants to draw per spec.")
-def check_variants(directory: Path | None, samples: int) -> None:
+@_CONFIG
+def check_variants(directory: Path | None, samples: int, config: Path | None) -> None:
     """Draw variants of every spec and prove each solvable, within its constraints, and each mistake distinguishable."""
     try:
-        checks = api.check_variants(exercises=directory, samples=samples)
-    except api.SpecError as error:
+        checks = api.check_variants(exercises=directory, samples=samples, config=config)
+    except (api.SpecError, api.CourseConfigError, api.ExtensionError) as error:
         _fail(error, 1)
     bad = [check for check in checks if check.problems]
     for check in bad:

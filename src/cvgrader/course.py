@@ -1,17 +1,19 @@
-"""The course configuration (cvgrade.toml or cvgrade.yaml): whether variants are on, their secret, the roster."""
+"""The course configuration (cvgrade.toml or cvgrade.yaml): variants and their secret, the roster, extensions."""
 
 from __future__ import annotations
 
 import os
+import re
 import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from .spec import display_path
+from .paths import display_path
 from .yamlio import YamlError, load_file
 
 CONFIG_NAMES = ("cvgrade.toml", "cvgrade.yaml")
+_MODULE_NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*$")
 MIN_SECRET_LENGTH = 16  # a short secret can be brute-forced from one student's sheet
 
 
@@ -27,6 +29,12 @@ class Course:
     secret: str | None = None
     roster: tuple[str, ...] = ()  # student ids, for noting answers that fit another student's variant
     path: Path | None = None
+    # Python modules of the course's own kinds and answer types, imported from the course folder.
+    extensions: tuple[str, ...] = ()
+
+    @property
+    def folder(self) -> Path | None:
+        return self.path.parent if self.path is not None else None
 
 
 def find_config(start: Path | None = None) -> Path | None:
@@ -44,9 +52,14 @@ def load_course(path: Path | None = None) -> Course:
         return Course()
     where = display_path(path)
     data = _read(path, where)
-    unknown = sorted(set(data) - {"variants", "class"})
+    unknown = sorted(set(data) - {"variants", "class", "extensions"})
     if unknown:
-        raise CourseConfigError(f"{where}: unknown section {unknown[0]!r}; expected: variants, class")
+        raise CourseConfigError(f"{where}: unknown section {unknown[0]!r}; expected: variants, class, extensions")
+    extensions = data.get("extensions", [])
+    if not isinstance(extensions, list) or not all(isinstance(name, str) and _MODULE_NAME.match(name)
+                                                   for name in extensions):
+        raise CourseConfigError(f"{where}: extensions: expected a list of Python module names, "
+                                'e.g. extensions = ["course_kinds"]')
     variants = _section(data, "variants", {"enabled", "secret", "secret_env"}, where)
     roster_section = _section(data, "class", {"roster", "roster_file"}, where)
     enabled = variants.get("enabled", False)
@@ -63,7 +76,8 @@ def load_course(path: Path | None = None) -> Course:
                                 "or variants.secret_env")
     if secret is not None and len(str(secret)) < MIN_SECRET_LENGTH:
         raise CourseConfigError(f"{where}: variants.secret: use at least {MIN_SECRET_LENGTH} characters")
-    return Course(enabled, None if secret is None else str(secret), _roster(roster_section, path, where), path)
+    return Course(enabled, None if secret is None else str(secret), _roster(roster_section, path, where), path,
+                  tuple(extensions))
 
 
 def _read(path: Path, where: str) -> dict[str, Any]:

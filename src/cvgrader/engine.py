@@ -9,14 +9,8 @@ from typing import Any
 import sympy
 
 from . import exact
-from .model import AnswerSpec, Exercise, Mistake
-
-
-@dataclass(frozen=True, slots=True)
-class LiteralAnswer:
-    """A mistake written as a student would write it; the answer type's parser reads it when grading."""
-
-    raw: Any
+from .model import Exercise, LiteralAnswer, Mistake, ParamType
+from .parameters import convert_param
 
 
 @dataclass(frozen=True, slots=True)
@@ -63,34 +57,12 @@ def remember(exercise: Exercise, solution: Solution) -> None:
 
 
 def _shape(exercise: Exercise, computed: Any) -> Any:
+    """The expected answer: what the kind computed, and the spec's own key where it computes none."""
     if not exercise.has_parts:
         assert exercise.answer is not None
-        if exercise.answer.type in ("choice", "text") and not isinstance(exercise.kind.answer, str):
-            return _spec_key(exercise.answer)
-        _check_choice(exercise.answer, computed, "answer")
-        return computed
-    expected: dict[str, Any] = {}
-    for name, spec in exercise.parts.items():
-        if isinstance(computed, Mapping) and name in computed:
-            _check_choice(spec, computed[name], f"answer.parts.{name}")
-            expected[name] = computed[name]
-        else:
-            expected[name] = _spec_key(spec)
-    return expected
-
-
-def _spec_key(spec: AnswerSpec) -> Any:
-    if spec.type == "choice":
-        return frozenset(option.id for option in spec.options if option.correct)
-    return spec.model
-
-
-def _check_choice(spec: AnswerSpec, value: Any, where: str) -> None:
-    if spec.type != "choice":
-        return
-    missing = sorted(set(value) - {option.id for option in spec.options})
-    if missing:
-        raise exact.ValueProblem(f"{where}: the kind answers {', '.join(missing)}, which is not among the options")
+        return exercise.answer.key if exercise.answer.key is not None else computed
+    return {name: computed[name] if isinstance(computed, Mapping) and name in computed else settings.key
+            for name, settings in exercise.parts.items()}
 
 
 def _mistake_value(exercise: Exercise, mistake: Mistake) -> Any:
@@ -114,9 +86,6 @@ def _override(exercise: Exercise, name: str, raw: Any) -> Any:
     """A mistake's replacement for one parameter. Numbers, vectors and matrices are formulas over the
     kind's names (`angle: "-angle"` rotates the other way, whatever angle a student drew); words and
     products are read as written."""
-    from .kinds.base import ParamType
-    from .spec import convert_param  # spec imports this module lazily, so no cycle at import time
-
     param = exercise.kind.param(name)
     assert param is not None  # the loader refuses overrides of parameters the kind lacks
     try:

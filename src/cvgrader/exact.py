@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import re
 from collections.abc import Mapping
 
 import sympy
 
-from .parsing import FormatFailure, parse_expression
-from .values import Factor, Product
+from .parsing import FormatFailure, parse_expression, parse_product
+from .values import Product
 
 
 class ValueProblem(ValueError):
@@ -57,29 +56,14 @@ def _entry(item: object, index: int, symbols: Mapping[str, sympy.Symbol]) -> sym
         raise ValueProblem(f"entry {index + 1}: {problem}") from None
 
 
-_FACTOR = re.compile(r"\s*([A-Za-z][A-Za-z0-9_]*)\s*(?:\(([^()]*)\))?\s*(\^\s*\{?\s*(?:-1|T)\s*\}?)?\s*")
-
-
-def product(text: str, arity: Mapping[str, int], symbols: Mapping[str, sympy.Symbol]) -> Product:
-    """Read a product of transforms written as in the course, "R(45) T(1, 2)" (degrees for R)."""
-    factors: list[Factor] = []
-    position = 0
-    while position < len(text):
-        match = _FACTOR.match(text, position)
-        if match is None or match.end() == position:
-            raise ValueProblem(f"cannot read the product {text!r} at character {position + 1}")
-        name, args, power = match.groups()
-        parsed_args = tuple(scalar(arg.strip(), symbols) for arg in args.split(",")) if args else ()
-        if name in arity and parsed_args and len(parsed_args) != arity[name]:
-            raise ValueProblem(f"{name}(...) takes {arity[name]} argument(s), got {len(parsed_args)}")
-        power = (power or "").replace(" ", "")
-        factors.append(Factor(name, parsed_args, inverse="-1" in power, transpose="T" in power))
-        position = match.end()
-        if position < len(text) and text[position] in "*·@":
-            position += 1
-    if not factors:
-        raise ValueProblem("expected a product of transforms such as R(45) T(1, 2)")
-    return Product(tuple(factors))
+def product(text: object, arity: Mapping[str, int], symbols: Mapping[str, sympy.Symbol]) -> Product:
+    """A product of transforms such as "R(45) T(1, 2)", read by the students' own grammar (degrees for R)."""
+    if not isinstance(text, str):
+        raise ValueProblem(f"expected a product of transforms such as R(45) T(1, 2), got {describe(text)}")
+    parsed = parse_product(text, arity=arity, symbols=symbols)
+    if isinstance(parsed, FormatFailure):
+        raise ValueProblem(f"cannot read the product {text!r}: {parsed.message}")
+    return parsed
 
 
 def describe(raw: object) -> str:

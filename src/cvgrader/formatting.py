@@ -6,7 +6,7 @@ from typing import Any
 
 import sympy
 
-from .model import AnswerSpec, Exercise
+from .model import AnswerSettings, Exercise
 from .values import Dimensions, Product
 
 DECIMAL_DIGITS = 6
@@ -76,19 +76,19 @@ def _matrix_expression(value: sympy.MatrixExpr) -> str:
     return text.replace(".T", "^T").replace("*", " ")
 
 
-def describe(value: Any, spec: AnswerSpec | None = None) -> dict[str, Any]:
-    """Text, LaTeX and decimal forms of one expected answer; a choice adds its options' texts."""
+def describe(value: Any, settings: AnswerSettings | None = None) -> dict[str, Any]:
+    """Text, LaTeX and decimal forms of one expected answer; an answer with options adds their texts."""
     forms = {"text": plain(value), "latex": latex(value), "decimal": decimal(value)}
-    if spec is not None and spec.type == "choice":
-        forms["options"] = {option_id: spec.option(option_id).text for option_id in sorted(value)
-                            if spec.option(option_id) is not None}
+    if settings is not None and settings.options and isinstance(value, frozenset):
+        forms["options"] = {option_id: option.text for option_id in sorted(value)
+                            if (option := settings.option(option_id)) is not None}
     return forms
 
 
 def describe_solution(exercise: Exercise, expected: Any) -> dict[str, Any]:
     """describe() for every part of an exercise's expected answer, keyed by part name (None if single)."""
-    return {name: describe(expected if name is None else expected[name], spec)
-            for name, spec in exercise.answer_specs().items()}
+    return {name: describe(expected if name is None else expected[name], settings)
+            for name, settings in exercise.answer_settings().items()}
 
 
 def points(value: float) -> str:

@@ -1,80 +1,87 @@
-"""Grading a submission: each answer read, compared and diagnosed, part by part, into results."""
+"""Grading a submission: each answer read, compared and diagnosed, part by part, into results.
+
+Items are isolated: an unexpected exception while grading one exercise makes that item's status
+`error` (its message kept for the instructor) and the other items are graded as usual.
+"""
 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from .answers import ANSWER_TYPES, Context
-from .answers.base import invalid
+from .answers import ANSWER_TYPES, AnswerType, Context
+from .answers.base import invalid, read_and_match
 from .engine import Solution, part_of, solve
-from .model import Exercise, Reveal
+from .model import Exercise, LiteralAnswer, Reveal
 from .parsing import FormatFailure
+from .registry import Registry
 from .results import GradedSubmission, ItemResult, PartResult, Status, Verdict
 
 MISSING_FEEDBACK = "You gave no answer."
+ERROR_FEEDBACK = ("cvgrader could not grade this answer because of a fault of its own, not of yours; "
+                  "your teacher has been told and will grade it.")
 
 
 def grade_submission(exercises: Sequence[Exercise], answers: Mapping[str, Any], *, student: str | None,
-                     assignment: str, solutions: Mapping[str, Solution] | None = None) -> GradedSubmission:
+                     assignment: str, solutions: Mapping[str, Solution] | None = None,
+                     answer_types: Registry[AnswerType] = ANSWER_TYPES) -> GradedSubmission:
     """Grade every exercise (each a student's variant, or the spec as printed) against its solution.
 
-    Ids in `answers` that no exercise has become warnings; `solutions` default to solving each one.
+    Returns the graded submission; ids in `answers` that no exercise has become warnings, and
+    `solutions` default to solving each exercise. Never raises for a student's answer: an item
+    that fails inside cvgrader gets status `error`.
     """
     known = {exercise.id for exercise in exercises}
     unknown = sorted(str(key) for key in answers if str(key) not in known)
     warnings = (f"These answers are for exercises this assignment does not have: {', '.join(unknown)}",) if unknown else ()
-    items = tuple(grade_exercise(exercise, answers.get(exercise.id),
-                                 (solutions or {}).get(exercise.id) or solve(exercise))
+    items = tuple(grade_isolated(exercise, answers.get(exercise.id), (solutions or {}).get(exercise.id), answer_types)
                   for exercise in exercises)
     return GradedSubmission(student, assignment, items, warnings)
 
 
-def right_for(exercise: Exercise, raw: Any, solution: Solution) -> bool:
-    """Whether an answer is fully right against some variant's solution (another student's, say).
-
-    Reads and compares only, with no diagnosis: it runs for every wrong answer against a whole roster.
-    """
-    if raw is None:
-        return False
-    specs = exercise.answer_specs()
-    if exercise.has_parts and not isinstance(raw, Mapping):
-        return False
-    for name, spec in specs.items():
-        if spec.type == "text":
-            continue  # a person grades it, and it is the same question for everyone
-        part_raw = raw if name is None else raw.get(name)
-        if part_raw is None:
-            return False
-        answer_type = ANSWER_TYPES[spec.type]
-        expected = solution.part(name)
-        context = Context.for_part(exercise, name, expected)
-        value = answer_type.read(part_raw, context)
-        if isinstance(value, FormatFailure) or not answer_type.match(value, expected, context).equal:
-            return False
-    return True
+def grade_isolated(exercise: Exercise, raw: Any, solution: Solution | None,
+                   answer_types: Registry[AnswerType] = ANSWER_TYPES) -> ItemResult:
+    """grade_exercise, with any unexpected exception turned into an item of status error."""
+    try:
+        return grade_exercise(exercise, raw, solution if solution is not None else solve(exercise), answer_types)
+    except Exception as error:  # noqa: BLE001 - one item's fault must not end a submission or a class's batch
+        return error_item(exercise, raw, error)
 
 
-def grade_exercise(exercise: Exercise, raw: Any, solution: Solution) -> ItemResult:
-    specs = exercise.answer_specs()
-    points_each = exercise.points / len(specs) if specs else exercise.points
+def error_item(exercise: Exercise, raw: Any, error: BaseException) -> ItemResult:
+    """The result of an item cvgrader failed to grade: no points, a generic sentence, the cause for the instructor."""
+    settings = exercise.answer_settings()
+    points_each = exercise.points / len(settings) if settings else exercise.points
+    verdict = Verdict(Status.ERROR, 0.0, ERROR_FEEDBACK)
+    parts = tuple(PartResult(name, part_settings, raw if name is None else (raw or {}).get(name)
+                             if isinstance(raw, Mapping) else raw, None, None, verdict, 0.0, points_each)
+                  for name, part_settings in settings.items())
+    return ItemResult(exercise, Status.ERROR, 0.0, exercise.points, ERROR_FEEDBACK, None, parts,
+                      error=f"{type(error).__name__}: {error}"[:2000])
+
+
+def grade_exercise(exercise: Exercise, raw: Any, solution: Solution,
+                   answer_types: Registry[AnswerType] = ANSWER_TYPES) -> ItemResult:
+    """One exercise graded part by part. Returns its result; an exception here is cvgrader's fault."""
+    settings = exercise.answer_settings()
+    points_each = exercise.points / len(settings) if settings else exercise.points
     if exercise.has_parts and raw is not None and not isinstance(raw, Mapping):
-        failure = FormatFailure(f"This question has parts ({', '.join(specs)}); answer each by name.", str(raw)[:200],
-                                None, "Write e.g. {" + ", ".join(f"{name}: ..." for name in specs) + "}.")
-        return _item(exercise, tuple(PartResult(name, spec, raw, None, None, invalid(failure), 0.0, points_each)
-                                     for name, spec in specs.items()))
+        failure = FormatFailure(f"This question has parts ({', '.join(settings)}); answer each by name.", str(raw)[:200],
+                                None, "Write e.g. {" + ", ".join(f"{name}: ..." for name in settings) + "}.")
+        return _item(exercise, tuple(PartResult(name, part_settings, raw, None, None, invalid(failure), 0.0, points_each)
+                                     for name, part_settings in settings.items()))
     read_answers: dict[str, Any] = {}
     parts = []
-    for name, spec in specs.items():
+    for name in settings:
         part_raw = raw if name is None else (raw or {}).get(name)
-        parts.append(_grade_part(exercise, name, part_raw, solution, points_each, read_answers))
+        parts.append(_grade_part(exercise, name, part_raw, solution, points_each, read_answers, answer_types))
     return _item(exercise, tuple(parts))
 
 
 def _grade_part(exercise: Exercise, name: str | None, raw: Any, solution: Solution, points: float,
-                read_answers: dict[str, Any]) -> PartResult:
-    spec = exercise.answer_specs()[name]
-    answer_type = ANSWER_TYPES[spec.type]
+                read_answers: dict[str, Any], answer_types: Registry[AnswerType]) -> PartResult:
+    settings = exercise.answer_settings()[name]
+    answer_type = answer_types[settings.type]
     expected = solution.part(name)
     context = Context.for_part(
         exercise, name, expected,
@@ -85,16 +92,17 @@ def _grade_part(exercise: Exercise, name: str | None, raw: Any, solution: Soluti
     )
     shown_expected = answer_type.show(expected, context) if exercise.reveal is Reveal.ANSWER else None
     if raw is None:
-        return PartResult(name, spec, None, None, shown_expected, Verdict(Status.MISSING, 0.0, MISSING_FEEDBACK), 0.0, points)
-    value = answer_type.read(raw, context)
-    if isinstance(value, FormatFailure):
-        return PartResult(name, spec, raw, None, shown_expected, invalid(value), 0.0, points)
+        return PartResult(name, settings, None, None, shown_expected, Verdict(Status.MISSING, 0.0, MISSING_FEEDBACK),
+                          0.0, points)
+    reading = read_and_match(answer_type, LiteralAnswer(raw), expected, context)
+    if reading.failure is not None:
+        return PartResult(name, settings, raw, None, shown_expected, invalid(reading.failure), 0.0, points)
     if name is not None:
-        read_answers[name] = value
-    verdict = answer_type.grade(value, context)
+        read_answers[name] = reading.value
+    verdict = answer_type.grade(reading.value, context, reading.match)
     if exercise.reveal is Reveal.VERDICT:
         verdict = Verdict(verdict.status, verdict.credit, "", None, verdict.entries)
-    return PartResult(name, spec, raw, answer_type.show(value, context), shown_expected, verdict,
+    return PartResult(name, settings, raw, answer_type.show(reading.value, context), shown_expected, verdict,
                       verdict.credit * points, points)
 
 
@@ -111,6 +119,8 @@ def _item(exercise: Exercise, parts: tuple[PartResult, ...]) -> ItemResult:
         status = Status.MISSING
     elif Status.MANUAL in statuses and statuses <= {Status.MANUAL, Status.CORRECT}:
         status = Status.MANUAL
+    elif Status.UNDECIDED in statuses and statuses <= {Status.UNDECIDED, Status.CORRECT, Status.MANUAL}:
+        status = Status.UNDECIDED
     elif score > 0:
         status = Status.PARTIAL
     elif statuses <= {Status.INVALID, Status.MISSING}:
@@ -128,4 +138,4 @@ def _item(exercise: Exercise, parts: tuple[PartResult, ...]) -> ItemResult:
     return ItemResult(exercise, status, score, exercise.points, feedback, diagnosis, parts)
 
 
-__all__ = ["grade_exercise", "grade_submission"]
+__all__ = ["ERROR_FEEDBACK", "MISSING_FEEDBACK", "error_item", "grade_exercise", "grade_isolated", "grade_submission"]

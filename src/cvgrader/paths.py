@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 _PACKAGE = Path(__file__).resolve().parent
@@ -21,3 +22,12 @@ DEFAULT_ASSIGNMENT = "assignment-1"
 
 def assignment_dir(assignment: str = DEFAULT_ASSIGNMENT) -> Path:
     return bundled("exercises") / assignment
+
+
+def display_path(path: Path) -> str:
+    """A path as the user typed it: relative to the working directory where that is shorter."""
+    try:
+        relative = os.path.relpath(path)
+    except ValueError:  # another drive on Windows
+        return str(path)
+    return relative if not relative.startswith("..") else str(path)

@@ -9,7 +9,7 @@ from typing import Any
 
 import sympy
 
-from .model import AnswerSpec, Exercise
+from .model import AnswerSettings, Exercise
 from .parsing import FormatFailure
 
 
@@ -20,6 +20,8 @@ class Status(Enum):
     MISSING = "missing"
     INVALID = "invalid"  # the answer could not be read; FormatFailure says why and where
     MANUAL = "manual"  # free text, recorded for a person to grade
+    UNDECIDED = "undecided"  # the checker could not decide within its bounds: a person looks
+    ERROR = "error"  # cvgrader's own fault while grading this item, reported to the instructor
 
 
 @dataclass(frozen=True, slots=True)
@@ -80,7 +82,7 @@ class Shown:
 @dataclass(frozen=True, slots=True)
 class PartResult:
     name: str | None  # None for a single-part exercise
-    spec: AnswerSpec
+    settings: AnswerSettings
     raw: Any  # exactly what the answers file held (None when missing)
     answer: Shown | None  # the student's answer as read, when it could be read
     expected: Shown | None  # None where the spec's reveal setting hides it
@@ -100,6 +102,7 @@ class ItemResult:
     parts: tuple[PartResult, ...]
     # Other students whose variant this (wrong) answer is right for: for the instructor, never the report.
     matches_variant_of: tuple[str, ...] = ()
+    error: str | None = None  # what went wrong inside cvgrader (status error): for the instructor only
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -115,6 +118,7 @@ class ItemResult:
                 for part in self.parts if part.name is not None
             ],
             **({"matches_variant_of": list(self.matches_variant_of)} if self.matches_variant_of else {}),
+            **({"error": self.error} if self.error else {}),
         }
 
 

@@ -9,7 +9,7 @@ import pytest
 import sympy
 
 from cvgrader.api import load_assignment
-from cvgrader.model import AnswerSpec, Exercise
+from cvgrader.model import AnswerSettings, Exercise
 from cvgrader.parsing.failure import FormatFailure
 from cvgrader.results import EntryVerdict, GradedSubmission, ItemResult, PartResult, Shown, Status, Verdict
 
@@ -24,8 +24,8 @@ def exercises() -> dict[str, Exercise]:
 
 def _part(exercise: Exercise, name: str | None, raw: object, answer: Shown | None, expected: Shown | None,
           verdict: Verdict, points: float | None = None) -> PartResult:
-    points = exercise.points / len(exercise.answer_specs()) if points is None else points
-    return PartResult(name, exercise.answer_specs()[name], raw, answer, expected, verdict, verdict.credit * points, points)
+    points = exercise.points / len(exercise.answer_settings()) if points is None else points
+    return PartResult(name, exercise.answer_settings()[name], raw, answer, expected, verdict, verdict.credit * points, points)
 
 
 def _item(exercise: Exercise, status: Status, *parts: PartResult) -> ItemResult:
@@ -54,7 +54,7 @@ def submission(exercises: dict[str, Exercise]) -> GradedSubmission:
     ex = exercises
     right = "Right."
     # A free-text question: Assignment 1 has none, so 4d is given a text answer here.
-    free = dataclasses.replace(ex["4d"], answer=AnswerSpec(type="text", model="The eye has three kinds of cone."))
+    free = dataclasses.replace(ex["4d"], answer=AnswerSettings(type="text", model="The eye has three kinds of cone."))
     items = (
         _item(ex["1a"], Status.CORRECT, _part(
             ex["1a"], None, "[30, 20]", _shown((sympy.Integer(30), sympy.Integer(20)), "[30, 20]", r"\left(30, 20\right)"),
@@ -92,6 +92,12 @@ def submission(exercises: dict[str, Exercise]) -> GradedSubmission:
               _part(ex["4g"], "use", "luminance", _choice("luminance"), None, Verdict(Status.CORRECT, 1.0, right)),
               _part(ex["4g"], "Y", 0.18, _shown(sympy.Rational(18, 100), "0.18", "0.18"), None,
                     Verdict(Status.INCORRECT, 0.0, "Y of (1, 0, 0) is its R weight, 0.17697: round it as 0.177."))),
+        _item(ex["4b"], Status.UNDECIDED, _part(
+            ex["4b"], None, "L*pi/4*(d/f)^2*cos(alpha)^4 + sin(x)^2 + cos(x)^2 - 1", None, None,
+            Verdict(Status.UNDECIDED, 0.0, "The checker could not decide this answer within its bounds; "
+                                           "a person will look at it."))),
+        _item(ex["2a"], Status.ERROR, _part(
+            ex["2a"], None, "[1, 2]", None, None, Verdict(Status.ERROR, 0.0, "cvgrader could not grade this answer."))),
     )
     return GradedSubmission(HOSTILE_NAME, "Assignment 1", items, ("These answers are for exercises this "
                                                                  "assignment does not have: 9z",))

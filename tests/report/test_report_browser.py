@@ -73,7 +73,7 @@ def test_a_real_graded_report_renders_in_chromium(tmp_path: Path) -> None:
 
     fixtures = Path(__file__).resolve().parent.parent / "fixtures"
     report = tmp_path / "report.html"
-    graded = api.submit(answers=fixtures / "wrong-answers.yaml", report=report)
+    graded = api.submit(answers=fixtures / "wrong-answers.yaml", outputs={"html": report})
     seen = open_in_chromium(report, tmp_path / "graded.png")
     assert seen["errors"] == []
     assert seen["requests"] == [seen["url"]]

@@ -1,13 +1,13 @@
-"""What every answer type does: read a raw answer, match it against a target, name its mistakes."""
+"""What every answer type is and does: its metadata, reading a raw answer, matching it, naming its mistakes."""
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Collection, Iterator, Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
-from ..engine import LiteralAnswer
-from ..model import AnswerSpec, Exercise, Mistake, Tolerance
+from .. import formatting
+from ..model import AnswerSettings, Exercise, LiteralAnswer, Mistake, Tolerance
 from ..parsing import FormatFailure
 from ..registry import Registry
 from ..results import EntryVerdict, Shown, Status, Verdict
@@ -18,7 +18,7 @@ class Context:
     """Everything a comparator may consult about the answer it grades."""
 
     exercise: Exercise
-    spec: AnswerSpec
+    settings: AnswerSettings
     part: str | None
     expected: Any
     tolerance: Tolerance
@@ -30,9 +30,9 @@ class Context:
     @classmethod
     def for_part(cls, exercise: Exercise, part: str | None, expected: Any, **more: Any) -> Context:
         """The context of one part, with the part's own tolerance where it sets one."""
-        spec = exercise.answer_specs()[part]
-        return cls(exercise=exercise, spec=spec, part=part, expected=expected,
-                   tolerance=spec.tolerance or exercise.tolerance, **more)
+        settings = exercise.answer_settings()[part]
+        return cls(exercise=exercise, settings=settings, part=part, expected=expected,
+                   tolerance=settings.tolerance or exercise.tolerance, **more)
 
 
 @dataclass(frozen=True, slots=True)
@@ -51,11 +51,71 @@ class Diagnosis:
 RIGHT = "Right."
 
 
-class AnswerType:
-    """Base of the answer types; subclasses set `name` and `example` and override what differs."""
+class ShapeError(ValueError):
+    """A key or mistake value that is not of its answer type's shape: the spec's fault, found when it loads."""
 
-    name = ""
-    example = ""
+
+@dataclass(frozen=True, slots=True)
+class Reading:
+    """An answer read and matched against a target: the value read, or why it could not be read."""
+
+    value: Any = None
+    failure: FormatFailure | None = None
+    match: Match | None = None
+
+    @property
+    def equal(self) -> bool:
+        return self.match is not None and self.match.equal
+
+
+class AnswerType:
+    """Base of the answer types: subclasses set the metadata below and override what differs.
+
+    The metadata is everything the rest of cvgrader needs to know of a type, so a new type is one
+    module and its registration: the answers template's hint, where its key lives, whether a
+    person grades it, which kind answers it can grade, its own spec settings (as a JSON Schema
+    fragment) and how a report shows it.
+    """
+
+    name: ClassVar[str] = ""
+    example: ClassVar[str] = ""  # a sentence showing the form, for an unreadable answer
+    hint: ClassVar[str] = ""  # what to write, as a comment in the answers template of the sheet
+    keyed_in_spec: ClassVar[bool] = False  # the key is written in the spec (options, model), not computed
+    graded_by_person: ClassVar[bool] = False  # recorded for a person; its points wait for them
+    # The answer shapes of kinds (Kind.answer) this type can grade; empty means only its own name.
+    grades: ClassVar[frozenset[str]] = frozenset()
+    display: ClassVar[str] = "math"  # how a report shows an answer: math, entries, choices or text
+    # The type's own keys in a spec's answer (or part), as JSON Schema properties.
+    settings_schema: ClassVar[Mapping[str, Any]] = {}
+    # The generic detectors (GENERIC) this type can recognise, so a spec may configure only these.
+    generic: ClassVar[tuple[str, ...]] = ()
+
+    def can_grade(self, kind_answer: str) -> bool:
+        return kind_answer in (self.grades or {self.name})
+
+    def check_settings(self, settings: AnswerSettings, *, computed: bool,
+                       parts: Collection[str] = ()) -> Iterator[tuple[tuple[str | int, ...], str]]:
+        """Problems with a spec's settings for this type, as (path under the answer, message).
+
+        `computed` says whether the kind computes the key; `parts` names the answer's parts.
+        """
+        return iter(())
+
+    def spec_key(self, settings: AnswerSettings) -> Any:
+        """The key written in the spec, for a type that is keyed_in_spec."""
+        raise NotImplementedError(f"the {self.name} answer type has no key in the spec")
+
+    def template_hint(self, settings: AnswerSettings) -> str:
+        """What the answers template says to write for an answer of these settings."""
+        return self.hint
+
+    def conform(self, value: Any, context: Context) -> Any:
+        """A computed value (a key or a mistake) in the shape this type reads answers into.
+
+        Raises ShapeError naming the shape expected; the spec loader calls it on every key and
+        mistake, so grading never meets a value it cannot compare.
+        """
+        return value
 
     def read(self, raw: Any, context: Context) -> Any | FormatFailure:
         raise NotImplementedError
@@ -73,9 +133,9 @@ class AnswerType:
     def mismatch_feedback(self, answer: Any, match: Match, context: Context) -> str:
         return "Your answer does not match the expected one."
 
-    def grade(self, answer: Any, context: Context) -> Verdict:
+    def grade(self, answer: Any, context: Context, match: Match | None = None) -> Verdict:
         """Right, one of the spec's mistakes, one of the generic mistakes, or wrong."""
-        match = self.match(answer, context.expected, context)
+        match = match if match is not None else self.match(answer, context.expected, context)
         if match.equal:
             return Verdict(Status.CORRECT, 1.0, RIGHT, entries=match.entries)
         diagnosis = self.diagnose(answer, context)
@@ -86,8 +146,7 @@ class AnswerType:
 
     def diagnose(self, answer: Any, context: Context) -> Diagnosis | None:
         for mistake, value in context.mistakes:
-            target = self.read(value.raw, context) if isinstance(value, LiteralAnswer) else value
-            if not isinstance(target, FormatFailure) and self.match(answer, target, context).equal:
+            if read_and_match(self, answer, value, context).equal:
                 return Diagnosis(mistake.name, mistake.feedback, mistake.credit)
         found = next(self.detectors(answer, context), None)
         if found is not None and found.name in context.exercise.detectors:
@@ -96,19 +155,44 @@ class AnswerType:
         return found
 
 
-def _plain_and_latex(value: Any) -> tuple[str, str]:
-    from .. import formatting
+def read_and_match(answer_type: AnswerType, answer: Any, target: Any, context: Context) -> Reading:
+    """Read `answer` and match it against `target`, the one way every part of cvgrader compares answers.
 
+    Either side is an exact value (a key, a mistake, an answer already read) or a LiteralAnswer:
+    text as a student writes it, read by the type's reader. Returns a Reading whose failure says
+    why a LiteralAnswer could not be read (a failed target reads as no match). Raises ShapeError
+    for an exact value of the wrong shape, which a loaded spec never holds.
+    """
+    value = _resolve(answer_type, answer, context)
+    if isinstance(value, FormatFailure):
+        return Reading(failure=value)
+    target_value = _resolve(answer_type, target, context)
+    if isinstance(target_value, FormatFailure):
+        return Reading(value, match=Match(False))
+    return Reading(value, match=answer_type.match(value, target_value, context))
+
+
+def _resolve(answer_type: AnswerType, value: Any, context: Context) -> Any:
+    if isinstance(value, LiteralAnswer):
+        return answer_type.read(value.raw, context)
+    return answer_type.conform(value, context)
+
+
+def _plain_and_latex(value: Any) -> tuple[str, str]:
     return formatting.plain(value), formatting.latex(value)
 
 
 ANSWER_TYPES: Registry[AnswerType] = Registry("answer type")
 
 
-def answer_type(cls: type[AnswerType]) -> type[AnswerType]:
-    """Register one instance of the decorated class under its `name`."""
-    ANSWER_TYPES.add(cls.name, cls())
-    return cls
+def answer_type(cls: type[AnswerType] | None = None, *, registry: Registry[AnswerType] = ANSWER_TYPES) -> Any:
+    """Register one instance of the decorated class under its `name` (in `registry`, default the global one)."""
+
+    def register(cls: type[AnswerType]) -> type[AnswerType]:
+        registry.add(cls.name, cls())
+        return cls
+
+    return register(cls) if cls is not None else register
 
 
 @dataclass(frozen=True, slots=True)
@@ -156,5 +240,5 @@ def entries_feedback(entries: tuple[EntryVerdict, ...]) -> str:
     return f"Check {noun} {', '.join(names)}: {'it is' if len(names) == 1 else 'they are'} not right."
 
 
-__all__ = ["ANSWER_TYPES", "AnswerType", "Context", "Diagnosis", "GENERIC", "Match", "RIGHT", "answer_type",
-           "entries_feedback", "invalid"]
+__all__ = ["ANSWER_TYPES", "AnswerType", "Context", "Diagnosis", "GENERIC", "Match", "RIGHT", "Reading", "ShapeError",
+           "answer_type", "entries_feedback", "invalid", "read_and_match"]

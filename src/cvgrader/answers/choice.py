@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 import re
+from collections.abc import Collection
 from typing import Any
 
 from ..parsing import FormatFailure
 from ..results import Shown, Status, Verdict
-from .base import RIGHT, AnswerType, Context, Match, answer_type
+from ..formatting import latex
+from ..model import AnswerSettings
+from .base import RIGHT, AnswerType, Context, Match, ShapeError, answer_type
 
 MAX_CHOICES = 32
 
@@ -16,10 +19,59 @@ MAX_CHOICES = 32
 class ChoiceAnswer(AnswerType):
     name = "choice"
     example = "Write the id of an option, e.g. bigger; for select-all, a list such as [a, b]."
+    hint = "an option id"
+    keyed_in_spec = True
+    display = "choices"
+    settings_schema = {
+        "options": {"type": "array", "minItems": 2, "items": {
+            "type": "object",
+            "properties": {"id": {"type": "string", "pattern": r"^[A-Za-z_][A-Za-z0-9_]*$"}, "text": {"type": "string"},
+                           "correct": {"type": "boolean"}, "feedback": {"type": "string"}},
+            "required": ["id", "text"],
+            "additionalProperties": False,
+        }},
+        "select": {"enum": ["one", "all"]},
+    }
+
+    def check_settings(self, settings: AnswerSettings, *, computed: bool, parts: Collection[str] = ()):
+        options = settings.options
+        if not options:
+            yield ("options",), "missing; a choice answer needs at least two options"
+            return
+        seen: set[str] = set()
+        for index, option in enumerate(options):
+            if option.id in seen:
+                yield ("options", index, "id"), f"option id {option.id!r} is used twice"
+            seen.add(option.id)
+            if computed and option.correct is not None:
+                yield ("options", index, "correct"), "the kind computes the right option here; remove 'correct'"
+        if not computed:
+            right = [option for option in options if option.correct]
+            if not right:
+                yield ("options",), "no option is marked correct: true"
+            elif settings.select == "one" and len(right) > 1:
+                yield ("options",), f"{len(right)} options are correct but select is 'one'; use select: all"
+
+    def spec_key(self, settings: AnswerSettings) -> Any:
+        return frozenset(option.id for option in settings.options if option.correct)
+
+    def template_hint(self, settings: AnswerSettings) -> str:
+        ids = ", ".join(option.id for option in settings.options)
+        return ("a list of the option ids that apply: " if settings.select == "all" else "one of: ") + ids
+
+    def conform(self, value: Any, context: Context) -> Any:
+        if isinstance(value, str):
+            value = frozenset({value})
+        if not isinstance(value, (frozenset, set, tuple, list)) or not all(isinstance(v, str) for v in value):
+            raise ShapeError(f"expected option ids, got {type(value).__name__}")
+        unknown = sorted(set(value) - {option.id for option in context.settings.options})
+        if unknown:
+            raise ShapeError(f"{', '.join(unknown)} is not among the options")
+        return frozenset(value)
 
     def read(self, raw: Any, context: Context) -> Any:
-        spec = context.spec
-        ids = {option.id.lower(): option.id for option in spec.options}
+        settings = context.settings
+        ids = {option.id.lower(): option.id for option in settings.options}
         if isinstance(raw, str):
             picked = [piece for piece in re.split(r"[\s,;]+", raw.strip()) if piece]
         elif isinstance(raw, list) and all(isinstance(item, (str, int)) and not isinstance(item, bool) for item in raw):
@@ -29,7 +81,7 @@ class ChoiceAnswer(AnswerType):
         if not picked:
             return FormatFailure("You chose no option.", str(raw), None, self._example(context))
         if len(picked) > MAX_CHOICES:
-            return FormatFailure(f"You listed {len(picked)} options; there are only {len(spec.options)}.", str(raw), None)
+            return FormatFailure(f"You listed {len(picked)} options; there are only {len(settings.options)}.", str(raw), None)
         chosen = set()
         text = raw if isinstance(raw, str) else ", ".join(picked)
         for piece in picked:
@@ -37,35 +89,35 @@ class ChoiceAnswer(AnswerType):
             if option_id is None:
                 offset = text.find(piece) if isinstance(raw, str) else None
                 return FormatFailure(f"You wrote '{piece[:40]}', which is not one of the options: "
-                                     f"{', '.join(option.id for option in spec.options)}.", text, offset,
+                                     f"{', '.join(option.id for option in settings.options)}.", text, offset,
                                      self._example(context))
             chosen.add(option_id)
-        if spec.select == "one" and len(chosen) > 1:
+        if settings.select == "one" and len(chosen) > 1:
             return FormatFailure("You chose several options; this question has one answer.", text, None,
                                  self._example(context))
         return frozenset(chosen)
 
     def _example(self, context: Context) -> str:
-        first = context.spec.options[0].id
-        return f"Write one option id, e.g. {first}." if context.spec.select == "one" else \
-            f"Write a list of option ids, e.g. [{first}, {context.spec.options[1].id}]."
+        first = context.settings.options[0].id
+        return f"Write one option id, e.g. {first}." if context.settings.select == "one" else \
+            f"Write a list of option ids, e.g. [{first}, {context.settings.options[1].id}]."
 
     def match(self, answer: Any, target: Any, context: Context) -> Match:
         return Match(answer == target)
 
-    def grade(self, answer: Any, context: Context) -> Verdict:
-        spec, expected = context.spec, context.expected
-        chosen_feedback = [spec.option(option_id).feedback for option_id in sorted(answer)
-                           if spec.option(option_id) and spec.option(option_id).feedback]
+    def grade(self, answer: Any, context: Context, match: Match | None = None) -> Verdict:
+        settings, expected = context.settings, context.expected
+        chosen_feedback = [settings.option(option_id).feedback for option_id in sorted(answer)
+                           if settings.option(option_id) and settings.option(option_id).feedback]
         if answer == expected:
             return Verdict(Status.CORRECT, 1.0, " ".join(chosen_feedback) or RIGHT)
         wrong = sorted(answer - expected)
         missed = sorted(expected - answer)
-        feedback = [spec.option(option_id).feedback or f"'{option_id}' is not right." for option_id in wrong]
-        if spec.select == "all":
+        feedback = [settings.option(option_id).feedback or f"'{option_id}' is not right." for option_id in wrong]
+        if settings.select == "all":
             credit = max(0.0, (len(answer & expected) - len(wrong)) / len(expected))
             if missed:
-                feedback.append("You left out: " + "; ".join(spec.option(option_id).text for option_id in missed))
+                feedback.append("You left out: " + "; ".join(settings.option(option_id).text for option_id in missed))
             status = Status.PARTIAL if credit > 0 else Status.INCORRECT
             return Verdict(status, credit, " ".join(feedback), f"chose_{'_'.join(wrong)}" if wrong else "incomplete")
         return Verdict(Status.INCORRECT, 0.0, " ".join(feedback), f"chose_{wrong[0]}" if wrong else None)
@@ -75,6 +127,4 @@ class ChoiceAnswer(AnswerType):
 
 
 def _choice_forms(value: frozenset[str]) -> tuple[str, str]:
-    from ..formatting import latex
-
     return ", ".join(sorted(value)), latex(value)

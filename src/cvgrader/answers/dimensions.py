@@ -7,7 +7,7 @@ from typing import Any
 
 from ..parsing import FormatFailure
 from ..values import Dimensions
-from .base import AnswerType, Context, Diagnosis, Match, answer_type
+from .base import AnswerType, Context, Diagnosis, Match, ShapeError, answer_type
 
 _DIMENSIONS = re.compile(r"^\s*\(?\s*(\d{1,4})\s*(?:x|X|×|\*|by|,)\s*(\d{1,4})\s*\)?\s*$")
 
@@ -16,6 +16,13 @@ _DIMENSIONS = re.compile(r"^\s*\(?\s*(\d{1,4})\s*(?:x|X|×|\*|by|,)\s*(\d{1,4})\
 class DimensionsAnswer(AnswerType):
     name = "dimensions"
     example = "Write rows x columns, e.g. 3x4."
+    hint = "rows x columns, e.g. 3x4"
+    generic = ("transposed",)
+
+    def conform(self, value: Any, context: Context) -> Any:
+        if not isinstance(value, Dimensions):
+            raise ShapeError(f"expected dimensions such as 3x4, got {type(value).__name__}")
+        return value
 
     def read(self, raw: Any, context: Context) -> Any:
         if isinstance(raw, list) and len(raw) == 2 and all(isinstance(n, int) and not isinstance(n, bool) for n in raw):

@@ -14,6 +14,7 @@ class ExpressionAnswer(NumberAnswer):
 
     name = "expression"
     example = "Write one expression, e.g. L*pi/4*(d/f)^2*cos(alpha)^4."
+    hint = "an expression, e.g. L*pi/4"
     wanted = "one expression"
 
     def mismatch_feedback(self, answer: Any, match: Match, context: Context) -> str:

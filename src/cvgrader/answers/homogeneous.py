@@ -2,14 +2,20 @@
 
 from __future__ import annotations
 
+from collections.abc import Collection
 from typing import Any
 
 from .base import AnswerType, Context, Match, answer_type
-from .numeric import read_shaped, same, scale_between
+from ..model import AnswerSettings
+from ..results import Status, Verdict
+from .numeric import conform_vector, read_shaped, same, scale_between
 
 
 class _UpToScale(AnswerType):
     what = ""
+
+    def conform(self, value: Any, context: Context) -> Any:
+        return conform_vector(value)
 
     def read(self, raw: Any, context: Context) -> Any:
         return read_shaped(raw, context, "vector", f"a {self.what}", self.example)
@@ -31,14 +37,20 @@ class HomogeneousAnswer(_UpToScale):
     name = "homogeneous"
     what = "homogeneous point"
     example = "Write the point as [x, y, w], e.g. [2, 4, 2]."
+    hint = "homogeneous coordinates, e.g. [2, 4, 2]"
+    grades = frozenset({"homogeneous", "vector"})
+    settings_schema = {"distinct_from": {"type": "string",
+                                         "description": "the part this one must be another representative of"}}
 
-    def grade(self, answer: Any, context: Context):
-        verdict = super().grade(answer, context)
-        other = context.sibling(context.spec.distinct_from) if context.spec.distinct_from and context.sibling else None
+    def check_settings(self, settings: AnswerSettings, *, computed: bool, parts: Collection[str] = ()):
+        if settings.distinct_from is not None and settings.distinct_from not in parts:
+            yield ("distinct_from",), f"no part named {settings.distinct_from!r}"
+
+    def grade(self, answer: Any, context: Context, match: Match | None = None):
+        verdict = super().grade(answer, context, match)
+        other = context.sibling(context.settings.distinct_from) if context.settings.distinct_from and context.sibling else None
         if verdict.credit == 1 and isinstance(other, tuple) and len(other) == len(answer) \
                 and all(same(a, b, context.tolerance) for a, b in zip(answer, other)):
-            from ..results import Status, Verdict
-
             return Verdict(Status.INCORRECT, 0.0, "That is the same triple as your previous answer. Another "
                            "homogeneous form of the same point is any nonzero multiple other than 1, e.g. twice it.",
                            "same_representative")
@@ -50,3 +62,5 @@ class DirectionAnswer(_UpToScale):
     name = "direction"
     what = "direction"
     example = "Write the direction as [x, y], e.g. [-3, 1]; any nonzero multiple is accepted."
+    hint = "a direction, e.g. [-3, 1]"
+    grades = frozenset({"direction", "vector"})

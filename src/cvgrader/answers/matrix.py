@@ -7,8 +7,8 @@ from typing import Any
 import sympy
 
 from ..parsing import FormatFailure
-from ..results import EntryVerdict
-from .base import GENERIC, AnswerType, Context, Match, answer_type, entries_feedback
+from ..results import EntryVerdict, Shown
+from .base import GENERIC, AnswerType, Context, Match, ShapeError, answer_type, entries_feedback
 from .numeric import common_detectors, flat, read_shaped, same, scale_between
 
 
@@ -22,6 +22,18 @@ def _rows(value: Any) -> list[tuple]:
 class MatrixAnswer(AnswerType):
     name = "matrix"
     example = "Write the matrix as a list of rows, e.g. [[1, 0, 0], [0, 1, 0], [0, 0, 1]]."
+    hint = "a list of rows, e.g. [[1, 0], [0, 1]]"
+    display = "entries"
+    settings_schema = {"up_to_scale": {"type": "boolean", "description": "any nonzero multiple is right"}}
+    generic = ("transposed", "sign_flip", "rounded_too_coarsely", "up_to_scale", "degrees_as_radians")
+
+    def conform(self, value: Any, context: Context) -> Any:
+        if isinstance(value, tuple) and value and all(isinstance(row, tuple) for row in value):
+            if len({len(row) for row in value}) == 1:
+                value = sympy.ImmutableMatrix([list(row) for row in value])
+        if not isinstance(value, sympy.MatrixBase):
+            raise ShapeError(f"expected a matrix (a list of rows), got {type(value).__name__}")
+        return sympy.ImmutableMatrix(value)
 
     def read(self, raw: Any, context: Context) -> Any:
         value = read_shaped(raw, context, "matrix", "a matrix", self.example)
@@ -31,7 +43,7 @@ class MatrixAnswer(AnswerType):
         target = sympy.ImmutableMatrix(target)
         if answer.shape != target.shape:
             return Match(False)
-        if context.spec.up_to_scale:
+        if context.settings.up_to_scale:
             return Match(scale_between(flat(answer), flat(target), context.tolerance) is not None)
         entries = tuple(EntryVerdict((i, j), same(answer[i, j], target[i, j], context.tolerance))
                         for i in range(target.rows) for j in range(target.cols))
@@ -54,9 +66,7 @@ class MatrixAnswer(AnswerType):
         if answer.shape == expected.shape:
             yield from common_detectors(flat(answer), flat(expected), context)
 
-    def show(self, value: Any, context: Context):
-        from ..results import Shown
-
+    def show(self, value: Any, context: Context) -> Shown:
         return Shown(sympy.ImmutableMatrix(value), _matrix_forms)
 
 

@@ -5,14 +5,19 @@ from __future__ import annotations
 from typing import Any
 
 from .base import AnswerType, Context, Match, answer_type
-from .numeric import common_detectors, read_shaped, same
+from .numeric import common_detectors, conform_scalar, read_shaped, same
 
 
 @answer_type
 class NumberAnswer(AnswerType):
     name = "number"
     example = "Write a number, e.g. 0.177 or 34/29."
+    hint = "a number, e.g. 0.177 or 34/29"
+    generic = ("sign_flip", "rounded_too_coarsely", "degrees_as_radians")
     wanted = "one number"
+
+    def conform(self, value: Any, context: Context) -> Any:
+        return conform_scalar(value, self.wanted)
 
     def read(self, raw: Any, context: Context) -> Any:
         return read_shaped(raw, context, "scalar", self.wanted, self.example)

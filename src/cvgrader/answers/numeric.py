@@ -10,7 +10,33 @@ from ..model import Tolerance
 from ..parsing import FormatFailure, parse_value
 from ..results import EntryVerdict
 from . import tolerance as tol
-from .base import GENERIC, Context
+from .base import GENERIC, Context, ShapeError
+
+
+def conform_scalar(value: Any, what: str) -> sympy.Expr:
+    """An exact scalar, or ShapeError: the shape of a number (or expression) answer's key and mistakes."""
+    if isinstance(value, int) and not isinstance(value, bool):
+        return sympy.Integer(value)
+    if isinstance(value, sympy.Expr) and not isinstance(value, sympy.MatrixBase) and not value.is_Matrix:
+        return value
+    raise ShapeError(f"expected {what}, got {shape_of(value) if isinstance(value, tuple) else type(value).__name__}")
+
+
+def conform_vector(value: Any) -> tuple:
+    """An exact vector (tuple of scalars), or ShapeError; a one-column or one-row matrix counts."""
+    if isinstance(value, sympy.MatrixBase) and 1 in value.shape:
+        value = tuple(value)
+    if isinstance(value, tuple) and value and all(not isinstance(entry, tuple) for entry in value):
+        return tuple(conform_scalar(entry, "a number in each entry") for entry in value)
+    raise ShapeError(f"expected a vector (a list of numbers), got {_shape_name(value)}")
+
+
+def _shape_name(value: Any) -> str:
+    if isinstance(value, sympy.MatrixBase):
+        return f"a {value.rows}x{value.cols} matrix"
+    if isinstance(value, tuple):
+        return "a matrix" if shape_of(value) == "matrix" else "a list"
+    return "a single value" if isinstance(value, (sympy.Expr, int)) else type(value).__name__
 
 
 def read_value(raw: Any, context: Context) -> Any:

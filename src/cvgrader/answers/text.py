@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+from collections.abc import Collection
 from typing import Any
 
 from ..parsing import FormatFailure
 from ..results import Shown, Status, Verdict
-from .base import AnswerType, Context, Match, answer_type
+from ..model import AnswerSettings
+from .base import AnswerType, Context, Match, ShapeError, answer_type
 
 MAX_TEXT = 5000
 
@@ -15,6 +17,23 @@ MAX_TEXT = 5000
 class TextAnswer(AnswerType):
     name = "text"
     example = "Write your explanation as text."
+    hint = "your explanation"
+    keyed_in_spec = True
+    graded_by_person = True
+    display = "text"
+    settings_schema = {"model": {"type": "string", "description": "the model answer of a free-text question"}}
+
+    def check_settings(self, settings: AnswerSettings, *, computed: bool, parts: Collection[str] = ()):
+        if not settings.model:
+            yield ("model",), "missing; a free-text answer needs a model answer to show beside it"
+
+    def spec_key(self, settings: AnswerSettings) -> Any:
+        return settings.model
+
+    def conform(self, value: Any, context: Context) -> Any:
+        if not isinstance(value, str):
+            raise ShapeError(f"expected text, got {type(value).__name__}")
+        return value
 
     def read(self, raw: Any, context: Context) -> Any:
         if not isinstance(raw, (str, int, float)) or isinstance(raw, bool):
@@ -28,7 +47,7 @@ class TextAnswer(AnswerType):
     def match(self, answer: Any, target: Any, context: Context) -> Match:
         return Match(False)
 
-    def grade(self, answer: Any, context: Context) -> Verdict:
+    def grade(self, answer: Any, context: Context, match: Match | None = None) -> Verdict:
         return Verdict(Status.MANUAL, 0.0, "Recorded for your teacher to grade; compare it with the model answer.")
 
     def show(self, value: Any, context: Context) -> Shown:

@@ -7,12 +7,12 @@ from typing import Any
 
 import sympy
 
-from ..kinds.transform2d import ELEMENTARY, rotation, scaling, translation
+from ..transforms import ELEMENTARY, rotation, scaling, translation
 from ..parsing import FormatFailure, degrees_argument, parse_matrix_expression
 from ..results import Shown
 from ..values import Factor, Product
 from . import tolerance as tol
-from .base import GENERIC, AnswerType, Context, Match, answer_type
+from .base import GENERIC, AnswerType, Context, Match, ShapeError, answer_type
 
 TRIALS = 3
 # Constructors a student may write; R takes degrees whether or not the student adds a ° sign.
@@ -80,6 +80,13 @@ def _evaluate(expression: Any, values: dict[sympy.MatrixSymbol, sympy.ImmutableM
 class TransformProductAnswer(AnswerType):
     name = "transform_product"
     example = "Write a product of transforms, e.g. T(1, 2) R(45) or R^T (P - T)."
+    hint = "a product such as T(1, 2) R(45)"
+    generic = ("reversed_order",)
+
+    def conform(self, value: Any, context: Context) -> Any:
+        if not isinstance(value, Product) and not getattr(value, "is_Matrix", False):
+            raise ShapeError(f"expected a product of transforms or a matrix expression, got {type(value).__name__}")
+        return value
 
     def read(self, raw: Any, context: Context) -> Any:
         if not isinstance(raw, str):

@@ -5,13 +5,21 @@ from __future__ import annotations
 from typing import Any
 
 from .base import GENERIC, AnswerType, Context, Match, answer_type, entries_feedback
-from .numeric import common_detectors, entrywise, read_shaped, same, scale_between
+from .numeric import common_detectors, conform_vector, entrywise, read_shaped, same, scale_between
 
 
 @answer_type
 class VectorAnswer(AnswerType):
     name = "vector"
     example = "Write the point as [x, y], e.g. [3, 4]."
+    hint = "a vector, e.g. [3, 4]"
+    display = "entries"
+    settings_schema = {"up_to_scale": {"type": "boolean", "description": "any nonzero multiple is right"}}
+    generic = ("not_dehomogenised", "swapped_coordinates", "sign_flip", "rounded_too_coarsely", "up_to_scale",
+               "degrees_as_radians")
+
+    def conform(self, value: Any, context: Context) -> Any:
+        return conform_vector(value)
 
     def read(self, raw: Any, context: Context) -> Any:
         return read_shaped(raw, context, "vector", "a vector", _example(context))
@@ -19,7 +27,7 @@ class VectorAnswer(AnswerType):
     def match(self, answer: Any, target: Any, context: Context) -> Match:
         if not isinstance(target, tuple) or len(answer) != len(target):
             return Match(False)
-        if context.spec.up_to_scale:
+        if context.settings.up_to_scale:
             return Match(scale_between(answer, target, context.tolerance) is not None)
         entries = entrywise(answer, target, context.tolerance)
         return Match(all(entry.correct for entry in entries), entries)

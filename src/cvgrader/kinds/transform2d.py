@@ -2,31 +2,11 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
-
 import sympy
 
+from ..transforms import ELEMENTARY, ELEMENTARY_ARITY, rotation, scaling, translation
 from ..values import Factor, Product
-from .base import Param, Params, ParamType, as_tuple, degrees, homogeneous, kind
-
-
-def translation(tx: sympy.Expr, ty: sympy.Expr) -> sympy.ImmutableMatrix:
-    return sympy.ImmutableMatrix([[1, 0, tx], [0, 1, ty], [0, 0, 1]])
-
-
-def scaling(sx: sympy.Expr, sy: sympy.Expr) -> sympy.ImmutableMatrix:
-    return sympy.ImmutableMatrix([[sx, 0, 0], [0, sy, 0], [0, 0, 1]])
-
-
-def rotation(angle_degrees: sympy.Expr) -> sympy.ImmutableMatrix:
-    """Counter-clockwise rotation about the origin; the course states angles in degrees."""
-    c, s = sympy.cos(degrees(angle_degrees)), sympy.sin(degrees(angle_degrees))
-    return sympy.ImmutableMatrix([[c, -s, 0], [s, c, 0], [0, 0, 1]])
-
-
-# The elementary transforms a student may write in a product, by the letter the course uses.
-ELEMENTARY: dict[str, Callable[..., sympy.ImmutableMatrix]] = {"T": translation, "R": rotation, "S": scaling}
-ELEMENTARY_ARITY = {"T": 2, "R": 1, "S": 2}
+from .base import Param, Params, ParamType, as_tuple, homogeneous, kind
 
 
 def factor_matrix(factor: Factor) -> sympy.ImmutableMatrix:

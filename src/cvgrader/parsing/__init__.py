@@ -1,6 +1,7 @@
 """Allow-list parsing of student answers into exact SymPy values, without ever evaluating code."""
 
 from .expression import Value, parse_expression, parse_value
+from .factors import parse_product
 from .failure import FormatFailure
 from .limits import DEFAULT_LIMITS, Limits
 from .products import degrees_argument, parse_matrix_expression
@@ -13,5 +14,6 @@ __all__ = [
     "degrees_argument",
     "parse_expression",
     "parse_matrix_expression",
+    "parse_product",
     "parse_value",
 ]

@@ -8,7 +8,10 @@ from pathlib import Path
 from jinja2 import ChoiceLoader, Environment, FileSystemBytecodeCache, FileSystemLoader, StrictUndefined
 from markupsafe import Markup
 
-from .. import bankcache, paths
+from .. import paths
+from ..answers import ANSWER_TYPES, AnswerType
+from ..cachedir import cache_dir
+from ..registry import Registry
 from ..formatting import points
 from ..prompts import render_label, render_prompt
 from ..results import GradedSubmission, PartResult, Shown, Status
@@ -24,6 +27,8 @@ STATUS_LABELS = {
     Status.MISSING: ("Missing", "–"),
     Status.INVALID: ("Unreadable", "!"),
     Status.MANUAL: ("To be graded by hand", "✎"),
+    Status.UNDECIDED: ("To be checked by a person", "?"),
+    Status.ERROR: ("Not graded (grader fault)", "⚠"),
 }
 
 
@@ -35,13 +40,20 @@ class Cell:
     correct: bool | None
 
 
-def render_html(submission: GradedSubmission, *, templates: Path | None = None) -> str:
+def render_html(submission: GradedSubmission, *, templates: Path | None = None,
+                answer_types: Registry[AnswerType] = ANSWER_TYPES) -> str:
     """The report page; a course's `templates` folder may override the bundled report.html.j2."""
+
+    def display(part: PartResult) -> str:
+        answer_type = answer_types.get(part.settings.type)
+        return answer_type.display if answer_type is not None else "math"
+
     return _environment(templates).get_template(TEMPLATE).render(
         submission=submission,
         items=submission.items,
         counts={status: sum(item.status is status for item in submission.items) for status in Status},
         Status=Status,
+        display=display,
     )
 
 
@@ -63,7 +75,7 @@ def _environment(templates: Path | None) -> Environment:
 def _bytecode_cache() -> FileSystemBytecodeCache | None:
     # Compiling the template costs about as much as rendering it; Jinja2 keys its cache by the
     # template's source, so an edited course template is recompiled.
-    directory = bankcache.cache_dir()
+    directory = cache_dir()
     if directory is None:
         return None
     try:
@@ -93,7 +105,7 @@ def status_icon(status: Status) -> str:
 def chosen(part: PartResult, shown: Shown) -> list[tuple[str, str | None]]:
     """(option id, option text) for each option a choice answer names; text None for an unknown id."""
     ids = list(shown.choices)
-    return [(option_id, option.text if (option := part.spec.option(option_id)) else None) for option_id in ids]
+    return [(option_id, option.text if (option := part.settings.option(option_id)) else None) for option_id in ids]
 
 
 def entry_grid(part: PartResult) -> list[list[Cell]]:

@@ -1,19 +1,15 @@
-"""The JSON Schema of exercise spec files, built from the registry of kinds so the two cannot drift."""
+"""The JSON Schema of exercise spec files, built from the registries of kinds and answer types so they cannot drift."""
 
 from __future__ import annotations
 
 import json
 from typing import Any
 
-from .kinds import KINDS
-from .kinds.base import Kind, Param, ParamType
-from .model import ANSWER_TYPES, Reveal, ToleranceMode
-from .registry import Registry
-
-# The generic detectors' names (cvgrader.answers.base.GENERIC), listed here so the schema needs no
-# import of the answer types; a test keeps the two lists equal.
-GENERIC_DETECTORS = ("sign_flip", "not_dehomogenised", "degrees_as_radians", "transposed", "reversed_order",
-                     "swapped_coordinates", "rounded_too_coarsely", "up_to_scale")
+from ..answers import ANSWER_TYPES, AnswerType
+from ..answers.base import GENERIC
+from ..kinds import KINDS
+from ..model import Kind, Param, ParamType, Reveal, ToleranceMode
+from ..registry import Registry
 
 SCHEMA_ID = "https://cvgrader.invalid/schema/exercise.schema.json"
 
@@ -98,28 +94,16 @@ def _distribution_schema() -> dict[str, Any]:
     }
 
 
-def _answer_schema(with_parts: bool) -> dict[str, Any]:
-    option = {
-        "type": "object",
-        "properties": {
-            "id": _IDENTIFIER,
-            "text": {"type": "string"},
-            "correct": {"type": "boolean"},
-            "feedback": {"type": "string"},
-        },
-        "required": ["id", "text"],
-        "additionalProperties": False,
-    }
+def _answer_schema(answer_types: Registry[AnswerType], with_parts: bool) -> dict[str, Any]:
+    """An answer (or part): the common keys, and each registered answer type's own settings."""
     properties: dict[str, Any] = {
-        "type": {"enum": list(ANSWER_TYPES)},
+        "type": {"enum": list(answer_types), "description": "the answer type: how answers are read and compared"},
         "label": {"type": "string", "description": "what this part asks for, shown beside it"},
-        "options": {"type": "array", "items": option, "minItems": 2},
-        "select": {"enum": ["one", "all"]},
-        "model": {"type": "string", "description": "the model answer of a free-text question"},
-        "up_to_scale": {"type": "boolean"},
-        "distinct_from": {"type": "string", "description": "the part this one must be another representative of"},
         "tolerance": {"$ref": "#/$defs/tolerance"},
     }
+    for _, answer_type in answer_types.items():
+        for key, fragment in answer_type.settings_schema.items():
+            properties.setdefault(key, fragment)
     schema: dict[str, Any] = {"type": "object", "properties": properties, "additionalProperties": False}
     if with_parts:
         properties["parts"] = {
@@ -133,7 +117,8 @@ def _answer_schema(with_parts: bool) -> dict[str, Any]:
     return schema
 
 
-def exercise_schema(kinds: Registry[Kind] = KINDS, *, only_kind: str | None = None) -> dict[str, Any]:
+def exercise_schema(kinds: Registry[Kind] = KINDS, answer_types: Registry[AnswerType] = ANSWER_TYPES, *,
+                    only_kind: str | None = None) -> dict[str, Any]:
     """The JSON Schema (draft 2020-12) that every file in exercises/ must satisfy.
 
     With `only_kind`, the per-kind parameter rules are cut to that kind's: the same verdicts for a
@@ -181,7 +166,7 @@ def exercise_schema(kinds: Registry[Kind] = KINDS, *, only_kind: str | None = No
             "detectors": {
                 "type": "object",
                 "description": "this exercise's own feedback and partial credit for generic mistake detectors",
-                "propertyNames": {"enum": list(GENERIC_DETECTORS)},
+                "propertyNames": {"enum": list(GENERIC)},
                 "additionalProperties": {
                     "type": "object",
                     "properties": {"credit": {"type": "number", "minimum": 0, "maximum": 1},
@@ -206,8 +191,8 @@ def exercise_schema(kinds: Registry[Kind] = KINDS, *, only_kind: str | None = No
         "additionalProperties": False,
         "allOf": rules,
         "$defs": {
-            "answer": _answer_schema(with_parts=True),
-            "part": _answer_schema(with_parts=False),
+            "answer": _answer_schema(answer_types, with_parts=True),
+            "part": _answer_schema(answer_types, with_parts=False),
             "tolerance": _tolerance_schema(),
             "distribution": _distribution_schema(),
             "constraint": {
@@ -227,5 +212,6 @@ def exercise_schema(kinds: Registry[Kind] = KINDS, *, only_kind: str | None = No
     }
 
 
-def schema_json(kinds: Registry[Kind] = KINDS) -> str:
-    return json.dumps(exercise_schema(kinds), indent=2, ensure_ascii=False) + "\n"
+def schema_json(kinds: Registry[Kind] = KINDS, answer_types: Registry[AnswerType] = ANSWER_TYPES) -> str:
+    """The spec schema as the JSON text published in schema/exercise.schema.json."""
+    return json.dumps(exercise_schema(kinds, answer_types), indent=2, ensure_ascii=False) + "\n"

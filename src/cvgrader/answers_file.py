@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from .spec import display_path
+from .paths import display_path
 from .yamlio import YamlError, load_file
 
 MAX_BYTES = 1_000_000  # a whole class's worth of answers is a few kB; more is a mistake or an attack

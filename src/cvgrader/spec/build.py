@@ -1,0 +1,195 @@
+"""Building an Exercise from a spec's schema-valid data: parameters, answers, mistakes and variant rules."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+import sympy
+
+from ..answers import ANSWER_TYPES, AnswerType
+from ..answers.base import GENERIC
+from ..model import AnswerSettings, ChoiceOption, Exercise, Kind, Mistake, Reveal, Tolerance, ToleranceMode, VariantRules
+from ..parameters import convert_params
+from ..prompts import placeholders
+from ..registry import Registry
+from .problems import Collector
+
+# Keys every answer (or part) may carry, whatever its type; the rest belong to the type.
+COMMON_SETTINGS = ("type", "label", "tolerance")
+
+_GREEK = {"alpha": "α", "beta": "β", "gamma": "γ", "theta": "θ", "phi": "φ", "lambda": "λ", "sigma": "σ",
+          "omega": "ω", "delta": "δ", "mu": "μ"}
+
+PRIMARY_DRAW_KEYS = ("choices", "family", "range", "entries", "each", "rows", "format")
+
+
+def symbol_spellings(raw: Mapping[str, list[str]]) -> dict[str, sympy.Symbol]:
+    """Every spelling a student may use for each declared symbol: k_u also as ku, alpha also as α."""
+    spellings: dict[str, sympy.Symbol] = {}
+    for name, aliases in raw.items():
+        symbol = sympy.Symbol(name)
+        for spelling in (name, name.replace("_", ""), _GREEK.get(name), *aliases):
+            if spelling:
+                spellings.setdefault(spelling, symbol)
+    return spellings
+
+
+def build_exercise(data: dict[str, Any], path: Path, kind: Kind, problems: Collector,
+                   answer_types: Registry[AnswerType] = ANSWER_TYPES) -> Exercise | None:
+    """The Exercise that schema-valid `data` describes, or None with every problem added to `problems`."""
+    if str(data["id"]) != path.stem:
+        problems.add(("id",), f"{data['id']!r} does not match the file name {path.name!r}; name the file {data['id']}.yaml")
+    symbols = symbol_spellings(data.get("symbols", {}))
+    raw_params = data.get("params", {})
+    params = convert_params(kind, raw_params, symbols, lambda name, message: problems.add(("params", name), message))
+    tolerance = _tolerance(data.get("tolerance")) if "tolerance" in data else Tolerance()
+    single, parts = _answers(data["answer"], kind, problems, answer_types)
+    mistakes = tuple(_mistake(raw, index, kind, parts, problems) for index, raw in enumerate(data.get("mistakes", [])))
+    seen_names: set[str] = set()
+    for index, mistake in enumerate(mistakes):
+        if mistake.name in seen_names:
+            problems.add(("mistakes", index, "name"), f"mistake name {mistake.name!r} is used twice; names must be unique")
+        seen_names.add(mistake.name)
+    texts = [(("prompt",), data["prompt"])] + [(("answer", "parts", part, "label"), settings.label)
+                                               for part, settings in parts.items() if settings.label]
+    for where, text in texts:
+        for name in placeholders(text):
+            if kind.param(name) is None:
+                problems.add(where, f"{{{{{name}}}}} names no parameter of the {kind.name} kind")
+    detectors = data.get("detectors", {})
+    _check_detectors(detectors, single, parts, answer_types, problems)
+    rules = _variant_rules(data.get("variants"), kind, problems)
+    if params is None or problems.problems:
+        return None
+    return Exercise(
+        id=str(data["id"]), title=data["title"], prompt=data["prompt"], topic=data["topic"],
+        points=float(data["points"]), kind=kind, params=params, raw_params=raw_params, symbols=symbols,
+        answer=single, parts=parts, tolerance=tolerance, reveal=Reveal(data.get("reveal", "answer")),
+        mistakes=mistakes, source=path, variants=rules,
+        detectors={name: (setting.get("credit"), setting.get("feedback")) for name, setting in detectors.items()},
+    )
+
+
+def _check_detectors(detectors: Mapping[str, Any], single: AnswerSettings | None, parts: Mapping[str, AnswerSettings],
+                     answer_types: Registry[AnswerType], problems: Collector) -> None:
+    """A spec may configure only a detector that one of its answers' types can fire."""
+    types = [answer_types[settings.type] for settings in ([single] if single else list(parts.values()))
+             if settings.type in answer_types]
+    possible = {name for answer_type in types for name in answer_type.generic}
+    for name in detectors:
+        if name in GENERIC and name not in possible:
+            kinds_of_answer = ", ".join(sorted({answer_type.name for answer_type in types})) or "no"
+            problems.add(("detectors", name), f"the {name} detector never applies to a {kinds_of_answer} answer")
+
+
+def _variant_rules(raw: Mapping[str, Any] | None, kind: Kind, problems: Collector) -> VariantRules | None:
+    if raw is None:
+        return None
+    draw = raw.get("draw", {})
+    for name, distribution in draw.items():
+        if kind.param(name) is None:
+            problems.add(("variants", "draw", name), f"the {kind.name} kind has no parameter {name!r}")
+            continue
+        primary = [key for key in PRIMARY_DRAW_KEYS if key in distribution]
+        if len(primary) != 1:
+            problems.add(("variants", "draw", name), "give exactly one of " + ", ".join(PRIMARY_DRAW_KEYS))
+    if raw.get("fixed") and draw:
+        problems.add(("variants", "draw"), "a fixed exercise draws nothing; remove draw or fixed")
+    return VariantRules(fixed=bool(raw.get("fixed", False)), draw=draw, constraints=tuple(raw.get("constraints", [])))
+
+
+def _tolerance(raw: Mapping[str, Any] | None) -> Tolerance | None:
+    if raw is None:
+        return None
+    absolute = float(raw.get("absolute", Tolerance().absolute))
+    for mode in (ToleranceMode.RELATIVE, ToleranceMode.SIGFIGS, ToleranceMode.DECIMALS):
+        if mode.value in raw:
+            return Tolerance(mode, float(raw[mode.value]), absolute)
+    return Tolerance(ToleranceMode.ABSOLUTE, absolute, absolute)
+
+
+def _answers(raw: dict[str, Any], kind: Kind, problems: Collector,
+             answer_types: Registry[AnswerType]) -> tuple[AnswerSettings | None, dict[str, AnswerSettings]]:
+    kind_parts = kind.answer if isinstance(kind.answer, Mapping) else None
+    if "parts" in raw:
+        extra = sorted(set(raw) - {"parts"})
+        if extra:
+            problems.add(("answer", extra[0]), "an answer with parts takes its settings inside each part")
+        if kind_parts is None:
+            problems.add(("answer", "parts"), f"the {kind.name} kind gives a single {kind.answer} answer, not parts")
+            return None, {}
+        names = [str(name) for name in raw["parts"]]
+        parts = {}
+        for name, part in raw["parts"].items():
+            parts[str(name)] = _answer_settings(part, ("answer", "parts", name), kind, kind_parts.get(str(name)),
+                                                names, problems, answer_types)
+            answer_type = answer_types.get(part["type"])
+            if str(name) not in kind_parts and answer_type is not None and not answer_type.keyed_in_spec:
+                known = ", ".join(kind_parts) or "none"
+                keyed = ", ".join(name for name, other in answer_types.items() if other.keyed_in_spec)
+                problems.add(("answer", "parts", name), f"the {kind.name} kind computes no part {name!r} "
+                             f"(its parts: {known}); only {keyed} parts can be keyed in the spec")
+        return None, parts
+    if "type" not in raw:
+        problems.add(("answer", "type"), "missing; give the answer's type, or its parts")
+        return None, {}
+    if kind_parts:
+        problems.add(("answer",), f"the {kind.name} kind gives the parts {', '.join(kind_parts)}; list them under parts")
+        return None, {}
+    computed = kind.answer if isinstance(kind.answer, str) else None
+    return _answer_settings(raw, ("answer",), kind, computed, [], problems, answer_types), {}
+
+
+def _answer_settings(raw: dict[str, Any], where: tuple, kind: Kind, computed: str | None, parts: list[str],
+                     problems: Collector, answer_types: Registry[AnswerType]) -> AnswerSettings:
+    """One answer's settings, checked against its type's own rules; the spec's key where it holds one."""
+    type_name = raw["type"]
+    answer_type = answer_types.get(type_name)
+    if answer_type is None:  # the schema names the registered types; a fresh registry may lack one
+        problems.add((*where, "type"), f"unknown answer type {type_name!r}; known: {', '.join(answer_types)}")
+        return AnswerSettings(type=type_name)
+    if computed is not None and not answer_type.can_grade(computed):
+        allowed = ", ".join(name for name, other in answer_types.items() if other.can_grade(computed))
+        problems.add((*where, "type"), f"the {kind.name} kind computes a {computed}; grade it as: {allowed}")
+    if computed is None and not answer_type.keyed_in_spec:
+        keyed = " or ".join(name for name, other in answer_types.items() if other.keyed_in_spec)
+        problems.add((*where, "type"), f"the {kind.name} kind computes nothing here, so the answer must be "
+                     f"{keyed} keyed in the spec")
+    own = set(answer_type.settings_schema)
+    for key in raw:
+        if key not in COMMON_SETTINGS and key not in own:
+            owners = [name for name, other in answer_types.items() if key in other.settings_schema]
+            problems.add((*where, key), f"only a {' or '.join(owners) or 'different'} answer has {key}, not a {type_name}")
+    options = tuple(ChoiceOption(o["id"], o["text"], o.get("correct"), o.get("feedback")) for o in raw.get("options", []))
+    known = {"options", "select", "model", "up_to_scale", "distinct_from"}
+    settings = AnswerSettings(
+        type=type_name, label=raw.get("label"), options=options, select=raw.get("select", "one"),
+        model=raw.get("model"), up_to_scale=bool(raw.get("up_to_scale", False)),
+        distinct_from=raw.get("distinct_from"), tolerance=_tolerance(raw.get("tolerance")),
+        extra={key: value for key, value in raw.items() if key in own and key not in known},
+    )
+    found = list(answer_type.check_settings(settings, computed=computed is not None, parts=parts))
+    for path, message in found:
+        problems.add((*where, *path), message)
+    if computed is None and answer_type.keyed_in_spec and not found:
+        settings = replace(settings, key=answer_type.spec_key(settings))
+    return settings
+
+
+def _mistake(raw: dict[str, Any], index: int, kind: Kind, parts: Mapping[str, AnswerSettings],
+             problems: Collector) -> Mistake:
+    where = ("mistakes", index)
+    part = raw.get("part")
+    if parts and part is None:
+        problems.add((*where, "part"), f"missing; this exercise has parts ({', '.join(parts)}): say which one this mistake is about")
+    elif part is not None and part not in parts:
+        problems.add((*where, "part"), f"no part named {part!r}" + (f"; parts: {', '.join(parts)}" if parts else ""))
+    if "params" in raw:
+        for name in raw["params"]:
+            if kind.param(name) is None:
+                problems.add((*where, "params", name), f"the {kind.name} kind has no parameter {name!r}")
+    return Mistake(name=raw["name"], feedback=raw["feedback"], credit=float(raw.get("credit", 0)), part=part,
+                   params=raw.get("params"), formula=raw.get("formula"), answer=raw.get("answer"))

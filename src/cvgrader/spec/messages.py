@@ -1,0 +1,70 @@
+"""JSON Schema errors as sentences an instructor can act on: what was expected, what was found."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import Any
+
+from .. import exact
+from ..model import Kind
+from ..registry import Registry
+
+
+_TYPE_NAMES = {"number": "a number", "string": "text", "array": "a list", "object": "a mapping",
+               "integer": "a whole number", "boolean": "true or false", "null": "nothing"}
+
+
+def schema_messages(error: Any, kinds: Registry[Kind], data: dict[str, Any]) -> Iterable[tuple[tuple[str | int, ...], str]]:
+    path = tuple(error.absolute_path)
+    check, expected, instance = error.validator, error.validator_value, error.instance
+    if check == "type":
+        names = [expected] if isinstance(expected, str) else list(expected)
+        if names == ["number", "string"]:
+            wanted = "a number"
+        else:
+            wanted = " or ".join(_TYPE_NAMES.get(name, name) for name in names)
+        yield path, f"expected {wanted}, got {exact.describe(instance)}"
+    elif check == "required":
+        present = set(instance) if isinstance(instance, dict) else set()
+        for name in expected:
+            if name not in present:
+                yield (*path, name), f"missing; {_required_hint(path, name, kinds.get(str(data.get('kind'))))}"
+    elif check == "additionalProperties":
+        allowed = sorted(error.schema.get("properties", {}))
+        for name in instance:
+            if name not in error.schema.get("properties", {}):
+                hint = f"expected one of: {', '.join(allowed)}" if allowed else "this kind takes no parameters"
+                yield (*path, name), f"unknown key; {hint}"
+    elif check == "enum":
+        if path == ("kind",):
+            yield path, f"unknown exercise kind {instance!r}; known kinds: {', '.join(kinds)}"
+        else:
+            yield path, f"expected one of: {', '.join(map(str, expected))}; got {instance!r}"
+    elif check in ("minItems", "maxItems"):
+        yield path, f"expected {'at least' if check == 'minItems' else 'at most'} {expected} entries, got {len(instance)}"
+    elif check in ("minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum"):
+        relation = {"minimum": ">=", "exclusiveMinimum": ">", "maximum": "<=", "exclusiveMaximum": "<"}[check]
+        yield path, f"expected a number {relation} {expected}, got {instance}"
+    elif check == "anyOf" and path and path[0] == "variants":
+        yield path, "expected a literal value, a list of entries, or a distribution such as {range: [1, 5]}"
+    elif check == "oneOf" and path and path[0] == "mistakes":
+        yield path, "give exactly one of params, formula or answer"
+    elif check == "enum" and len(path) == 2 and path[0] == "detectors":
+        yield path, f"unknown detector; expected one of: {', '.join(expected)}"
+    elif check == "pattern":
+        yield path, f"{instance!r} is not a valid name (letters, digits and _ only)"
+    elif check == "minProperties":
+        yield path, "must not be empty"
+    elif check == "minLength":
+        yield path, "must not be empty"
+    else:
+        yield path, error.message
+
+
+def _required_hint(path: tuple, name: str, kind: Kind | None) -> str:
+    if kind is not None and path == ("params",) and (param := kind.param(name)) is not None:
+        return f"the {kind.name} kind needs it: {param.doc}"
+    if kind is not None and path == () and name == "params":
+        needed = ", ".join(param.name for param in kind.params if param.required)
+        return f"the {kind.name} kind needs the parameters {needed}"
+    return "this key is required"

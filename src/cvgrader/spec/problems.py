@@ -1,0 +1,40 @@
+"""What is wrong with a spec file: each problem located as `file:line: path: message`."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..yamlio import Located
+
+
+@dataclass(frozen=True, slots=True)
+class Problem:
+    """One thing wrong with a spec file, located so an editor can jump to it."""
+
+    file: str
+    line: int | None
+    path: str
+    message: str
+
+    def __str__(self) -> str:
+        where = f"{self.file}:{self.line}" if self.line else self.file
+        return f"{where}: {self.path}: {self.message}" if self.path else f"{where}: {self.message}"
+
+
+class SpecError(Exception):
+    """The instructor's mistakes in one or more exercise files, all of them."""
+
+    def __init__(self, problems: list[Problem]):
+        super().__init__("\n".join(str(problem) for problem in problems))
+        self.problems = problems
+
+
+class Collector:
+    """Gathers the problems of one file, each located by the line of its path in the YAML."""
+
+    def __init__(self, file: str, located: Located):
+        self.file, self.located, self.problems = file, located, []
+
+    def add(self, path: tuple[str | int, ...], message: str) -> None:
+        dotted = ".".join(str(step) for step in path)
+        self.problems.append(Problem(self.file, self.located.line_of(path), dotted, message))

@@ -1,0 +1,71 @@
+"""Per-student variants: parameters drawn from a spec's distributions, deterministically from a course secret.
+
+A variant is a pure function of (course secret, student id, exercise id): see `stream`. The
+modules: `stream` (the HMAC stream), `distributions` (drawing one value), `constraints` (the
+spec's conditions on a draw), `templates` (solving once, substituting per student).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from .. import exact
+from ..engine import Solution, solve
+from ..model import Exercise, VariantRules
+from ..parameters import convert_params
+from .constraints import satisfies
+from .distributions import READABLE_ANGLES, draw_value
+from .stream import Stream, VariantError
+from .templates import Template, cached_template, remember_template, solution_for, substitute, template_for
+
+__all__ = ["MAX_ATTEMPTS", "READABLE_ANGLES", "Stream", "Template", "Variant", "VariantError", "VariantRules",
+           "cached_template", "default_variant", "draw_value", "for_student", "remember_template", "satisfies",
+           "solution_for", "substitute", "template_for", "variant"]
+
+MAX_ATTEMPTS = 200  # draws tried before a spec's constraints are declared unsatisfiable
+
+
+@dataclass(frozen=True, slots=True)
+class Variant:
+    """An exercise as one student sees it: their parameters, and the exact answers for them."""
+
+    exercise: Exercise  # the spec with this student's parameters in place of the printed ones
+    solution: Solution
+    drawn: Mapping[str, Any]  # the raw values drawn for this student (empty: the printed numbers)
+
+
+def default_variant(exercise: Exercise) -> Variant:
+    return Variant(exercise, solve(exercise), {})
+
+
+def for_student(exercise: Exercise, student: str | None, secret: str | None) -> Variant:
+    """The variant a student gets: their own numbers when a secret is given and the spec varies."""
+    if student is None or secret is None or exercise.variants is None or not exercise.variants.varies:
+        return default_variant(exercise)
+    return variant(exercise, student=student, secret=secret, template=cached_template(exercise))
+
+
+def variant(exercise: Exercise, *, student: str, secret: str, template: Template | None = None) -> Variant:
+    """The student's variant of an exercise; raises VariantError if no draw meets the constraints."""
+    rules = exercise.variants
+    if rules is None or not rules.varies:
+        return default_variant(exercise)
+    refused = "the spec's constraints"
+    for attempt in range(MAX_ATTEMPTS):
+        stream = Stream(secret, student, exercise.id, attempt)
+        drawn = {name: draw_value(distribution, stream) for name, distribution in rules.draw.items()}
+        try:
+            params = convert_params(exercise.kind, {**exercise.raw_params, **drawn}, exercise.symbols)
+        except exact.ValueProblem as problem:
+            refused = str(problem)  # the kind's own check refused this draw (a zero depth, a singular matrix)
+            continue
+        assert params is not None
+        mine = dataclasses.replace(exercise, params=params, raw_params={**exercise.raw_params, **drawn})
+        if not satisfies(mine, rules):
+            refused = "the spec's constraints"
+            continue
+        return Variant(mine, solution_for(mine, params, template), drawn)
+    raise VariantError(f"{exercise.id}: no draw in {MAX_ATTEMPTS} met the constraints (last refusal: {refused})")

@@ -1,0 +1,95 @@
+"""What an output writer is, the registry of them, and where their output goes: a file, or standard output."""
+
+from __future__ import annotations
+
+import os
+import sys
+import tempfile
+from collections.abc import Callable, Iterator, Mapping
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, TextIO
+
+from ..answers import ANSWER_TYPES, AnswerType
+from ..registry import Registry
+from ..results import GradedSubmission
+
+STDOUT = "-"  # the destination that means standard output, for the text formats
+
+Destination = Path | str
+
+
+class OutputError(Exception):
+    """A destination a writer refuses (standard output for a binary format, a symlink, the input itself)."""
+
+
+@dataclass(frozen=True, slots=True)
+class OutputOptions:
+    """What writers may need beyond the graded submission; each reads only its own."""
+
+    templates: Path | None = None  # a course's template folder, overriding the bundled one (HTML)
+    answer_types: Registry[AnswerType] = ANSWER_TYPES  # how each answer type is shown
+    answers_path: Path | None = None  # the answers file graded, for writers that point at its lines
+    lines: Mapping[str, int] = field(default_factory=dict)  # exercise id -> line of its answer in that file
+    extra: Mapping[str, Any] = field(default_factory=dict)  # a course's own writers' settings
+
+
+WriteFunction = Callable[[GradedSubmission, TextIO, OutputOptions], None]
+
+
+@dataclass(frozen=True, slots=True)
+class Writer:
+    """An output format: a name (`--report`, `json`, …), and a function writing a graded submission as text."""
+
+    name: str
+    write: WriteFunction
+    description: str = ""
+    to_stdout: bool = True  # whether "-" (standard output) is a sensible destination
+
+    def write_to(self, graded: GradedSubmission, destination: Destination,
+                 options: OutputOptions | None = None) -> None:
+        """Write `graded` to a file (atomically, never through a symlink) or, for "-", to standard output.
+
+        Raises OutputError for a destination this writer refuses, OSError when the file cannot be written.
+        """
+        options = options or OutputOptions()
+        if str(destination) == STDOUT:
+            if not self.to_stdout:
+                raise OutputError(f"the {self.name} output cannot go to standard output; give a file name")
+            self.write(graded, sys.stdout, options)
+            sys.stdout.flush()
+            return
+        with atomic_text(Path(destination)) as stream:
+            self.write(graded, stream, options)
+
+
+@contextmanager
+def atomic_text(path: Path) -> Iterator[TextIO]:
+    """A text stream whose content replaces `path` only once complete; a symlink at `path` is refused."""
+    if path.is_symlink():
+        raise OutputError(f"{path} is a symbolic link; cvgrader does not write through links")
+    folder = path.parent if str(path.parent) else Path(".")
+    handle = tempfile.NamedTemporaryFile("w", encoding="utf-8", dir=folder, prefix=f".{path.name}.", suffix=".tmp",
+                                         delete=False, newline="")
+    try:
+        with handle:
+            yield handle
+        os.replace(handle.name, path)
+    except BaseException:
+        os.unlink(handle.name)
+        raise
+
+
+WRITERS: Registry[Writer] = Registry("output format")
+
+
+def writer(name: str, *, description: str = "", to_stdout: bool = True,
+           registry: Registry[Writer] = WRITERS) -> Callable[[WriteFunction], WriteFunction]:
+    """Register the decorated function as the writer of output format `name`."""
+
+    def register(write: WriteFunction) -> WriteFunction:
+        registry.add(name, Writer(name, write, description or (write.__doc__ or "").strip().splitlines()[0], to_stdout))
+        return write
+
+    return register

@@ -1,0 +1,15 @@
+"""The self-contained HTML feedback report, as an output writer."""
+
+from __future__ import annotations
+
+from typing import TextIO
+
+from ..report.html import render_html
+from ..results import GradedSubmission
+from .base import OutputOptions, writer
+
+
+@writer("html")
+def write_html(graded: GradedSubmission, out: TextIO, options: OutputOptions) -> None:
+    """The feedback report: one self-contained page, its math as MathML."""
+    out.write(render_html(graded, templates=options.templates, answer_types=options.answer_types))

@@ -1,0 +1,43 @@
+"""The results as a terminal table: id, status, score and the feedback of each exercise.
+
+Student text (ids, answers quoted in feedback) is printed literally, never read as Rich markup.
+"""
+
+from __future__ import annotations
+
+from typing import TextIO
+
+from rich.console import Console
+from rich.table import Table
+from rich.text import Text
+
+from ..formatting import points
+from ..results import GradedSubmission, Status
+from .base import OutputOptions, writer
+
+STYLES = {Status.CORRECT: "green", Status.PARTIAL: "yellow", Status.INCORRECT: "red", Status.MISSING: "magenta",
+          Status.INVALID: "red", Status.MANUAL: "cyan", Status.UNDECIDED: "cyan", Status.ERROR: "bold red"}
+
+
+@writer("table")
+def write_table(graded: GradedSubmission, out: TextIO, options: OutputOptions) -> None:
+    """The terminal table and the total, wrapped to the terminal's width (80 columns in a log)."""
+    print_results(graded, Console(file=out, highlight=False))
+
+
+def print_results(graded: GradedSubmission, console: Console) -> None:
+    who = f" for {graded.student}" if graded.student else ""
+    table = Table(title=Text(f"{graded.assignment}{who}"), title_justify="left", expand=True, show_lines=False)
+    table.add_column("id", no_wrap=True)
+    table.add_column("status", no_wrap=True)
+    table.add_column("score", justify="right", no_wrap=True)
+    # Feedback wraps rather than being cut: in an 80-column CI log the sentence is the point.
+    table.add_column("feedback", overflow="fold", ratio=1)
+    for item in graded.items:
+        feedback = " ".join(item.feedback.split())
+        table.add_row(Text(item.exercise.id), Text(item.status.value, style=STYLES[item.status]),
+                      f"{points(item.score)}/{points(item.max_score)}", Text(feedback))
+    console.print(table)
+    console.print(Text(f"Total: {points(graded.score)} / {points(graded.max_score)}", style="bold"))
+    for warning in graded.warnings:
+        console.print(Text(f"warning: {warning}", style="yellow"))
