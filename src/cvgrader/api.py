@@ -67,15 +67,15 @@ def validate(*, exercises: Path | None = None, config: Path | None = None) -> Va
 def load_assignment(*, exercises: Path | None = None, course: Course | None = None) -> list[Exercise]:
     """The exercises of one assignment folder (default: the bundled Assignment 1), with the course's
     extensions loaded first. Raises SpecError for a broken bank, ExtensionError for a broken extension."""
-    load_extensions(course if course is not None else Course())
+    sources = load_extensions(course if course is not None else Course())
     folder = exercises if exercises is not None else paths.assignment_dir()
-    cached = bankcache.load(folder)
+    cached = bankcache.load(folder, sources)
     if cached is not None:
         return cached
     found, problems = load_exercises(folder)
     if problems:
         raise SpecError(problems)
-    bankcache.store(folder, found)
+    bankcache.store(folder, found, sources)
     return found
 
 

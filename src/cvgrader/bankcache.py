@@ -12,6 +12,7 @@ import io
 import os
 import pickle
 import tempfile
+from collections.abc import Sequence
 from pathlib import Path
 
 from . import __version__
@@ -42,24 +43,27 @@ class _BankUnpickler(pickle.Unpickler):
         return KINDS[name]
 
 
-def fingerprint(folder: Path) -> str:
+def fingerprint(folder: Path, sources: Sequence[Path] = ()) -> str:
+    """A digest of cvgrader's code, the course's extension `sources` and the folder's specs."""
     digest = hashlib.sha256(f"cvgrader {__version__}\n".encode())
     # cvgrader's own code decides what a spec means: a changed solver must not serve an old key.
     for source in sorted(_PACKAGE.rglob("*.py")):
         stat = source.stat()
         digest.update(f"{source.relative_to(_PACKAGE)} {stat.st_size} {stat.st_mtime_ns}\n".encode())
+    for source in sources:
+        digest.update(source.read_bytes() + b"\0")
     for spec in sorted(folder.glob("*.yaml")):
         digest.update(spec.name.encode() + b"\0" + spec.read_bytes() + b"\0")
     return digest.hexdigest()
 
 
-def load(folder: Path) -> list[Exercise] | None:
+def load(folder: Path, sources: Sequence[Path] = ()) -> list[Exercise] | None:
     """The cached exercises of `folder` (their solutions primed in the engine), or None."""
     directory = cache_dir()
     if directory is None:
         return None
     try:
-        data = (directory / f"{fingerprint(folder)}.pickle").read_bytes()
+        data = (directory / f"{fingerprint(folder, sources)}.pickle").read_bytes()
         # Only this user's own cache directory (mode 0700) is read, written by cvgrader itself.
         entries: list[tuple[Exercise, Solution, Template | None]] = _BankUnpickler(io.BytesIO(data)).load()
     except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError, TypeError, ValueError):
@@ -71,7 +75,7 @@ def load(folder: Path) -> list[Exercise] | None:
     return [exercise for exercise, _, _ in entries]
 
 
-def store(folder: Path, exercises: list[Exercise]) -> None:
+def store(folder: Path, exercises: list[Exercise], sources: Sequence[Path] = ()) -> None:
     directory = cache_dir()
     if directory is None:
         return
@@ -86,6 +90,6 @@ def store(folder: Path, exercises: list[Exercise]) -> None:
         data = buffer.getvalue()
         with tempfile.NamedTemporaryFile(dir=directory, delete=False, suffix=".tmp") as handle:
             handle.write(data)
-        os.replace(handle.name, directory / f"{fingerprint(folder)}.pickle")  # atomic: readers never see half a file
+        os.replace(handle.name, directory / f"{fingerprint(folder, sources)}.pickle")  # atomic: readers never see half a file
     except (OSError, pickle.PicklingError, TypeError, AttributeError):
         pass
