@@ -52,8 +52,8 @@ def fingerprint(folder: Path, sources: Sequence[Path] = ()) -> str:
         digest.update(f"{source.relative_to(_PACKAGE)} {stat.st_size} {stat.st_mtime_ns}\n".encode())
     for source in sources:
         digest.update(source.read_bytes() + b"\0")
-    for spec in sorted(folder.glob("*.yaml")):
-        digest.update(spec.name.encode() + b"\0" + spec.read_bytes() + b"\0")
+    for spec_file in sorted(folder.glob("*.yaml")):
+        digest.update(spec_file.name.encode() + b"\0" + spec_file.read_bytes() + b"\0")
     return digest.hexdigest()
 
 

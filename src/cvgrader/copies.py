@@ -44,11 +44,11 @@ def note_other_variants(graded: GradedSubmission, answers: Mapping[str, Any], ba
                         roster: Iterable[str], secret: str) -> GradedSubmission:
     """The graded submission with each wrong answer that is right for a classmate's numbers marked
     (`matches_variant_of`), for the instructor; the report and table never show it."""
-    specs = {exercise.id: exercise for exercise in bank}
+    printed_by_id = {exercise.id: exercise for exercise in bank}
     roster = tuple(roster)
     items = []
     for item in graded.items:
-        raw, printed = answers.get(item.exercise.id), specs[item.exercise.id]
+        raw, printed = answers.get(item.exercise.id), printed_by_id[item.exercise.id]
         others: tuple[str, ...] = ()
         if item.status is not Status.CORRECT and raw is not None and printed.variants is not None \
                 and printed.variants.varies:

@@ -48,12 +48,12 @@ def _import_from(folder: Path, name: str) -> ModuleType:
     location = next((candidate for candidate in candidates if candidate.is_file()), None)
     if location is None:
         raise ExtensionError(f"extension {name!r}: no {candidates[0].name} or {name}/__init__.py in {folder}")
-    spec = importlib.util.spec_from_file_location(name, location)
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
+    module_spec = importlib.util.spec_from_file_location(name, location)  # importlib calls it a spec
+    assert module_spec is not None and module_spec.loader is not None
+    module = importlib.util.module_from_spec(module_spec)
     sys.modules[name] = module
     try:
-        spec.loader.exec_module(module)
+        module_spec.loader.exec_module(module)
     except Exception as error:
         del sys.modules[name]
         raise ExtensionError(f"extension {name!r} ({location}) failed to import: {type(error).__name__}: {error}") from error

@@ -72,6 +72,10 @@ class Kind:
     # Whether the solver gives the right answer for symbolic parameters, so a spec can be solved
     # once for all variants; False where it branches on values (identify_transform reads zeros).
     symbolic: bool = True
+    # The answer parts (None: the single answer) that are homogeneous quantities, the same at any
+    # nonzero scale: homogeneous transforms, camera and DLT matrices, homogeneous image vectors.
+    # Only for these does "a multiple of the expected one" (the up_to_scale detector) say something true.
+    homogeneous: frozenset[str | None] = frozenset()
 
     def __hash__(self) -> int:
         return hash(self.name)  # registered names are unique; the fields hold unhashable mappings
@@ -209,11 +213,12 @@ class Exercise:
     variants: VariantRules | None = None  # None: every student gets the printed numbers
     # A spec's own feedback and credit for generic detectors: name -> (credit or None, feedback or None).
     detectors: Mapping[str, tuple[float | None, str | None]] = field(default_factory=dict)
+    detectors_off: frozenset[str] = frozenset()  # generic detectors the spec switches off
 
     @property
     def has_parts(self) -> bool:
         return self.answer is None
 
     def answer_settings(self) -> dict[str | None, AnswerSettings]:
-        """Part name -> spec, with the single answer of a one-part exercise under None."""
+        """Part name -> its settings, with the single answer of a one-part exercise under None."""
         return dict(self.parts) if self.answer is None else {None: self.answer}

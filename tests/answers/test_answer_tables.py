@@ -150,8 +150,8 @@ ROWS = [
 def test_answer_table(exercise_id, raw, status, diagnosis, note):
     result = grade(exercise_id, raw)
     assert result.status is status, [(part.name, part.verdict) for part in result.parts]
-    if diagnosis is not None:
-        assert diagnosis in {part.verdict.diagnosis for part in result.parts}
+    found = {part.verdict.diagnosis for part in result.parts} - {None}
+    assert found == ({diagnosis} if diagnosis is not None else set()), note
     if status is Status.CORRECT:
         assert result.score == result.max_score
     elif status in (Status.INCORRECT, Status.INVALID, Status.MISSING):

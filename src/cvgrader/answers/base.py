@@ -148,11 +148,45 @@ class AnswerType:
         for mistake, value in context.mistakes:
             if read_and_match(self, answer, value, context).equal:
                 return Diagnosis(mistake.name, mistake.feedback, mistake.credit)
-        found = next(self.detectors(answer, context), None)
+        found = next((found for found in self.detectors(answer, context) if applies(found.name, context)), None)
         if found is not None and found.name in context.exercise.detectors:
             credit, feedback = context.exercise.detectors[found.name]
             found = Diagnosis(found.name, feedback or found.feedback, found.credit if credit is None else credit)
         return found
+
+
+def applies(detector: str, context: Context) -> bool:
+    """Whether a generic detector's sentence is true of the quantity this part asks for.
+
+    A spec may switch any detector off; `up_to_scale` ("a multiple of the expected one: the same
+    in homogeneous terms") is true only of a homogeneous quantity, as its kind declares, or where
+    the spec configures it explicitly.
+    """
+    exercise = context.exercise
+    if detector in exercise.detectors_off:
+        return False
+    if detector == "up_to_scale":
+        return context.part in exercise.kind.homogeneous or detector in exercise.detectors
+    if detector == "sign_flip":
+        # With one nonzero entry among zeros, "every sign is flipped" is one wrong entry.
+        return _nonzero_entries(context.expected) != 1 or not _has_several_entries(context.expected)
+    return True
+
+
+def _entries(value: Any) -> list[Any]:
+    if hasattr(value, "tolist") and hasattr(value, "rows"):
+        return [entry for row in value.tolist() for entry in row]
+    if isinstance(value, tuple):
+        return [entry for item in value for entry in (item if isinstance(item, tuple) else (item,))]
+    return [value]
+
+
+def _has_several_entries(value: Any) -> bool:
+    return len(_entries(value)) > 1
+
+
+def _nonzero_entries(value: Any) -> int:
+    return sum(1 for entry in _entries(value) if getattr(entry, "is_zero", None) is not True)
 
 
 def read_and_match(answer_type: AnswerType, answer: Any, target: Any, context: Context) -> Reading:
@@ -241,4 +275,4 @@ def entries_feedback(entries: tuple[EntryVerdict, ...]) -> str:
 
 
 __all__ = ["ANSWER_TYPES", "AnswerType", "Context", "Diagnosis", "GENERIC", "Match", "RIGHT", "Reading", "ShapeError",
-           "answer_type", "entries_feedback", "invalid", "read_and_match"]
+           "answer_type", "applies", "entries_feedback", "invalid", "read_and_match"]

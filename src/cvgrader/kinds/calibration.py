@@ -199,6 +199,7 @@ _IMAGE = Param("image", ParamType.MATRIX, "their image points, one [x, y] per ro
     answer="matrix",
     check=check_correspondences,
     namespace=_matrix_names,
+    homogeneous=frozenset({None}),
 )
 def dlt_calibration(params: Params) -> sympy.ImmutableMatrix:
     """The least-squares camera matrix [[a11 .. a14], [a21 .. a24], [a41 .. a44]] from n >= 6 correspondences."""
@@ -209,6 +210,7 @@ def dlt_calibration(params: Params) -> sympy.ImmutableMatrix:
     params=(Param("world", ParamType.VECTOR, "the world point (X, Y, Z)", length=3),
             Param("image", ParamType.VECTOR, "its image point (x, y)", length=2)),
     answer={"homogeneous": "matrix", "a44_fixed": "matrix"},
+    homogeneous=frozenset({"homogeneous", "a44_fixed"}),
 )
 def dlt_equations(params: Params) -> dict[str, sympy.ImmutableMatrix]:
     """The 2x12 rows one correspondence adds to C p = 0, and the 2x11 rows and right side with a44 = 1."""

@@ -40,6 +40,7 @@ def camera_rotation(params: Params) -> sympy.ImmutableMatrix:
         Param("v0", ParamType.NUMBER, "the optical centre's row, in pixels"),
     ),
     answer="matrix",
+    homogeneous=frozenset({None}),
 )
 def camera_to_image(params: Params) -> sympy.ImmutableMatrix:
     """Scale mm to pixels, then shift the origin to the optical centre: [[k_u, 0, u0], [0, k_v, v0], [0, 0, 1]]."""

@@ -121,6 +121,7 @@ def _compose_check(params: Params) -> list[tuple[str, str]]:
     ),
     answer={"f_x": "number", "f_y": "number", "M_int": "matrix", "M": "matrix"},
     check=_compose_check,
+    homogeneous=frozenset({"M", "M_int"}),
 )
 def compose_camera(params: Params) -> dict[str, object]:
     """f_x = f/s_x, f_y = f/s_y, M_int = [[-f_x, 0, o_x], [0, -f_y, o_y], [0, 0, 1]] and M = M_int [R | T]."""

@@ -39,6 +39,7 @@ def _not_in_lens_plane(params: Params) -> list[tuple[str, str]]:
     answer={"matrix": "matrix", "homogeneous": "vector", "image": "vector"},
     check=_not_in_lens_plane,
     namespace=lambda params: {"f": params["f"], "X": params["P"][0], "Y": params["P"][1], "Z": params["P"][2]},
+    homogeneous=frozenset({"matrix", "homogeneous"}),
 )
 def perspective_projection(params: Params) -> dict[str, object]:
     """The perspective matrix, C_h = P (X, Y, Z, 1), and the image point (fX/(f − Z), fY/(f − Z))."""
@@ -80,6 +81,7 @@ def _chain_check(params: Params) -> list[tuple[str, str]]:
     ),
     answer={"matrix": "matrix", "homogeneous": "vector", "image": "vector"},
     check=_chain_check,
+    homogeneous=frozenset({"matrix", "homogeneous"}),
 )
 def camera_chain(params: Params) -> dict[str, object]:
     """The image of a world point through C_h = P C R_α R_θ G W_h, dehomogenised: (ch1/ch4, ch2/ch4)."""

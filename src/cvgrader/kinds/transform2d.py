@@ -107,6 +107,7 @@ def identify_transform(params: Params) -> dict[str, object]:
     params=(Param("M", ParamType.MATRIX, "an invertible 3x3 homogeneous 2D transform", shape=(3, 3)),),
     answer="matrix",
     check=lambda params: [] if params["M"].det() != 0 else [("M", "the matrix is singular and has no inverse")],
+    homogeneous=frozenset({None}),
 )
 def inverse_matrix(params: Params) -> sympy.ImmutableMatrix:
     """The matrix that undoes M: M⁻¹, with M⁻¹ M = I."""

@@ -45,7 +45,7 @@ _ANGLE = Param("angle", ParamType.NUMBER, "the rotation angle in degrees, counte
 _PARTS = {"matrix": "matrix", "inverse": "matrix"}
 
 
-@kind(params=(_T,), answer=_PARTS)
+@kind(params=(_T,), answer=_PARTS, homogeneous=frozenset(_PARTS))
 def translation_3d(params: Params) -> dict[str, sympy.ImmutableMatrix]:
     """The 4x4 translation T(dx, dy, dz) and its inverse T(-dx, -dy, -dz)."""
     t = params["t"]
@@ -53,14 +53,15 @@ def translation_3d(params: Params) -> dict[str, sympy.ImmutableMatrix]:
 
 
 @kind(params=(_S,), answer=_PARTS,
-      check=lambda params: [("s", "a scale factor of 0 has no inverse")] if 0 in params["s"] else [])
+      check=lambda params: [("s", "a scale factor of 0 has no inverse")] if 0 in params["s"] else [],
+      homogeneous=frozenset(_PARTS))
 def scaling_3d(params: Params) -> dict[str, sympy.ImmutableMatrix]:
     """The 4x4 scaling S(sx, sy, sz) and its inverse S(1/sx, 1/sy, 1/sz)."""
     s = params["s"]
     return {"matrix": scaling(*s), "inverse": scaling(*(1 / entry for entry in s))}
 
 
-@kind(params=(_AXIS, _ANGLE), answer=_PARTS)
+@kind(params=(_AXIS, _ANGLE), answer=_PARTS, homogeneous=frozenset(_PARTS))
 def rotation_3d(params: Params) -> dict[str, sympy.ImmutableMatrix]:
     """The 4x4 counter-clockwise rotation about x, y or z, and its inverse, which is its transpose."""
     matrix = rotation(params["axis"], params["angle"])

@@ -69,7 +69,9 @@ def build_exercise(data: dict[str, Any], path: Path, kind: Kind, problems: Colle
         points=float(data["points"]), kind=kind, params=params, raw_params=raw_params, symbols=symbols,
         answer=single, parts=parts, tolerance=tolerance, reveal=Reveal(data.get("reveal", "answer")),
         mistakes=mistakes, source=path, variants=rules,
-        detectors={name: (setting.get("credit"), setting.get("feedback")) for name, setting in detectors.items()},
+        detectors={name: (setting.get("credit"), setting.get("feedback")) for name, setting in detectors.items()
+                   if isinstance(setting, Mapping)},
+        detectors_off=frozenset(name for name, setting in detectors.items() if not isinstance(setting, Mapping)),
     )
 
 

@@ -165,15 +165,19 @@ def exercise_schema(kinds: Registry[Kind] = KINDS, answer_types: Registry[Answer
             "mistakes": {"type": "array", "items": mistake},
             "detectors": {
                 "type": "object",
-                "description": "this exercise's own feedback and partial credit for generic mistake detectors",
+                "description": "this exercise's own feedback and partial credit for generic mistake detectors, or off",
                 "propertyNames": {"enum": list(GENERIC)},
-                "additionalProperties": {
-                    "type": "object",
-                    "properties": {"credit": {"type": "number", "minimum": 0, "maximum": 1},
-                                   "feedback": {"type": "string", "minLength": 1}},
-                    "additionalProperties": False,
-                    "minProperties": 1,
-                },
+                "additionalProperties": {"anyOf": [
+                    {
+                        "type": "object",
+                        "properties": {"credit": {"type": "number", "minimum": 0, "maximum": 1},
+                                       "feedback": {"type": "string", "minLength": 1}},
+                        "additionalProperties": False,
+                        "minProperties": 1,
+                    },
+                    # `off` unquoted is YAML's false: both switch the detector off for this exercise.
+                    {"enum": ["off", False], "description": "never apply this detector here"},
+                ]},
             },
             "variants": {
                 "type": "object",
