@@ -12,6 +12,7 @@ params:
   product: R(45) T(1, 2)
 answer:
   type: transform_product
+  form: [elementary_factors]  # "in terms of a rotation and a translation matrix": not (R T)^-1
 variants:
   draw:
     product: {format: "R({a}) T({x}, {y})", with: {a: {family: readable_angles}, x: {range: [-5, 5], exclude: [0]},

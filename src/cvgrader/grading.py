@@ -11,6 +11,7 @@ from typing import Any
 
 from .answers import ANSWER_TYPES, AnswerType, Context
 from .answers.base import invalid, read_and_match
+from .answers.forms import FORMS
 from .engine import Solution, part_of, solve
 from .model import Exercise, LiteralAnswer, Reveal
 from .parsing import FormatFailure
@@ -100,10 +101,22 @@ def _grade_part(exercise: Exercise, name: str | None, raw: Any, solution: Soluti
     if name is not None:
         read_answers[name] = reading.value
     verdict = answer_type.grade(reading.value, context, reading.match)
+    if verdict.status is Status.CORRECT:
+        verdict = _in_form(verdict, raw, reading.value, context)
     if exercise.reveal is Reveal.VERDICT:
         verdict = Verdict(verdict.status, verdict.credit, "", None, verdict.entries)
     return PartResult(name, settings, raw, answer_type.show(reading.value, context), shown_expected, verdict,
                       verdict.credit * points, points)
+
+
+def _in_form(verdict: Verdict, raw: Any, value: Any, context: Context) -> Verdict:
+    """A right value written in a form the question does not ask for earns the form's credit only."""
+    for name in context.settings.form:
+        form = FORMS[name]
+        if not form.holds(raw, value, context):
+            status = Status.PARTIAL if form.credit > 0 else Status.INCORRECT
+            return Verdict(status, form.credit, form.feedback(), f"form_{name}", verdict.entries)
+    return verdict
 
 
 def _resolve(exercise: Exercise, part: str | None, replaced: dict[str, Any]) -> Any:

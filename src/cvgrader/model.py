@@ -152,6 +152,7 @@ class AnswerSettings:
     tolerance: Tolerance | None = None  # overrides the exercise's tolerance for this part
     # Settings of an answer type a course registered, as its own schema fragment declares them.
     extra: Mapping[str, Any] = field(default_factory=dict)
+    form: tuple[str, ...] = ()  # forms a right answer must be written in (answers.forms), e.g. elementary_factors
     # The key written in the spec itself (a choice's right options, a model answer), where no kind
     # computes one; set by the spec loader from the answer type.
     key: Any = None

@@ -11,6 +11,7 @@ import sympy
 
 from ..answers import ANSWER_TYPES, AnswerType
 from ..answers.base import GENERIC
+from ..answers.forms import FORMS
 from ..model import AnswerSettings, ChoiceOption, Exercise, Kind, Mistake, Reveal, Tolerance, ToleranceMode, VariantRules
 from ..parameters import convert_params
 from ..prompts import placeholders
@@ -18,7 +19,7 @@ from ..registry import Registry
 from .problems import Collector
 
 # Keys every answer (or part) may carry, whatever its type; the rest belong to the type.
-COMMON_SETTINGS = ("type", "label", "tolerance")
+COMMON_SETTINGS = ("type", "label", "tolerance", "form")
 
 _GREEK = {"alpha": "α", "beta": "β", "gamma": "γ", "theta": "θ", "phi": "φ", "lambda": "λ", "sigma": "σ",
           "omega": "ω", "delta": "δ", "mu": "μ"}
@@ -171,9 +172,14 @@ def _answer_settings(raw: dict[str, Any], where: tuple, kind: Kind, computed: st
         type=type_name, label=raw.get("label"), options=options, select=raw.get("select", "one"),
         model=raw.get("model"), up_to_scale=bool(raw.get("up_to_scale", False)),
         distinct_from=raw.get("distinct_from"), tolerance=_tolerance(raw.get("tolerance")),
+        form=tuple(raw.get("form", ())),
         extra={key: value for key, value in raw.items() if key in own and key not in known},
     )
     found = list(answer_type.check_settings(settings, computed=computed is not None, parts=parts))
+    for index, name in enumerate(settings.form):
+        if type_name not in FORMS[name].types:
+            found.append((("form", index), f"the {name} form does not apply to a {type_name} answer; it applies to "
+                                           f"{', '.join(sorted(FORMS[name].types))}"))
     for path, message in found:
         problems.add((*where, *path), message)
     if computed is None and answer_type.keyed_in_spec and not found:

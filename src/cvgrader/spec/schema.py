@@ -7,6 +7,7 @@ from typing import Any
 
 from ..answers import ANSWER_TYPES, AnswerType
 from ..answers.base import GENERIC
+from ..answers.forms import FORMS
 from ..kinds import KINDS
 from ..model import Kind, Param, ParamType, Reveal, ToleranceMode
 from ..registry import Registry
@@ -100,6 +101,8 @@ def _answer_schema(answer_types: Registry[AnswerType], with_parts: bool) -> dict
         "type": {"enum": list(answer_types), "description": "the answer type: how answers are read and compared"},
         "label": {"type": "string", "description": "what this part asks for, shown beside it"},
         "tolerance": {"$ref": "#/$defs/tolerance"},
+        "form": {"type": "array", "items": {"enum": list(FORMS)}, "uniqueItems": True,
+                 "description": "forms a right answer must be written in, checked on what the student wrote"},
     }
     for _, answer_type in answer_types.items():
         for key, fragment in answer_type.settings_schema.items():
