@@ -106,3 +106,18 @@ def test_unknown_ids_are_a_warning_that_names_them_and_missing_ones_are_graded_m
     assert sum(item.status is Status.MISSING for item in graded.items) == len(graded.items) - 1
     result = CliRunner().invoke(main, ["submit", str(path), "--report", str(tmp_path / "r.html")])
     assert result.exit_code == 0 and "warning: These answers are for exercises" in result.output
+
+
+def test_free_text_waiting_for_a_person_is_not_points_lost(tmp_path):
+    folder = FIXTURES / "free-text"
+    answers = tmp_path / "answers.yaml"
+    answers.write_text("answers:\n  1b: {explanation: The image is upside down behind the COP., physical: behind}\n",
+                       encoding="utf-8")
+    result = CliRunner().invoke(main, ["submit", str(answers), "--exercises", str(folder), "--json", "-",
+                                       "--report", str(tmp_path / "report.html")])
+    assert result.exit_code == 0
+    data = json.loads(result.stdout)
+    assert (data["score"], data["graded_max_score"], data["pending_max_score"]) == (1, 1, 1)
+    assert "Total so far: 1 / 1 auto-graded; 1 more point to be graded by a person" in " ".join(result.stderr.split())
+    page = (tmp_path / "report.html").read_text(encoding="utf-8")
+    assert "1 / 1</strong> points auto-graded" in page and "more to be graded by a person" in page

@@ -180,6 +180,7 @@ def submit(*, answers: Path, exercises: Path | None = None, outputs: Mapping[str
     graded = grade_submission([v.exercise for v in mine], answers_file.answers, student=answers_file.student,
                               assignment=answers_file.assignment or folder.name,
                               solutions={v.exercise.id: v.solution for v in mine})
+    graded = dataclasses.replace(graded, title=assignment_title(answers_file.assignment or folder.name))
     if course.variants and course.roster:
         assert course.secret is not None
         graded = note_other_variants(graded, answers_file.answers, bank, roster=course.roster, secret=course.secret)
@@ -219,6 +220,12 @@ def _check_destinations(outputs: Mapping[str, Path | str], answers: Path, writer
                               "choose another file")
         if path.is_symlink():
             raise OutputError(f"{display_path(path)} is a symbolic link; cvgrader does not write through links")
+
+
+def assignment_title(name: str) -> str:
+    """An assignment as people name it: assignment-1 -> Assignment 1, lecture-12 -> Lecture 12."""
+    words = name.replace("_", " ").replace("-", " ").split()
+    return " ".join(word[:1].upper() + word[1:] for word in words) or name
 
 
 def student_variants(exercises: list[Exercise], *, student: str | None, course: Course) -> list[Variant]:

@@ -122,12 +122,17 @@ class ItemResult:
         }
 
 
+# Parts whose points wait for a person: not counted as lost while nobody has graded them.
+WAITING = frozenset({Status.MANUAL, Status.UNDECIDED, Status.ERROR})
+
+
 @dataclass(frozen=True, slots=True)
 class GradedSubmission:
     student: str | None
-    assignment: str
+    assignment: str  # the assignment's id (its folder's name, or what the answers file says)
     items: tuple[ItemResult, ...]
     warnings: tuple[str, ...] = field(default=())
+    title: str | None = None  # the assignment as people name it, e.g. "Assignment 1"
 
     @property
     def score(self) -> float:
@@ -137,12 +142,29 @@ class GradedSubmission:
     def max_score(self) -> float:
         return sum(item.max_score for item in self.items)
 
+    @property
+    def pending_max_score(self) -> float:
+        """The points of parts waiting for a person (free text, undecided, grader faults)."""
+        return sum(part.max_score for item in self.items for part in item.parts if part.verdict.status in WAITING)
+
+    @property
+    def graded_max_score(self) -> float:
+        """The points the checker has decided: what `score` is out of until a person grades the rest."""
+        return self.max_score - self.pending_max_score
+
+    @property
+    def display_title(self) -> str:
+        return self.title or self.assignment
+
     def as_dict(self) -> dict[str, Any]:
         return {
             "student": self.student,
             "assignment": self.assignment,
+            "title": self.display_title,
             "score": round(self.score, 4),
             "max_score": self.max_score,
+            "graded_max_score": self.graded_max_score,
+            "pending_max_score": self.pending_max_score,
             "items": [item.as_dict() for item in self.items],
             "warnings": list(self.warnings),
         }

@@ -26,14 +26,18 @@ def test_page_is_self_contained_html(rendered: str, parse) -> None:
     assert rendered.startswith("<!DOCTYPE html>")
     assert ("html", {"lang": "en"}) in page.elements and ("meta", {"charset": "utf-8"}) in page.elements
     assert not page.names() & {"link", "script", "img", "iframe", "object", "embed"}
-    assert not page.attributes() & {"src", "href"}
+    assert "src" not in page.attributes()
+    links = [attrs["href"] for _, attrs in page.elements if "href" in attrs]
+    assert links and all(link.startswith("#exercise-") for link in links)  # only within the page
     assert "url(" not in rendered and "@import" not in rendered
     assert page.names() >= {"h1", "h2", "h3", "main", "header", "table", "math"}
 
 
 def test_header_sums_up(rendered: str, parse) -> None:
     header = text(parse, rendered[: rendered.index("</header>")])
-    assert "Assignment 1: feedback" in header and "Total: 4.67 / 16 points (29%)" in header
+    assert "Assignment 1: feedback" in header
+    # 4 points wait for a person (free text 1, undecided 2, a grader fault 1): not counted as lost.
+    assert "Total so far: 4.67 / 12 points auto-graded (39%); 4 more to be graded by a person" in header
     for count in ("Correct: 2", "Partly correct: 2", "Incorrect: 1", "Missing: 1", "Unreadable: 1",
                   "To be graded by hand: 1", "To be checked by a person: 1", "Not graded (grader fault): 1"):
         assert count in header
@@ -77,7 +81,7 @@ def test_matrix_marks_wrong_entries_with_colour_and_cross(rendered: str, parse) 
     assert cells.count("entry-wrong") == 2 and cells.count("entry-right") == 7
     assert text(parse, shown).count("✗ (wrong)") == 2
     assert "Expected:" in text(parse, shown) and "mfrac" in parse(shown).names()
-    assert "Mistake recognised: negated_scale" in text(parse, shown)
+    assert "negated_scale" not in shown  # the mistake's internal name is for the instructor, not the student
 
 
 def test_multi_part_rows(rendered: str, parse) -> None:
@@ -86,7 +90,7 @@ def test_multi_part_rows(rendered: str, parse) -> None:
     assert "front The model with the image plane in front of the COP." in shown
     assert "Expected: behind The model with the image plane behind the COP." in shown
     assert "No answer given." in shown and "– Missing" in shown
-    assert "0.67 / 0.67" in shown and "image_plane_in_front" in shown
+    assert "0.67 / 0.67" in shown and "image_plane_in_front" not in shown
 
 
 def test_hidden_expected_answers_stay_hidden(rendered: str, parse) -> None:

@@ -15,7 +15,7 @@ from ..registry import Registry
 from ..formatting import points
 from ..prompts import render_label, render_prompt
 from ..results import GradedSubmission, PartResult, Shown, Status
-from .mathml import latex_to_mathml, markdown_to_html
+from .mathml import latex_to_mathml, markdown_to_html, text_with_math
 
 TEMPLATE = "report.html.j2"
 
@@ -67,7 +67,8 @@ def _environment(templates: Path | None) -> Environment:
         trim_blocks=True,
         lstrip_blocks=True,
     )
-    env.filters.update(markdown=markdown, math=math, points=points, prompt=render_prompt, fill=render_label)
+    env.filters.update(markdown=markdown, math=math, mathtext=mathtext, points=points, prompt=render_prompt,
+                       fill=render_label)
     env.globals.update(status_label=status_label, status_icon=status_icon, chosen=chosen, entry_grid=entry_grid)
     return env
 
@@ -88,6 +89,12 @@ def _bytecode_cache() -> FileSystemBytecodeCache | None:
 # Only the output of our own converters is marked safe; everything else is autoescaped.
 def markdown(text: str) -> Markup:
     return Markup(markdown_to_html(text))
+
+
+def mathtext(text: str) -> Markup:
+    """Feedback as text with its $…$ math as MathML, like the prompts; everything else escaped, no Markdown
+    (feedback quotes answers such as 3*4, which Markdown would read as emphasis)."""
+    return Markup(text_with_math(text))
 
 
 def math(shown: Shown, display: bool = False) -> Markup:

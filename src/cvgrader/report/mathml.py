@@ -89,3 +89,17 @@ def _render_display_in_paragraph(self: Any, tokens: list[Any], idx: int, options
 def markdown_to_html(text: str) -> str:
     """HTML for Markdown `text`: raw HTML escaped, $...$ and $$...$$ math as MathML."""
     return _markdown().render(text)
+
+
+_INLINE_MATH = re.compile(r"\$([^$\n]+)\$")
+
+
+def text_with_math(text: str) -> str:
+    """Plain `text`, escaped, with each $…$ as inline MathML (a lone $ stays a dollar sign)."""
+    out, position = [], 0
+    for match in _INLINE_MATH.finditer(text):
+        out.append(html.escape(text[position:match.start()]))
+        out.append(latex_to_mathml(match.group(1).strip()))
+        position = match.end()
+    out.append(html.escape(text[position:]))
+    return "".join(out)

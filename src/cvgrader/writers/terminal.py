@@ -25,9 +25,19 @@ def write_table(graded: GradedSubmission, out: TextIO, options: OutputOptions) -
     print_results(graded, Console(file=out, highlight=False))
 
 
+def total_line(graded: GradedSubmission) -> str:
+    """The total as a student should read it: free text nobody has graded yet is not points lost."""
+    line = f"Total: {points(graded.score)} / {points(graded.max_score)}"
+    if graded.pending_max_score:
+        waiting = points(graded.pending_max_score)
+        line = (f"Total so far: {points(graded.score)} / {points(graded.graded_max_score)} auto-graded; "
+                f"{waiting} more {'point' if waiting == '1' else 'points'} to be graded by a person")
+    return line
+
+
 def print_results(graded: GradedSubmission, console: Console) -> None:
     who = f" for {graded.student}" if graded.student else ""
-    table = Table(title=Text(f"{graded.assignment}{who}"), title_justify="left", expand=True, show_lines=False)
+    table = Table(title=Text(f"{graded.display_title}{who}"), title_justify="left", expand=True, show_lines=False)
     table.add_column("id", no_wrap=True)
     table.add_column("status", no_wrap=True)
     table.add_column("score", justify="right", no_wrap=True)
@@ -38,6 +48,6 @@ def print_results(graded: GradedSubmission, console: Console) -> None:
         table.add_row(Text(item.exercise.id), Text(item.status.value, style=STYLES[item.status]),
                       f"{points(item.score)}/{points(item.max_score)}", Text(feedback))
     console.print(table)
-    console.print(Text(f"Total: {points(graded.score)} / {points(graded.max_score)}", style="bold"))
+    console.print(Text(total_line(graded), style="bold"))
     for warning in graded.warnings:
         console.print(Text(f"warning: {warning}", style="yellow"))
