@@ -15,11 +15,11 @@ answer:
       label: The focal length f gets bigger
       options:
         - id: bigger
-          text: The projection gets bigger (x = fX/Z grows in proportion to f); the field of view narrows.
+          text: The projection gets bigger, in proportion to f.
           correct: true
           feedback: Right. The image coordinates are proportional to f, so doubling f doubles the image.
         - id: smaller
-          text: The projection gets smaller.
+          text: The projection gets smaller, in inverse proportion to f.
           feedback: >-
             The image coordinates are x = fX/Z, y = fY/Z: they are proportional to f, so a longer
             focal length magnifies the image.
@@ -35,10 +35,10 @@ answer:
           correct: true
           feedback: Right. Size in the image falls off as 1/Z.
         - id: bigger
-          text: The projection gets bigger.
+          text: The projection gets bigger, in proportion to Z.
           feedback: Z divides the image coordinates (x = fX/Z), so a farther object looks smaller.
         - id: unchanged
-          text: The projection keeps its size.
+          text: The projection keeps its size; only its brightness changes.
           feedback: >-
             That holds only for an orthographic projection. Under perspective the image coordinates
             are divided by the depth Z.

@@ -48,8 +48,7 @@ answer:
       options:
         - id: non_linear
           text: >-
-            The projection is no longer linear, so calibration needs a non-linear estimation
-            rather than a linear least-squares fit.
+            The projection is no longer linear in the parameters, so calibration needs a non-linear estimation rather than a linear least-squares fit.
           correct: true
           feedback: >-
             Right. The linear method that estimates M from 3D-2D point pairs no longer fits the

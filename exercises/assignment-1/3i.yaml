@@ -47,8 +47,7 @@ answer:
       options:
         - id: linear_map
           text: >-
-            Its 3×4 matrix has last row (0, 0, 0, 1): a linear map of the 3D point plus a 2D
-            shift, so parallel lines stay parallel.
+            Its 3×4 matrix has last row (0, 0, 0, 1): a linear map of the 3D point plus a 2D shift, so parallel 3D lines stay parallel in the image.
           correct: true
           feedback: >-
             Right. With no division by depth the camera is affine; it generalises weak perspective

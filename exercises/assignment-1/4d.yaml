@@ -12,8 +12,7 @@ answer:
   options:
     - id: three_cones
       text: >-
-        The eye has three kinds of cones (long, medium and short wavelengths), so three
-        primaries can match most colours we see.
+        The eye has three kinds of cones (sensitive to long, medium and short wavelengths), so three primaries can match most colours we see.
       correct: true
       feedback: >-
         Right. Any spectrum is reduced by the eye to three cone responses, so three numbers

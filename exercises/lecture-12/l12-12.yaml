@@ -31,19 +31,21 @@ answer:
       options:
         - id: underdetermined
           text: >-
-            Each point gives two equations (one for x, one for y); the matrix has 12 entries but is
-            known only up to scale, so 11 unknowns remain after a44 = 1, and 2n ≥ 11 needs n ≥ 6.
+            Each point gives two equations, one for x and one for y; with a44 = 1 fixing the scale,
+            11 unknowns remain, so 2n ≥ 11 needs n ≥ 6.
           correct: true
           feedback: Right. Six points give 12 equations for 11 unknowns; more points give a least-squares fit.
         - id: twelve_unknowns
           text: >-
-            There are 12 unknowns, so 12 equations are needed: 6 points, and with 5 points the
-            system is homogeneous and has only the zero solution.
+            All 12 entries are unknown and each point gives two equations, so 2n ≥ 12 needs n ≥ 6;
+            with 5 points the homogeneous system has only the zero solution.
           feedback: >-
             The homogeneous system C p = 0 always has the solution 0, and any multiple of a solution
             is one: the scale is free, so only 11 unknowns count (fix a44 = 1).
         - id: one_per_point
-          text: Each point gives one equation, so at least 11 points are needed.
+          text: >-
+            Each point gives one equation, its distance from the image centre, so the 11 unknowns
+            left after a44 = 1 need at least 11 points.
           feedback: Each correspondence gives two equations, one from x and one from y.
 mistakes:
   - name: scale_not_removed

@@ -21,6 +21,7 @@ from .results import GradedSubmission
 from .soundness import VariantCheck, check_spec
 from .spec import Problem, SpecError, load_exercises, schema_json
 from .variants import Variant, for_student
+from .variants.options import shuffle_options
 from .writers import STDOUT, WRITERS, OutputError, OutputOptions, Writer
 from .registry import Registry
 
@@ -229,9 +230,11 @@ def assignment_title(name: str) -> str:
 
 
 def student_variants(exercises: list[Exercise], *, student: str | None, course: Course) -> list[Variant]:
-    """Each exercise as `student` gets it: their own numbers where the course turns variants on."""
+    """Each exercise as `student` gets it: their own numbers where the course turns variants on, and
+    choice options in their own order (drawn from the course secret where there is one)."""
     secret = course.secret if course.variants else None
-    return [for_student(exercise, student, secret) for exercise in exercises]
+    return [dataclasses.replace(mine, exercise=shuffle_options(mine.exercise, student, course.secret))
+            for mine in (for_student(exercise, student, secret) for exercise in exercises)]
 
 
 def schema() -> str:
