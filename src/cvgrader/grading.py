@@ -6,6 +6,8 @@ Items are isolated: an unexpected exception while grading one exercise makes tha
 
 from __future__ import annotations
 
+import dataclasses
+import difflib
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -34,10 +36,16 @@ def grade_submission(exercises: Sequence[Exercise], answers: Mapping[str, Any], 
     """
     known = {exercise.id for exercise in exercises}
     unknown = sorted(str(key) for key in answers if str(key) not in known)
-    warnings = (f"These answers are for exercises this assignment does not have: {', '.join(unknown)}",) if unknown else ()
+    warnings = [f"These answers are for exercises this assignment does not have: {', '.join(unknown)}"] if unknown else []
+    for exercise in exercises:
+        raw = answers.get(exercise.id)
+        if exercise.has_parts and isinstance(raw, Mapping):
+            stray = sorted(str(key) for key in raw if str(key) not in exercise.parts)
+            if stray:
+                warnings.append(f"{exercise.id}: {unknown_parts_sentence(stray, list(exercise.parts))}")
     items = tuple(grade_isolated(exercise, answers.get(exercise.id), (solutions or {}).get(exercise.id), answer_types)
                   for exercise in exercises)
-    return GradedSubmission(student, assignment, items, warnings)
+    return GradedSubmission(student, assignment, items, tuple(warnings))
 
 
 def grade_isolated(exercise: Exercise, raw: Any, solution: Solution | None,
@@ -73,10 +81,24 @@ def grade_exercise(exercise: Exercise, raw: Any, solution: Solution,
                                      for name, part_settings in settings.items()))
     read_answers: dict[str, Any] = {}
     parts = []
+    unknown = sorted(str(key) for key in raw if str(key) not in settings) if exercise.has_parts and raw else []
     for name in settings:
         part_raw = raw if name is None else (raw or {}).get(name)
-        parts.append(_grade_part(exercise, name, part_raw, solution, points_each, read_answers, answer_types))
+        part = _grade_part(exercise, name, part_raw, solution, points_each, read_answers, answer_types)
+        if part.verdict.status is Status.MISSING and unknown:
+            part = dataclasses.replace(part, verdict=dataclasses.replace(
+                part.verdict, feedback=f"{MISSING_FEEDBACK} {unknown_parts_sentence(unknown, list(settings))}"))
+        parts.append(part)
     return _item(exercise, tuple(parts))
+
+
+def unknown_parts_sentence(unknown: list[str], parts: list[str | None]) -> str:
+    """What to tell a student whose answer names parts the question does not have (a misspelling, mostly)."""
+    names = [name for name in parts if name is not None]
+    guesses = [f"'{name}' (did you mean '{close[0]}'?)" if (close := difflib.get_close_matches(name, names, 1, 0.6))
+               else f"'{name}'" for name in unknown]
+    return (f"Your answer has {'a part' if len(unknown) == 1 else 'parts'} {', '.join(guesses)} that this question "
+            f"does not have; its parts are: {', '.join(names)}.")
 
 
 def _grade_part(exercise: Exercise, name: str | None, raw: Any, solution: Solution, points: float,

@@ -213,3 +213,33 @@ def test_free_text_is_recorded_for_manual_review():
     assert [part.verdict.status for part in result.parts] == [M, C]
     assert result.status is M and result.score == 1.0  # the choice part's point; the text awaits a person
     assert result.parts[0].expected is not None and "inverted" in result.parts[0].expected.text
+
+
+# What YAML does to an answer must not change it: (exercise, raw as YAML gives it, status, words in the feedback)
+YAML_READINGS = [
+    ("l12-12", {"equations": 10, "unknowns": 11, "minimum_points": 6, "enough": False, "why": "underdetermined"},
+     None, "unquoted no is YAML false: read back as the option no"),
+    ("2k", [1, 17, 2, 93], "comma as a decimal point", "1,17, 2,93 in a flow list is four entries"),
+    ("1d", {"homogenous": [1, 1, 1], "another": [2, 2, 2]}, "did you mean 'homogeneous'", "a misspelled part"),
+    ("1d", {"homogeneous": [1, 1, 1], "another": [2, 2, 2], "extra": 1}, None, "a stray part beside right ones"),
+]
+
+
+@pytest.mark.parametrize("exercise_id, raw, words, note", YAML_READINGS, ids=[row[3] for row in YAML_READINGS])
+def test_yaml_readings_are_the_answer_meant_or_a_message(exercise_id, raw, words, note):
+    from cvgrader.grading import grade_submission
+
+    if exercise_id.startswith("l12"):
+        from pathlib import Path
+
+        bank = {e.id: e for e in load_assignment(exercises=Path(__file__).resolve().parents[2] / "exercises" / "lecture-12")}
+    else:
+        bank = BANK
+    graded = grade_submission([bank[exercise_id]], {exercise_id: raw}, student=None, assignment="t")
+    item = graded.items[0]
+    text = " ".join([item.feedback, *(part.verdict.feedback for part in item.parts), *graded.warnings])
+    if words is None:
+        enough = [part for part in item.parts if part.name == "enough"]
+        assert all(part.verdict.status is Status.CORRECT for part in enough or item.parts[:2]), note
+    else:
+        assert words in text, (note, text)

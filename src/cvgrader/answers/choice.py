@@ -72,6 +72,7 @@ class ChoiceAnswer(AnswerType):
     def read(self, raw: Any, context: Context) -> Any:
         settings = context.settings
         ids = {option.id.lower(): option.id for option in settings.options}
+        raw = _as_written(raw, ids)
         if isinstance(raw, str):
             picked = [piece for piece in re.split(r"[\s,;]+", raw.strip()) if piece]
         elif isinstance(raw, list) and all(isinstance(item, (str, int)) and not isinstance(item, bool) for item in raw):
@@ -124,6 +125,19 @@ class ChoiceAnswer(AnswerType):
 
     def show(self, value: Any, context: Context) -> Shown:
         return Shown(value, _choice_forms, choices=tuple(sorted(value)))
+
+
+# YAML reads unquoted yes/no/on/off/true/false as booleans; as a choice, they are the words written.
+_BOOLEAN_WORDS = {True: ("yes", "on", "true"), False: ("no", "off", "false")}
+
+
+def _as_written(raw: Any, ids: dict[str, str]) -> Any:
+    """A YAML boolean back as the option id the student typed, where the options have such an id."""
+    if isinstance(raw, bool):
+        return next((ids[word] for word in _BOOLEAN_WORDS[raw] if word in ids), raw)
+    if isinstance(raw, list):
+        return [_as_written(item, ids) if isinstance(item, bool) else item for item in raw]
+    return raw
 
 
 def _choice_forms(value: frozenset[str]) -> tuple[str, str]:

@@ -34,7 +34,9 @@ class VectorAnswer(AnswerType):
 
     def mismatch_feedback(self, answer: Any, match: Match, context: Context) -> str:
         if len(answer) != len(context.expected):
-            return f"Your vector has {len(answer)} entries; {len(context.expected)} are expected."
+            hint = (" Did you use a comma as a decimal point? Write decimals with a point, e.g. 2.93."
+                    if len(answer) == 2 * len(context.expected) else "")
+            return f"Your vector has {len(answer)} entries; {len(context.expected)} are expected.{hint}"
         return entries_feedback(match.entries)
 
     def detectors(self, answer: Any, context: Context):
