@@ -2,13 +2,17 @@
 
 from __future__ import annotations
 
+import marshal
+import pickle
 from dataclasses import dataclass
 from pathlib import Path
+from types import CodeType
 
 from jinja2 import ChoiceLoader, Environment, FileSystemBytecodeCache, FileSystemLoader, StrictUndefined
+from jinja2.bccache import Bucket, bc_magic
 from markupsafe import Markup
 
-from .. import bankcache, paths
+from .. import cachedir, paths
 from ..formatting import points
 from ..prompts import render_label, render_prompt
 from ..results import GradedSubmission, PartResult, Shown, Status
@@ -60,17 +64,35 @@ def _environment(templates: Path | None) -> Environment:
     return env
 
 
+class _CheckedBytecodeCache(FileSystemBytecodeCache):
+    """Jinja's file cache, reading only the user's own files, and taking a damaged file for a miss."""
+
+    def load_bytecode(self, bucket: Bucket) -> None:
+        data = cachedir.read(Path(self._get_cache_filename(bucket)))
+        # Jinja would unpickle the checksum from the file; comparing it to the one expected as bytes
+        # unpickles nothing, and a file cut short or for another source is a miss.
+        header = bc_magic + pickle.dumps(bucket.checksum, 2)
+        if data is None or not data.startswith(header):
+            return
+        try:
+            code = marshal.loads(data[len(header):])
+        except Exception:  # damaged: compiled again and rewritten
+            return
+        if isinstance(code, CodeType):
+            bucket.code = code
+
+    def dump_bytecode(self, bucket: Bucket) -> None:
+        try:
+            super().dump_bytecode(bucket)
+        except OSError:  # the cache is an optimisation: a report is still written
+            pass
+
+
 def _bytecode_cache() -> FileSystemBytecodeCache | None:
     # Compiling the template costs about as much as rendering it; Jinja2 keys its cache by the
     # template's source, so an edited course template is recompiled.
-    directory = bankcache.cache_dir()
-    if directory is None:
-        return None
-    try:
-        (directory / "templates").mkdir(parents=True, exist_ok=True, mode=0o700)
-    except OSError:
-        return None
-    return FileSystemBytecodeCache(str(directory / "templates"))
+    directory = cachedir.subfolder("templates")
+    return None if directory is None else _CheckedBytecodeCache(str(directory))
 
 
 # Only the output of our own converters is marked safe; everything else is autoescaped.
