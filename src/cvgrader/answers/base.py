@@ -265,14 +265,5 @@ def invalid(failure: FormatFailure) -> Verdict:
     return Verdict(Status.INVALID, 0.0, feedback, failure=failure)
 
 
-def entries_feedback(entries: tuple[EntryVerdict, ...]) -> str:
-    wrong = [entry.index for entry in entries if not entry.correct]
-    if not wrong:
-        return "Your answer does not match the expected one."
-    names = [f"({', '.join(str(i + 1) for i in index)})" if len(index) > 1 else str(index[0] + 1) for index in wrong]
-    noun = "entry" if len(names) == 1 else "entries"
-    return f"Check {noun} {', '.join(names)}: {'it is' if len(names) == 1 else 'they are'} not right."
-
-
 __all__ = ["ANSWER_TYPES", "AnswerType", "Context", "Diagnosis", "GENERIC", "Match", "RIGHT", "Reading", "ShapeError",
-           "answer_type", "applies", "entries_feedback", "invalid", "read_and_match"]
+           "answer_type", "applies", "invalid", "read_and_match"]

@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from .base import Context, Match, answer_type
+from .hints import expression_relation
 from .number import NumberAnswer
 
 
@@ -21,4 +22,6 @@ class ExpressionAnswer(NumberAnswer):
         missing = sorted(str(symbol) for symbol in context.expected.free_symbols - answer.free_symbols)
         if missing:
             return f"Your expression does not depend on {', '.join(missing)}, but the right one does."
-        return "Your expression is not equivalent to the expected one: they differ at some values of the symbols."
+        how = expression_relation(answer, context.expected)
+        return "Your expression is not equivalent to the expected one. " + (
+            how or "They differ at some values of the symbols: try a value, e.g. every symbol 1, in both.")

@@ -8,7 +8,8 @@ import sympy
 
 from ..parsing import FormatFailure
 from ..results import EntryVerdict, Shown
-from .base import GENERIC, AnswerType, Context, Match, ShapeError, answer_type, entries_feedback
+from .base import GENERIC, AnswerType, Context, Match, ShapeError, answer_type
+from .hints import entries_feedback
 from .numeric import common_detectors, flat, read_shaped, same, scale_between
 
 
@@ -54,7 +55,7 @@ class MatrixAnswer(AnswerType):
         if answer.shape != expected.shape:
             return (f"Your matrix is {answer.rows}x{answer.cols}; a {expected.rows}x{expected.cols} matrix "
                     "is expected.")
-        return entries_feedback(match.entries)
+        return entries_feedback(match.entries, flat(answer), flat(expected), context.tolerance)
 
     def detectors(self, answer: Any, context: Context):
         expected = sympy.ImmutableMatrix(context.expected)

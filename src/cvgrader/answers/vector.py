@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from typing import Any
 
-from .base import GENERIC, AnswerType, Context, Match, answer_type, entries_feedback
+from .base import GENERIC, AnswerType, Context, Match, answer_type
+from .hints import entries_feedback
 from .numeric import common_detectors, conform_vector, entrywise, read_shaped, same, scale_between
 
 
@@ -37,7 +38,7 @@ class VectorAnswer(AnswerType):
             hint = (" Did you use a comma as a decimal point? Write decimals with a point, e.g. 2.93."
                     if len(answer) == 2 * len(context.expected) else "")
             return f"Your vector has {len(answer)} entries; {len(context.expected)} are expected.{hint}"
-        return entries_feedback(match.entries)
+        return entries_feedback(match.entries, answer, context.expected, context.tolerance)
 
     def detectors(self, answer: Any, context: Context):
         expected = context.expected
