@@ -14,10 +14,10 @@ from .copies import note_other_variants
 from .course import Course, CourseConfigError, load_course
 from .engine import solve
 from .extensions import ExtensionError, load_extensions
-from .grading import grade_submission
+from .grading import error_item, grade_submission
 from .model import Exercise
 from .paths import display_path
-from .results import GradedSubmission
+from .results import GradedSubmission, ItemResult
 from .soundness import VariantCheck, check_spec
 from .spec import Problem, SpecError, load_exercises, schema_json
 from .variants import Variant, for_student
@@ -43,11 +43,11 @@ class ValidationResult:
 def exercise_sets(directory: Path | None = None) -> list[Path]:
     """The exercise folders under `directory`: itself if it holds specs, else each subfolder that does."""
     root = directory if directory is not None else paths.bundled("exercises")
-    if any(root.glob("*.yaml")):
+    if any(root.glob("*.yaml")) or not root.is_dir():
         return [root]
-    if not root.is_dir():
-        return [root]  # load_exercises reports that it holds no specs
-    return sorted(folder for folder in root.iterdir() if folder.is_dir() and any(folder.glob("*.yaml")))
+    # A folder with no specs, in it or below it, is reported as such by load_exercises: a CI gate
+    # on a mistyped path must fail, not pass on nothing.
+    return sorted(folder for folder in root.iterdir() if folder.is_dir() and any(folder.glob("*.yaml"))) or [root]
 
 
 def validate(*, exercises: Path | None = None, config: Path | None = None) -> ValidationResult:
@@ -177,10 +177,19 @@ def submit(*, answers: Path, exercises: Path | None = None, outputs: Mapping[str
         raise AnswersFileError(display_path(answers), None, "this course gives every student their own numbers: "
                                "add your student id to the answers file, e.g. student: jdoe")
     bank = load_assignment(exercises=folder, course=course)
-    mine = student_variants(bank, student=answers_file.student, course=course)
+    mine: list[Variant] = []
+    undrawn: dict[str, ItemResult] = {}
+    for exercise in bank:
+        try:
+            mine.append(student_variant(exercise, student=answers_file.student, course=course))
+        except Exception as error:  # noqa: BLE001 - no variant for this student: that item only is an error
+            undrawn[exercise.id] = error_item(exercise, answers_file.answers.get(exercise.id), error)
     graded = grade_submission([v.exercise for v in mine], answers_file.answers, student=answers_file.student,
                               assignment=answers_file.assignment or folder.name,
                               solutions={v.exercise.id: v.solution for v in mine})
+    if undrawn:
+        by_id = {item.exercise.id: item for item in graded.items} | undrawn
+        graded = dataclasses.replace(graded, items=tuple(by_id[exercise.id] for exercise in bank))
     graded = dataclasses.replace(graded, title=assignment_title(answers_file.assignment or folder.name))
     if course.variants and course.roster:
         assert course.secret is not None
@@ -231,10 +240,18 @@ def assignment_title(name: str) -> str:
 
 def student_variants(exercises: list[Exercise], *, student: str | None, course: Course) -> list[Variant]:
     """Each exercise as `student` gets it: their own numbers where the course turns variants on, and
-    choice options in their own order (drawn from the course secret where there is one)."""
-    secret = course.secret if course.variants else None
-    return [dataclasses.replace(mine, exercise=shuffle_options(mine.exercise, student, course.secret))
-            for mine in (for_student(exercise, student, secret) for exercise in exercises)]
+    choice options in their own order (drawn from the course secret where there is one).
+
+    Raises VariantError when a spec's constraints leave this student no variant (validation makes
+    that all but impossible: see variants.MIN_ACCEPTANCE).
+    """
+    return [student_variant(exercise, student=student, course=course) for exercise in exercises]
+
+
+def student_variant(exercise: Exercise, *, student: str | None, course: Course) -> Variant:
+    """One exercise as `student` gets it (see student_variants)."""
+    mine = for_student(exercise, student, course.secret if course.variants else None)
+    return dataclasses.replace(mine, exercise=shuffle_options(mine.exercise, student, course.secret))
 
 
 def schema() -> str:

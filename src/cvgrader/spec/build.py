@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import replace
 from pathlib import Path
@@ -12,10 +13,12 @@ import sympy
 from ..answers import ANSWER_TYPES, AnswerType
 from ..answers.base import GENERIC
 from ..answers.forms import FORMS
-from ..model import AnswerSettings, ChoiceOption, Exercise, Kind, Mistake, Reveal, Tolerance, ToleranceMode, VariantRules
+from ..model import (AnswerSettings, ChoiceOption, Exercise, Kind, Mistake, Param, ParamType, Reveal, Tolerance,
+                     ToleranceMode, VariantRules)
 from ..parameters import convert_params
 from ..prompts import placeholders
 from ..registry import Registry
+from ..variants.distributions import check_distribution, drawn_shape
 from .problems import Collector
 
 # Keys every answer (or part) may carry, whatever its type; the rest belong to the type.
@@ -43,6 +46,8 @@ def build_exercise(data: dict[str, Any], path: Path, kind: Kind, problems: Colle
     """The Exercise that schema-valid `data` describes, or None with every problem added to `problems`."""
     if str(data["id"]) != path.stem:
         problems.add(("id",), f"{data['id']!r} does not match the file name {path.name!r}; name the file {data['id']}.yaml")
+    if not math.isfinite(float(data["points"])):  # NaN slips past the schema's bounds: every comparison is false
+        problems.add(("points",), f"expected a finite number of points, got {data['points']}")
     symbols = symbol_spellings(data.get("symbols", {}))
     raw_params = data.get("params", {})
     params = convert_params(kind, raw_params, symbols, lambda name, message: problems.add(("params", name), message))
@@ -93,15 +98,36 @@ def _variant_rules(raw: Mapping[str, Any] | None, kind: Kind, problems: Collecto
         return None
     draw = raw.get("draw", {})
     for name, distribution in draw.items():
-        if kind.param(name) is None:
+        param = kind.param(name)
+        if param is None:
             problems.add(("variants", "draw", name), f"the {kind.name} kind has no parameter {name!r}")
             continue
         primary = [key for key in PRIMARY_DRAW_KEYS if key in distribution]
         if len(primary) != 1:
             problems.add(("variants", "draw", name), "give exactly one of " + ", ".join(PRIMARY_DRAW_KEYS))
+            continue
+        for message in check_distribution(distribution):
+            problems.add(("variants", "draw", name), message)
+        shape, wanted = drawn_shape(distribution), _param_shape(param)
+        if shape is not None and wanted is not None and shape != wanted:
+            problems.add(("variants", "draw", name), f"draws {_shape_words(shape)}, but {name} is {_shape_words(wanted)}")
     if raw.get("fixed") and draw:
         problems.add(("variants", "draw"), "a fixed exercise draws nothing; remove draw or fixed")
     return VariantRules(fixed=bool(raw.get("fixed", False)), draw=draw, constraints=tuple(raw.get("constraints", [])))
+
+
+def _param_shape(param: Param) -> tuple[int, ...] | None:
+    if param.type is ParamType.VECTOR and param.length:
+        return (param.length,)
+    if param.type is ParamType.MATRIX and param.shape:
+        return param.shape
+    return None
+
+
+def _shape_words(shape: tuple[int, ...]) -> str:
+    if len(shape) == 1:
+        return f"a vector of {shape[0]} entries"
+    return "a matrix with rows of different lengths" if shape[1] < 0 else f"a {shape[0]}x{shape[1]} matrix"
 
 
 def _tolerance(raw: Mapping[str, Any] | None) -> Tolerance | None:

@@ -16,7 +16,7 @@ from ..model import Exercise, Kind, LiteralAnswer, VariantRules
 from ..parsing import FormatFailure
 from ..paths import display_path
 from ..registry import Registry
-from ..variants import VariantError, satisfies, variant
+from ..variants import MIN_ACCEPTANCE, VariantError, acceptance, satisfies, variant
 from ..yamlio import YamlError, load_file
 from .build import build_exercise
 from .messages import schema_messages
@@ -117,8 +117,14 @@ def _sample_variant(exercise: Exercise, problems: Collector) -> None:
     """Draw one variant with a throwaway secret, so a broken distribution fails at load, not in class."""
     try:
         variant(exercise, student="spec-check", secret="spec-check")
-    except (VariantError, exact.ValueProblem, ValueError, TypeError, KeyError) as error:
+        share = acceptance(exercise)
+    except (VariantError, exact.ValueProblem, ValueError, TypeError, KeyError, ArithmeticError) as error:
         problems.add(("variants",), f"cannot draw a variant: {error}")
+        return
+    if share < MIN_ACCEPTANCE:
+        problems.add(("variants", "constraints"), f"only {share:.0%} of draws meet the constraints and the kind's "
+                     f"checks, so some students would get no variant at all: loosen the constraints or narrow "
+                     f"the distributions (at least {MIN_ACCEPTANCE:.0%} must pass)")
 
 
 def load_exercises(directory: Path, kinds: Registry[Kind] = KINDS,

@@ -153,7 +153,7 @@ def exercise_schema(kinds: Registry[Kind] = KINDS, answer_types: Registry[Answer
             "title": {"type": "string", "minLength": 1},
             "prompt": {"type": "string", "minLength": 1, "description": "Markdown with $LaTeX$"},
             "topic": {"type": "string", "minLength": 1},
-            "points": {"type": "number", "exclusiveMinimum": 0},
+            "points": {"type": "number", "exclusiveMinimum": 0, "maximum": 1000},
             "kind": {"enum": list(kinds), "description": "which solver computes the answer"},
             "params": {"type": "object"},
             "symbols": {

@@ -21,11 +21,14 @@ from .distributions import READABLE_ANGLES, draw_value
 from .stream import Stream, VariantError
 from .templates import Template, cached_template, remember_template, solution_for, substitute, template_for
 
-__all__ = ["MAX_ATTEMPTS", "READABLE_ANGLES", "Stream", "Template", "Variant", "VariantError", "VariantRules",
-           "cached_template", "default_variant", "draw_value", "for_student", "remember_template", "satisfies",
+__all__ = ["MAX_ATTEMPTS", "MIN_ACCEPTANCE", "READABLE_ANGLES", "Stream", "Template", "Variant", "VariantError", "VariantRules",
+           "acceptance", "cached_template", "default_variant", "draw_value", "for_student", "remember_template", "satisfies",
            "solution_for", "substitute", "template_for", "variant"]
 
 MAX_ATTEMPTS = 200  # draws tried before a spec's constraints are declared unsatisfiable
+# A spec must accept at least this share of draws, so that MAX_ATTEMPTS fail for one student in
+# about a million: (1 - 0.07)^200 ≈ 5e-7.
+MIN_ACCEPTANCE = 0.07
 
 
 @dataclass(frozen=True, slots=True)
@@ -69,3 +72,22 @@ def variant(exercise: Exercise, *, student: str, secret: str, template: Template
             continue
         return Variant(mine, solution_for(mine, params, template), drawn)
     raise VariantError(f"{exercise.id}: no draw in {MAX_ATTEMPTS} met the constraints (last refusal: {refused})")
+
+
+def acceptance(exercise: Exercise, *, attempts: int = 60, secret: str = "acceptance-check") -> float:
+    """The share of raw draws that meet the kind's checks and the spec's constraints (1.0 if nothing is drawn)."""
+    rules = exercise.variants
+    if rules is None or not rules.varies:
+        return 1.0
+    accepted = 0
+    for attempt in range(attempts):
+        stream = Stream(secret, "acceptance", exercise.id, attempt)
+        drawn = {name: draw_value(distribution, stream) for name, distribution in rules.draw.items()}
+        try:
+            params = convert_params(exercise.kind, {**exercise.raw_params, **drawn}, exercise.symbols)
+        except exact.ValueProblem:
+            continue
+        assert params is not None
+        mine = dataclasses.replace(exercise, params=params, raw_params={**exercise.raw_params, **drawn})
+        accepted += satisfies(mine, rules)
+    return accepted / attempts

@@ -30,6 +30,8 @@ class Stream:
         """A uniform integer in [0, n), without modulo bias. Raises VariantError for n <= 0."""
         if n <= 0:
             raise VariantError("an empty range")
+        if n > 1 << 64:  # rejection sampling from 256 bits needs n far below 2^256 to stop
+            raise VariantError(f"cannot draw uniformly from {n} values")
         limit = (1 << 256) - (1 << 256) % n
         while True:
             value = self._block()

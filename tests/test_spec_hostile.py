@@ -1,0 +1,71 @@
+"""A careless or hostile spec: `validate` reports `file:line: path: message` and exits 1, never hangs or crashes."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from cvgrader.cli import main
+
+BASE = """\
+id: 2d
+title: Rotating a point about another point
+topic: modeling transformations
+points: 2
+kind: rotate_about_point
+prompt: Rotate ${{point}}$ by ${{angle}}°$ about ${{centre}}$.
+params: {point: [1, 1], angle: 45, centre: [2, 2]}
+answer: {type: vector}
+"""
+
+# (what the spec adds or changes, words of the expected problem, note)
+ROWS = [
+    ("variants: {draw: {angle: {range: [0, 1e78]}}}", "too large or too precise", "a bound too large (1e78)"),
+    ("variants: {draw: {angle: {range: [0, 1000000]}}}", "at most 100,000 are drawn from", "a range too wide to draw from"),
+    ("variants: {draw: {angle: {range: [0, 1], step: 1e-80}}}", "too large or too precise", "a step too fine (1e-80)"),
+    ("variants: {draw: {angle: {range: [0, 1e999999999]}}}", "is not a number", "an exponent that builds a huge integer"),
+    ("variants: {draw: {angle: {range: ['1/0', 5]}}}", "divides by zero", "a bound of 1/0"),
+    ("variants: {draw: {angle: {range: ['sqrt(2)', 5]}}}", "is not a number", "an expression as a bound"),
+    ("variants: {draw: {angle: {range: [0, 5], exclude: [0, 1, 2, 3, 4, 5]}}}", "no values once", "all excluded"),
+    ("variants: {draw: {point: {each: {range: [1, 3]}, length: 3}}}", "draws a vector of 3 entries, but point is a vector of 2",
+     "a vector of the wrong length"),
+    ("variants: {draw: {point: {entries: [{range: [1, 3]}]}}}", "draws a vector of 1 entries", "too few entries"),
+    ("variants: {draw: {angle: {format: '{a:900000000}', with: {a: {range: [1, 3]}}}}}", "may not have a format spec",
+     "a format width that fills memory"),
+    ("variants: {draw: {angle: {format: '{a.real.x}', with: {a: {range: [1, 3]}}}}}", "must be a plain name",
+     "attribute access on a drawn value"),
+    ("variants: {draw: {angle: {format: '{}', with: {a: {range: [1, 3]}}}}}", "must be a plain name", "an empty field"),
+    ("variants: {draw: {angle: {format: '{b}', with: {a: {range: [1, 3]}}}}}", "names no value under `with`",
+     "a field naming nothing"),
+    ("variants: {draw: {angle: {range: [1, 360]}}, constraints: [{positive: 'angle - 40'}, {positive: '46 - angle'}]}",
+     "of draws meet the constraints", "a constraint met by few draws"),
+    ("variants: {draw: {angle: {range: [1, 360]}}, constraints: [{positive: 'angle - 50'}]}",
+     "the printed parameters do not meet these constraints", "a constraint the printed numbers break"),
+    ("variants: {draw: {angle: {range: [1, 3]}}, constraints: [{positive: 'angle - 10'}]}",
+     "cannot draw a variant", "a constraint no draw meets"),
+]
+
+
+@pytest.mark.parametrize("change, words, note", ROWS, ids=[row[2] for row in ROWS])
+def test_a_broken_distribution_is_a_problem_at_its_line(tmp_path: Path, change: str, words: str, note: str) -> None:
+    (tmp_path / "2d.yaml").write_text(BASE + change + "\n", encoding="utf-8")
+    result = CliRunner().invoke(main, ["validate", str(tmp_path)])
+    assert result.exit_code == 1, (note, result.output)
+    assert words in result.stderr and "2d.yaml:9: variants" in result.stderr, (note, result.stderr)
+    assert "Traceback" not in result.output
+
+
+@pytest.mark.parametrize("points", [".inf", "-.inf", ".nan", "1e308", "0"])
+def test_points_must_be_a_sensible_finite_number(tmp_path: Path, points: str) -> None:
+    (tmp_path / "2d.yaml").write_text(BASE.replace("points: 2", f"points: {points}"), encoding="utf-8")
+    result = CliRunner().invoke(main, ["validate", str(tmp_path)])
+    assert result.exit_code == 1 and "2d.yaml:4: points" in result.stderr, result.output
+
+
+@pytest.mark.parametrize("command", ["validate", "check-variants"])
+def test_a_folder_with_no_specs_fails_the_gate(tmp_path: Path, command: str) -> None:
+    (tmp_path / "empty-subfolder").mkdir()
+    result = CliRunner().invoke(main, [command, str(tmp_path)])
+    assert result.exit_code == 1 and "no exercise files" in result.stderr
