@@ -4,6 +4,7 @@ unusable answers files exit 2 with file:line, and the outputs are what a user re
 from __future__ import annotations
 
 import json
+import os
 import re
 import subprocess
 import sys
@@ -19,6 +20,8 @@ from cvgrader.results import Status
 
 FIXTURES = Path(__file__).parent / "fixtures"
 KEY = paths.bundled("solutions") / "assignment-1.yaml"
+# A subprocess with a bare environment still keeps its state in the test's own folders (conftest).
+PRIVATE_FOLDERS = ("HOME", "XDG_CACHE_HOME", "CVGRADER_CACHE_DIR", "TMPDIR")
 
 
 def test_the_answer_key_scores_full_marks(tmp_path):
@@ -70,7 +73,8 @@ def test_json_output_has_the_documented_shape(tmp_path):
 def test_terminal_table_as_printed(tmp_path):
     process = subprocess.run([sys.executable, "-m", "cvgrader", "submit", str(FIXTURES / "wrong-answers.yaml"),
                               "--report", str(tmp_path / "r.html")], capture_output=True, text=True,
-                             env={"COLUMNS": "120", "PATH": "/usr/bin:/bin", "PYTHONPATH": str(Path(api.__file__).parents[1])})
+                             env={"COLUMNS": "120", "PATH": "/usr/bin:/bin", "PYTHONPATH": str(Path(api.__file__).parents[1]),
+                                  **{name: os.environ[name] for name in PRIVATE_FOLDERS}})
     assert process.returncode == 0, process.stderr
     out = process.stdout
     assert re.search(r"│ 1a\s+│ partial\s+│\s+1/2 │ You projected onto an image plane behind", out)
