@@ -86,13 +86,17 @@ def test_a_camera_whose_origin_lies_in_its_focal_plane_is_refused():
     assert KINDS["decompose_camera"].check({"M": M, "origin": "front"})
 
 
-cv2 = pytest.importorskip("cv2", reason="OpenCV cross-checks need the opencv extra: pip install -e '.[opencv]'")
+@pytest.fixture(scope="module")
+def cv2():
+    """OpenCV, for the cross-checks only: without it they skip and the tests above still run."""
+    return pytest.importorskip("cv2", reason="OpenCV cross-checks need the opencv extra: pip install -e '.[opencv]'")
+
 
 FLIP = np.diag([-1.0, -1.0, 1.0])  # the lecture's image axes point the other way from OpenCV's
 
 
 @pytest.mark.parametrize("quaternion, f_x, f_y, o_x, o_y, T, gamma", CASES[:3])
-def test_decomposition_agrees_with_opencv(quaternion, f_x, f_y, o_x, o_y, T, gamma):
+def test_decomposition_agrees_with_opencv(cv2, quaternion, f_x, f_y, o_x, o_y, T, gamma):
     R = rational_rotation(*quaternion)
     M = lecture_camera(R, f_x, f_y, o_x, o_y, T) * gamma
     found = KINDS["decompose_camera"].solve({"M": M, "origin": "front"})
@@ -108,7 +112,7 @@ def test_decomposition_agrees_with_opencv(quaternion, f_x, f_y, o_x, o_y, T, gam
 
 
 @pytest.mark.parametrize("quaternion, f_x, f_y, o_x, o_y, T, gamma", CASES[:3])
-def test_lecture_projection_agrees_with_opencv_project_points(quaternion, f_x, f_y, o_x, o_y, T, gamma):
+def test_lecture_projection_agrees_with_opencv_project_points(cv2, quaternion, f_x, f_y, o_x, o_y, T, gamma):
     R = np.array(rational_rotation(*quaternion), dtype=float)
     K = np.array([[f_x, 0, o_x], [0, f_y, o_y], [0, 0, 1]], dtype=float)
     rng = np.random.default_rng(3)
