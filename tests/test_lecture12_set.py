@@ -3,13 +3,14 @@ wrong-answers fixture earns each diagnosis it was written to earn."""
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 
 import yaml
 
 from cvgrader import api
 from cvgrader.spec import load_exercise
+
+from expected import differences, expected_for
 
 ROOT = Path(__file__).resolve().parents[1]
 SET = ROOT / "exercises" / "lecture-12"
@@ -46,14 +47,9 @@ def test_the_key_explains_every_exercise():
 
 
 def test_a_wrong_answers_file_earns_each_diagnosis_it_should():
-    expected = {}
-    for line in WRONG.read_text(encoding="utf-8").splitlines():
-        match = re.match(r"\s+([\w-]+):.*#\s*(\w+)\s*$", line)
-        if match:
-            expected[match.group(1)] = match.group(2)
+    expected = expected_for(WRONG)
+    assert set(expected) == {path.stem for path in SET.glob("*.yaml")}
+    assert all(entry["diagnosis"] is not None for entry in expected.values())
     graded = api.submit(answers=WRONG, exercises=SET)
-    found = {item.exercise.id: {part.verdict.diagnosis for part in item.parts} for item in graded.items}
-    assert len(expected) == len(graded.items) >= 15
-    for exercise_id, diagnosis in expected.items():
-        assert diagnosis in found[exercise_id], (exercise_id, found[exercise_id])
+    assert differences(graded, expected) == []
     assert graded.score < graded.max_score / 2

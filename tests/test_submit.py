@@ -18,6 +18,8 @@ from cvgrader import api, paths
 from cvgrader.cli import main
 from cvgrader.results import Status
 
+from expected import differences, expected_for
+
 FIXTURES = Path(__file__).parent / "fixtures"
 KEY = paths.bundled("solutions") / "assignment-1.yaml"
 # A subprocess with a bare environment still keeps its state in the test's own folders (conftest).
@@ -41,17 +43,13 @@ def test_the_key_answers_and_explains_every_exercise():
     assert all(len(text.strip()) > 40 for text in data["explanations"].values())
 
 
-def test_a_wrong_answers_file_earns_each_diagnosis_it_should(tmp_path):
-    expected = {}
-    for line in (FIXTURES / "wrong-answers.yaml").read_text(encoding="utf-8").splitlines():
-        match = re.match(r"\s+(\w+):.*#\s*(\w+)\s*$", line)
-        if match:
-            expected[match.group(1)] = match.group(2)
-    graded = api.submit(answers=FIXTURES / "wrong-answers.yaml")
-    found = {item.exercise.id: {part.verdict.diagnosis for part in item.parts} for item in graded.items}
-    assert len(expected) >= 15
-    for exercise_id, diagnosis in expected.items():
-        assert diagnosis in found[exercise_id], (exercise_id, found[exercise_id])
+def test_a_wrong_answers_file_earns_each_diagnosis_it_should():
+    answers = FIXTURES / "wrong-answers.yaml"
+    expected = expected_for(answers)
+    assert set(expected) == set(yaml.safe_load(answers.read_text(encoding="utf-8"))["answers"])
+    assert sum(entry["diagnosis"] is not None for entry in expected.values()) >= 15
+    graded = api.submit(answers=answers)
+    assert differences(graded, expected) == []
     assert graded.score < graded.max_score / 3
 
 

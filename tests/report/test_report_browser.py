@@ -9,8 +9,9 @@ from pathlib import Path
 
 import pytest
 
-from browser import look_at
 from cvgrader.results import GradedSubmission, Status
+
+from browser import look_at
 
 pytestmark = pytest.mark.browser
 
