@@ -1,4 +1,4 @@
-"""The Lecture 12 exercise set: it validates, loads fast, its key scores full marks, and the
+"""The Lecture 12 exercise set: it validates, its key scores full marks, and the
 wrong-answers fixture earns each diagnosis it was written to earn."""
 
 from __future__ import annotations

@@ -6,14 +6,14 @@ Assignment 1 bank.
 
 from __future__ import annotations
 
-import time
-
 import pytest
 
 from cvgrader.api import load_assignment
 from cvgrader.engine import solve
 from cvgrader.grading import grade_exercise
 from cvgrader.results import Status
+
+from budget import call_budget, linear_bound
 
 BANK = {exercise.id: exercise for exercise in load_assignment()}
 SOLUTIONS = {exercise_id: solve(exercise) for exercise_id, exercise in BANK.items()}
@@ -184,12 +184,21 @@ def test_unreadable_answer_has_a_caret_and_an_example():
     assert result.parts[0].verdict.feedback  # says what to write
 
 
-@pytest.mark.parametrize("raw", ["9" * 100_000, "(" * 10_000 + "1" + ")" * 10_000, "10^10^10^10", "1e999999999"])
-def test_hostile_answers_are_refused_in_milliseconds(raw):
-    start = time.perf_counter()
-    result = grade("1a", raw)
+HOSTILE_ANSWERS = [
+    ("9" * 100_000, "characters long"),
+    ("(" * 10_000 + "1" + ")" * 10_000, "characters long"),
+    ("10^10^10^10", "too large"),
+    ("1e999999999", "power of ten"),
+]
+
+
+@pytest.mark.parametrize(("raw", "refusal"), HOSTILE_ANSWERS, ids=lambda value: repr(value)[:20])
+def test_hostile_answers_are_refused_within_a_work_bound(raw, refusal):
+    with call_budget(linear_bound(raw)) as calls:
+        result = grade("1a", raw)
+    assert calls.count <= calls.limit
     assert result.status is Status.INVALID
-    assert time.perf_counter() - start < 0.5
+    assert refusal in result.parts[0].verdict.failure.message
 
 
 def test_deeply_nested_yaml_list_is_refused():

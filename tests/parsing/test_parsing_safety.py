@@ -1,8 +1,10 @@
-"""Hostile input is refused quickly, and the parser never evaluates student text as code."""
+"""Hostile input is refused with work bounded by its size, and the parser never evaluates student text as code.
+
+The bound is counted in function calls, not seconds: bench/bench_hostile.py measures the time."""
 
 import pathlib
 import re
-import time
+import sys
 
 import pytest
 import sympy
@@ -10,16 +12,20 @@ import sympy
 import cvgrader.parsing
 from cvgrader.parsing import FormatFailure, Limits, parse_expression, parse_matrix_expression, parse_value
 
-SAFETY_BOUND_SECONDS = 0.5  # a loose bound against runaway work, not a speed target
+from budget import OverBudget, call_budget, linear_bound
+
 x = sympy.Symbol("x")
 
 
-def refused_quickly(parse, *args, **kwargs) -> FormatFailure:
-    start = time.perf_counter()
-    result = parse(*args, **kwargs)
-    elapsed = time.perf_counter() - start
+def refused_within_bound(parse, raw, *args, **kwargs) -> FormatFailure:
+    """What `parse` returns for `raw`, which must be a FormatFailure reached within linear_bound(raw) calls."""
+    try:
+        with call_budget(linear_bound(raw)) as calls:
+            result = parse(raw, *args, **kwargs)
+    except OverBudget as over:
+        pytest.fail(f"refusing {short_id(raw)} took {over}")
+    assert calls.count <= calls.limit  # also when the code under test caught OverBudget itself
     assert isinstance(result, FormatFailure), result
-    assert elapsed < SAFETY_BOUND_SECONDS, f"took {elapsed:.3f} s"
     return result
 
 
@@ -74,8 +80,8 @@ def short_id(value) -> str:
 
 
 @pytest.mark.parametrize(("text", "fragment"), HOSTILE_TEXT, ids=short_id)
-def test_hostile_text_is_refused_quickly(text, fragment):
-    failure = refused_quickly(parse_expression, text, symbols={"x": x})
+def test_hostile_text_is_refused_within_a_work_bound(text, fragment):
+    failure = refused_within_bound(parse_expression, text, symbols={"x": x})
     if fragment is not None:
         assert fragment in failure.message
     failure.caret()  # must not fail on any of these
@@ -83,7 +89,7 @@ def test_hostile_text_is_refused_quickly(text, fragment):
 
 def test_deep_parentheses_refused_by_depth_when_length_allows():
     deep = "(" * 10_000 + "1" + ")" * 10_000
-    failure = refused_quickly(parse_expression, deep, limits=Limits(max_length=100_000, max_nodes=100_000))
+    failure = refused_within_bound(parse_expression, deep, limits=Limits(max_length=100_000, max_nodes=100_000))
     assert "nested too deeply" in failure.message and failure.offset == 16
 
 
@@ -95,7 +101,7 @@ def test_deep_nesting_at_maximum_depth_limit_does_not_reach_recursion_limit():
 
 @pytest.mark.parametrize("text", ["<script>alert(1)</script>", "<b>&amp;</b>", "\"'><img src=x>"])
 def test_markup_is_refused_and_kept_verbatim_for_the_report_to_escape(text):
-    failure = refused_quickly(parse_expression, text)
+    failure = refused_within_bound(parse_expression, text)
     assert failure.text == text
 
 
@@ -121,17 +127,28 @@ HOSTILE_VALUES = [
 
 
 @pytest.mark.parametrize(("raw", "fragment"), HOSTILE_VALUES, ids=short_id)
-def test_hostile_yaml_values_are_refused_quickly(raw, fragment):
-    failure = refused_quickly(parse_value, raw)
+def test_hostile_yaml_values_are_refused_within_a_work_bound(raw, fragment):
+    failure = refused_within_bound(parse_value, raw)
     assert fragment in failure.message
     if not isinstance(raw, str):
         assert len(failure.text) <= 200  # never echoes a giant YAML value back
 
 
-def test_hostile_matrix_text_is_refused_quickly():
-    R = sympy.MatrixSymbol("R", 3, 3)
-    for text in ["R^" * 400 + "2", "R" * 1999, "inv(" * 100 + "R" + ")" * 100, "R^(10^10)", "__import__('os')"]:
-        refused_quickly(parse_matrix_expression, text, matrices={"R": R})
+HOSTILE_MATRIX_TEXT = ["R^" * 400 + "2", "R" * 1999, "inv(" * 100 + "R" + ")" * 100, "R^(10^10)", "__import__('os')"]
+
+
+@pytest.mark.parametrize("text", HOSTILE_MATRIX_TEXT, ids=short_id)
+def test_hostile_matrix_text_is_refused_within_a_work_bound(text):
+    refused_within_bound(parse_matrix_expression, text, matrices={"R": sympy.MatrixSymbol("R", 3, 3)})
+
+
+def test_the_work_bound_stops_work_that_outgrows_its_input():
+    text = "(x+1)^40*(x-1)^40"
+    profiler = sys.getprofile()
+    # What evaluating that text without the parser's limits would set off: 17 characters, 800,000 calls.
+    with pytest.raises(OverBudget), call_budget(linear_bound(text)):
+        sympy.expand((x + 1) ** 40 * (x - 1) ** 40)
+    assert sys.getprofile() is profiler
 
 
 # Whole words only: the public parse_expression must not count as parse_expr, nor DIGITS( as S(.
