@@ -53,7 +53,8 @@ def main() -> None:
     print(f"{len(cases)} hostile inputs refused, median of {args.runs} runs each:")
     for ms, name in timed[:args.show]:
         print(f"  {ms:8.2f} ms  {name}")
-    print(f"all together: {sum(ms for ms, _ in timed):.1f} ms; median input {statistics.median(ms for ms, _ in timed):.2f} ms")
+    every = [ms for ms, _ in timed]
+    print(f"all together: {sum(every):.1f} ms; median input {statistics.median(every):.2f} ms")
 
 
 if __name__ == "__main__":

@@ -71,7 +71,8 @@ def test_json_output_has_the_documented_shape(tmp_path):
 def test_terminal_table_as_printed(tmp_path):
     process = subprocess.run([sys.executable, "-m", "cvgrader", "submit", str(FIXTURES / "wrong-answers.yaml"),
                               "--report", str(tmp_path / "r.html")], capture_output=True, text=True,
-                             env={"COLUMNS": "120", "PATH": "/usr/bin:/bin", "PYTHONPATH": str(Path(api.__file__).parents[1]),
+                             env={"COLUMNS": "120", "PATH": "/usr/bin:/bin",
+                                  "PYTHONPATH": str(Path(api.__file__).parents[1]),
                                   **{name: os.environ[name] for name in PRIVATE_FOLDERS}})
     assert process.returncode == 0, process.stderr
     out = process.stdout

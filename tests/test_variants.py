@@ -1,5 +1,5 @@
-"""Per-student variants: deterministic, different between students, within their constraints, and
-graded against each student's own numbers."""
+"""Per-student variants: deterministic, different between students, within their constraints,
+graded against each student's own numbers, and the same substituted into a template as solved from scratch."""
 
 from __future__ import annotations
 
@@ -10,13 +10,15 @@ import sys
 from pathlib import Path
 
 import pytest
+import sympy
 import yaml
 from click.testing import CliRunner
 
 from cvgrader import api, formatting
 from cvgrader.cli import main
 from cvgrader.results import Status
-from cvgrader.variants import Stream
+from cvgrader.values import Product
+from cvgrader.variants import Stream, for_student, variant
 
 SECRET = "a-course-secret-for-the-tests"
 
@@ -201,3 +203,72 @@ def test_the_lecture_set_draws_sound_variants_too():
     checks = api.check_variants(exercises=api.paths.bundled("exercises") / "lecture-12", samples=30)
     assert [(check.exercise_id, check.problems) for check in checks if check.problems] == []
     assert sum(check.samples == 30 for check in checks) >= 15
+
+
+BUNDLED_SETS = ("assignment-1", "lecture-12")
+
+
+def drawn_specs() -> list[tuple[str, str]]:
+    """(set, spec id) of every bundled spec that draws parameters, read from the files themselves."""
+    found = []
+    for name in BUNDLED_SETS:
+        for path in sorted((api.paths.bundled("exercises") / name).glob("*.yaml")):
+            rules = yaml.safe_load(path.read_text(encoding="utf-8")).get("variants") or {}
+            if rules.get("draw") and not rules.get("fixed"):
+                found.append((name, path.stem))
+    return found
+
+
+@pytest.fixture(scope="module")
+def bundled_sets() -> dict[str, dict]:
+    folder = api.paths.bundled("exercises")
+    return {name: {exercise.id: exercise for exercise in api.load_assignment(exercises=folder / name)}
+            for name in BUNDLED_SETS}
+
+
+def test_the_specs_compared_below_are_every_varying_spec(bundled_sets):
+    varying = [(name, exercise_id) for name, bank in bundled_sets.items()
+               for exercise_id, exercise in bank.items() if exercise.variants is not None and exercise.variants.varies]
+    assert sorted(drawn_specs()) == sorted(varying) and len(varying) >= 30
+
+
+def value_equal(ours, theirs) -> bool:
+    """Whether two expected-answer values are the same values, whatever the form SymPy left them in."""
+    if isinstance(ours, dict) or isinstance(theirs, dict):
+        return (isinstance(ours, dict) and isinstance(theirs, dict) and ours.keys() == theirs.keys()
+                and all(value_equal(ours[key], theirs[key]) for key in ours))
+    if isinstance(ours, tuple):
+        return isinstance(theirs, tuple) and len(ours) == len(theirs) and all(map(value_equal, ours, theirs))
+    if isinstance(ours, sympy.MatrixBase):
+        return (isinstance(theirs, sympy.MatrixBase) and ours.shape == theirs.shape
+                and all(map(value_equal, list(ours), list(theirs))))
+    if isinstance(ours, Product):
+        return (isinstance(theirs, Product) and len(ours.factors) == len(theirs.factors)
+                and all((a.name, a.inverse, a.transpose) == (b.name, b.inverse, b.transpose)
+                        and value_equal(a.args, b.args) for a, b in zip(ours.factors, theirs.factors)))
+    if isinstance(ours, sympy.Expr) and isinstance(theirs, sympy.Expr):
+        return ours == theirs or sympy.simplify(ours - theirs) == 0
+    return ours == theirs
+
+
+def test_value_equal_tells_forms_from_values():
+    root2 = sympy.sqrt(2)
+    assert value_equal((sympy.Integer(1), root2 / 2), (sympy.Integer(1), 1 / root2))
+    assert value_equal({"M": sympy.ImmutableMatrix([[sympy.cos(sympy.pi / 4)]])},
+                       {"M": sympy.ImmutableMatrix([[root2 / 2]])})
+    assert not value_equal((sympy.Integer(1), root2), (sympy.Integer(1), root2 + 1))
+    assert not value_equal(sympy.ImmutableMatrix([[1, 2]]), sympy.ImmutableMatrix([[1], [2]]))
+    assert not value_equal({"a": sympy.Integer(1)}, {"b": sympy.Integer(1)})
+
+
+@pytest.mark.parametrize(("set_name", "exercise_id"), drawn_specs(), ids=lambda value: value)
+def test_a_templated_variant_equals_the_same_variant_solved_from_scratch(bundled_sets, set_name, exercise_id):
+    exercise = bundled_sets[set_name][exercise_id]
+    for student in ("alice", "bob", "carol"):
+        templated = for_student(exercise, student, SECRET)  # the key's path: the template, substituted
+        scratch = variant(exercise, student=student, secret=SECRET)  # no template: solved for these numbers
+        assert templated.drawn == scratch.drawn and templated.drawn
+        assert value_equal(templated.solution.expected, scratch.solution.expected), student
+        assert templated.solution.mistakes.keys() == scratch.solution.mistakes.keys()
+        for name in scratch.solution.mistakes:
+            assert value_equal(templated.solution.mistakes[name], scratch.solution.mistakes[name]), (student, name)
