@@ -68,6 +68,7 @@ def test_json_output_has_the_documented_shape(tmp_path):
     assert "missing" in statuses
 
 
+@pytest.mark.slow
 def test_terminal_table_as_printed(tmp_path):
     process = subprocess.run([sys.executable, "-m", "cvgrader", "submit", str(FIXTURES / "wrong-answers.yaml"),
                               "--report", str(tmp_path / "r.html")], capture_output=True, text=True,

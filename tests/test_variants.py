@@ -55,6 +55,7 @@ def test_the_stream_is_a_pure_function_of_secret_student_and_exercise():
     assert draws(SECRET, "alice", "1a") != draws("another-secret-entirely", "alice", "1a")
 
 
+@pytest.mark.slow
 def test_variants_are_the_same_in_another_process(course):
     ours = [entry.as_dict() for entry in api.key(student="alice")]
     env = {**os.environ, "PYTHONPATH": str(Path(api.__file__).parents[1]), "CVGRADER_NO_CACHE": "1",
@@ -114,6 +115,7 @@ def test_the_report_shows_the_students_own_numbers_and_names_no_other_student(co
     assert markdown_to_html(f"$f = {f}$").split("<math")[1].split("</math>")[0] in page
 
 
+@pytest.mark.slow
 def test_constraints_hold_and_mistakes_stay_distinguishable_over_many_samples():
     checks = api.check_variants(exercises=api.paths.assignment_dir(), samples=150)
     assert [(check.exercise_id, check.problems) for check in checks if check.problems] == []
@@ -199,6 +201,7 @@ def test_a_student_id_not_on_the_roster_is_warned_about(course, tmp_path):
     assert not any("roster" in warning for warning in graded.warnings)
 
 
+@pytest.mark.slow
 def test_the_lecture_set_draws_sound_variants_too():
     checks = api.check_variants(exercises=api.paths.bundled("exercises") / "lecture-12", samples=30)
     assert [(check.exercise_id, check.problems) for check in checks if check.problems] == []

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 import sympy
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
@@ -56,6 +57,7 @@ def _turn(axis: int, degrees: float) -> np.ndarray:
     return R
 
 
+@pytest.mark.slow
 @settings(max_examples=40)
 @given(st.tuples(small, small, small), angles, angles, st.tuples(small, small, small), nonzero,
        st.tuples(small, small, small))

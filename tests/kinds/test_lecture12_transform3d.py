@@ -63,6 +63,7 @@ def test_rotation_matches_numpy_and_its_inverse_is_its_transpose(axis, angle):
     assert found["inverse"] == found["matrix"].T
 
 
+@pytest.mark.slow
 @settings(max_examples=30)
 @given(angles, angles, angles)
 def test_euler_rotation_is_orthonormal_and_matches_numpy(alpha, beta, gamma):

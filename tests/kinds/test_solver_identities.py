@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -47,6 +48,7 @@ def test_rotation_about_a_point_leaves_that_point_fixed(theta, cx, cy, px, py):
     assert sympy.simplify((image[0] - cx) ** 2 + (image[1] - cy) ** 2 - before) == 0
 
 
+@pytest.mark.slow
 @settings(max_examples=30)
 @given(angles, small, small, nonzero, nonzero)
 def test_inverse_product_undoes_the_product(theta, tx, ty, sx, sy):

@@ -13,7 +13,7 @@ from cvgrader.results import GradedSubmission, Status
 
 from browser import look_at
 
-pytestmark = pytest.mark.browser
+pytestmark = [pytest.mark.browser, pytest.mark.slow]  # a second or more each, with the launch
 
 
 def test_report_renders_in_chromium(chromium, tmp_path: Path, rendered: str, submission: GradedSubmission) -> None:
