@@ -10,6 +10,8 @@ from .spec import display_path
 from .yamlio import YamlError, load_file
 
 MAX_BYTES = 1_000_000  # a whole class's worth of answers is a few kB; more is a mistake or an attack
+MAX_VALUES = 50_000  # a full answer set holds a few hundred values; aliases count as copies
+MAX_ID_LENGTH = 200
 TOP_LEVEL = ("student", "assignment", "answers", "explanations")
 
 
@@ -32,12 +34,18 @@ class AnswersFile:
 
 
 def read_answers(path: Path) -> AnswersFile:
+    """The answers file at `path`; raises AnswersFileError, with the line, when it cannot be graded."""
     file = display_path(path)
     try:
-        located = load_file(path, max_bytes=MAX_BYTES)
+        # Ids are text: 0123 is not the number 83, nor yes the value true.
+        located = load_file(path, max_bytes=MAX_BYTES, max_nodes=MAX_VALUES,
+                            as_text=(("student",), ("assignment",)))
     except YamlError as error:
         raise AnswersFileError(file, error.line, error.message) from None
     data = located.data
+    if data is None:
+        raise AnswersFileError(file, located.line_of(()) or 1, "the file holds no answers; write them as e.g.\n"
+                               "  student: jdoe\n  answers:\n    1a: [30, 20]")
     if not isinstance(data, dict):
         raise AnswersFileError(file, located.line_of(()), "expected a mapping with an 'answers:' key, e.g.\n"
                                "  student: jdoe\n  answers:\n    1a: [30, 20]")
@@ -51,15 +59,35 @@ def read_answers(path: Path) -> AnswersFile:
         raise AnswersFileError(file, line, "'answers' must be a mapping from exercise id to answer, e.g. 1a: [30, 20]"
                                if "answers" in data else "no 'answers:' key")
     student = data.get("student")
-    if student is not None and not isinstance(student, (str, int)):
-        raise AnswersFileError(file, located.line_of(("student",)), "'student' must be a name or id")
+    problem = _id_problem(student)
+    if problem:
+        raise AnswersFileError(file, located.line_of(("student",)), problem)
     explanations = data.get("explanations") or {}
     if not isinstance(explanations, dict):
         raise AnswersFileError(file, located.line_of(("explanations",)), "'explanations' must be a mapping")
     return AnswersFile(
-        path=path, student=None if student is None else str(student)[:200],
+        path=path, student=student,
         answers={str(key): value for key, value in answers.items()},
         assignment=str(data["assignment"]) if data.get("assignment") is not None else None,
         explanations={str(key): str(value) for key, value in explanations.items()},
         lines={str(key): located.line_of(("answers", key)) or 0 for key in answers},
     )
+
+
+def _id_problem(student: object) -> str | None:
+    """What is wrong with a `student:` value as an id, or None for an id or no id at all."""
+    if student is None:
+        return None
+    if not isinstance(student, str):
+        return "'student' must be your id as one line of text, e.g. student: jdoe"
+    if not student.strip():
+        return "'student' is empty; write your id, e.g. student: jdoe, or remove the line"
+    if len(student) > MAX_ID_LENGTH:
+        return f"'student' is {len(student):,} characters long; write your id (at most {MAX_ID_LENGTH} characters)"
+    if student != student.strip():
+        return "'student' starts or ends with a space; write your id without it"
+    bad = next((character for character in student if not character.isprintable()), None)
+    if bad is not None:
+        what = "a line break" if bad in "\r\n\x85\u2028\u2029" else f"the character U+{ord(bad):04X}"
+        return f"'student' holds {what}; write your id as one line of printable text"
+    return None
