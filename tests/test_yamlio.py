@@ -107,6 +107,7 @@ def test_an_alias_is_a_copy_of_its_anchor():
     assert located.data == {"a": [1, {"b": 2}], "c": [1, {"b": 2}], "d": "text", "e": "text"}
     assert located.data["c"] is not located.data["a"] and located.data["c"][1] is not located.data["a"][1]
     assert located.line_of(("c", 1, "b")) == 2  # inside a copy: the alias's line
+    assert load_text("&k 010: 1\nother: *k\n").data == {"010": 1, "other": "010"}  # a key as spelled
 
 
 def test_aliases_count_as_copies_against_the_budget():
