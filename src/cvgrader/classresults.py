@@ -8,6 +8,7 @@ from enum import Enum
 
 from .model import Exercise
 from .results import GradedSubmission
+from .roster import Roster
 
 
 class GradingStatus(Enum):
@@ -48,6 +49,9 @@ class ClassResults:
     exercises: tuple[Exercise, ...]  # in the order students see them
     records: tuple[SubmissionRecord, ...]  # sorted by student id
     settings: dict[str, object] = field(default_factory=dict)  # e.g. canvas assignment id, roster mapping
+    # The class roster (roster.read_roster): LMS ids, sections and excusals the LMS exports need;
+    # None: the exports use each student's cvgrader id as their LMS login.
+    roster: Roster | None = None
 
     @property
     def max_score(self) -> float:

@@ -12,12 +12,12 @@ PACKAGE = Path(__file__).resolve().parents[2] / "src" / "cvgrader"
 # Bottom to top. A module may import its own layer and the ones below it, never one above.
 LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("values", ("__init__", "registry", "paths", "yamlio", "values", "transforms", "exact", "cachedir", "course",
-                "parsing")),
+                "parsing", "roster")),
     ("model", ("model", "parameters", "results", "classresults", "formatting", "prompts")),
     ("kinds and engine", ("kinds", "engine", "variants")),
     ("answer types", ("answers",)),
     ("specs and grading", ("spec", "bankcache", "grading", "copies", "soundness", "answers_file")),
-    ("outputs", ("writers", "report", "sheets")),
+    ("outputs", ("writers", "report", "sheets", "classwriters")),
     ("api", ("api", "extensions")),
     ("cli", ("cli", "__main__")),
 )

@@ -1,0 +1,252 @@
+"""What the class report says about a class: each exercise's statistics and common wrong answers, the test's
+reliability, what waits for a person, and signs of copying."""
+
+from __future__ import annotations
+
+import json
+import math
+from collections import Counter, defaultdict
+from collections.abc import Iterable
+from dataclasses import dataclass
+from itertools import combinations
+from typing import Any
+
+from ..answers import ANSWER_TYPES, AnswerType
+from ..classresults import ClassResults, GradingStatus, SubmissionRecord
+from ..model import Exercise
+from ..registry import Registry
+from ..results import ItemResult, PartResult, Status
+from . import statistics
+from .statistics import Bin
+
+PENDING = frozenset({Status.MANUAL, Status.UNDECIDED, Status.ERROR})  # their points wait for a person
+WRONG = frozenset({Status.INCORRECT, Status.PARTIAL, Status.INVALID})
+MAX_WRONG_ANSWERS = 5  # per exercise, the most common first
+MAX_SHOWN = 120  # characters of an answer shown
+RARE_SHARE = 0.1  # a wrong answer is rare when at most this share of the class gives it (and at least 2 do)
+MIN_SHARED_LENGTH = 3  # characters: "0" shared by two students says nothing
+MAX_PAIRED_GROUP = 10  # a shared answer given by more students is listed, but not split into pairs
+MAX_PAIRS = 20
+# Answer types whose answers coincide by design: a choice among options, a shape such as 3x4.
+FEW_ANSWERS = frozenset({"dimensions"})
+
+
+@dataclass(frozen=True, slots=True)
+class WrongAnswer:
+    """One wrong answer to an exercise (or part) and how many students gave it."""
+
+    part: str | None
+    answer: str  # as read, so 0.5 and 1/2 count as one; the text written where it could not be read
+    written: str  # how one of the students wrote it
+    diagnosis: str | None  # the mistake recognised, if any
+    status: Status
+    count: int
+
+
+@dataclass(frozen=True, slots=True)
+class Pending:
+    """An item whose points wait for a person: free text, an answer the checker could not decide, a fault."""
+
+    student: str
+    exercise: str
+    status: Status
+    detail: str | None  # the fault's cause, for the instructor (status error)
+
+
+@dataclass(frozen=True, slots=True)
+class ItemStats:
+    exercise: Exercise
+    max_score: float
+    scored: int  # students whose score on it is final (not waiting for a person)
+    mean: float | None
+    facility: float | None  # mean ÷ max
+    fully_right: float | None  # share of `scored` with every point
+    discrimination: float | None  # item–rest correlation over the students in the test statistics
+    efficiency: float | None  # Moodle's discriminative efficiency, likewise
+    in_test_statistics: bool
+    wrong_answers: tuple[WrongAnswer, ...]
+    pending: tuple[Pending, ...]
+
+    @property
+    def dubious(self) -> bool:
+        """Moodle's flag: a discriminative efficiency under 15 %."""
+        return self.efficiency is not None and self.efficiency < statistics.DUBIOUS_BELOW
+
+
+@dataclass(frozen=True, slots=True)
+class TestStats:
+    graded: int  # graded submissions; every statistic below is over them, before late penalties
+    max_score: float
+    mean: float | None
+    median: float | None
+    sd: float | None
+    lowest: float | None
+    highest: float | None
+    alpha: float | None  # Cronbach's α
+    sem: float | None  # its standard error of measurement, in points
+    alpha_students: int  # students with every counted item scored
+    alpha_items: int  # exercises counted: those not waiting for a person for the whole class
+    histogram: tuple[Bin, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class SharedAnswer:
+    """The same unusual wrong answer, written alike by a few students."""
+
+    exercise: str
+    part: str | None
+    written: str
+    students: tuple[str, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class SharedPair:
+    students: tuple[str, str]
+    exercises: tuple[str, ...]  # where they share an unusual wrong answer
+
+
+@dataclass(frozen=True, slots=True)
+class VariantMatch:
+    """A wrong answer that is right for other students' numbers."""
+
+    student: str
+    exercise: str
+    others: tuple[str, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class ClassAnalysis:
+    test: TestStats
+    items: tuple[ItemStats, ...]
+    ungraded: tuple[SubmissionRecord, ...]
+    id_warnings: tuple[SubmissionRecord, ...]
+    shared_answers: tuple[SharedAnswer, ...]
+    shared_pairs: tuple[SharedPair, ...]
+    variant_matches: tuple[VariantMatch, ...]
+    rare_limit: int  # at most this many students share an answer counted as rare
+
+
+def analyse(results: ClassResults, answer_types: Registry[AnswerType] = ANSWER_TYPES) -> ClassAnalysis:
+    """The class report's content, computed from the class's results."""
+    graded = [record for record in results.records if record.status is GradingStatus.GRADED and record.graded]
+    items_of = [{item.exercise.id: item for item in record.graded.items} for record in graded]  # type: ignore[union-attr]
+    exercises = list(results.exercises)
+
+    def final(table: dict[str, ItemResult], exercise: Exercise) -> bool:
+        item = table.get(exercise.id)
+        return item is not None and item.status not in PENDING
+
+    counted = [exercise for exercise in exercises if any(final(table, exercise) for table in items_of)]
+    complete = [table for table in items_of if all(final(table, exercise) for exercise in counted)]
+    matrix = [[table[exercise.id].score for exercise in counted] for table in complete]
+    totals = [sum(row) for row in matrix]
+    alpha = statistics.cronbach_alpha(matrix)
+    raw_totals = [record.graded.score for record in graded]  # type: ignore[union-attr]
+    test = TestStats(
+        graded=len(graded), max_score=results.max_score, mean=statistics.mean(raw_totals),
+        median=statistics.median(raw_totals), sd=statistics.standard_deviation(raw_totals),
+        lowest=min(raw_totals, default=None), highest=max(raw_totals, default=None), alpha=alpha,
+        sem=statistics.standard_error_of_measurement(totals, alpha), alpha_students=len(complete),
+        alpha_items=len(counted), histogram=tuple(statistics.histogram(raw_totals, results.max_score)))
+
+    items = []
+    for exercise in exercises:
+        column = counted.index(exercise) if exercise in counted else None
+        scores = [table[exercise.id].score for table in items_of if final(table, exercise)]
+        right = [table[exercise.id].status is Status.CORRECT for table in items_of if final(table, exercise)]
+        item_scores = [row[column] for row in matrix] if column is not None else []
+        average = statistics.mean(scores)
+        items.append(ItemStats(
+            exercise=exercise, max_score=exercise.points, scored=len(scores), mean=average,
+            facility=average / exercise.points if average is not None and exercise.points else None,
+            fully_right=sum(right) / len(right) if right else None,
+            discrimination=statistics.discrimination_index(item_scores, totals) if column is not None else None,
+            efficiency=statistics.discriminative_efficiency(item_scores, totals) if column is not None else None,
+            in_test_statistics=column is not None,
+            wrong_answers=_wrong_answers(exercise, items_of),
+            pending=tuple(Pending(record.student, exercise.id, item.status, item.error)
+                          for record, table in zip(graded, items_of)
+                          if (item := table.get(exercise.id)) is not None and item.status in PENDING)))
+
+    rare_limit = max(2, math.floor(RARE_SHARE * len(graded)))
+    shared = _shared_answers(exercises, graded, items_of, rare_limit, answer_types)
+    return ClassAnalysis(
+        test=test, items=tuple(items),
+        ungraded=tuple(record for record in results.records if record.status is not GradingStatus.GRADED),
+        id_warnings=tuple(record for record in results.records if record.id_warning),
+        shared_answers=shared, shared_pairs=_pairs(shared), rare_limit=rare_limit,
+        variant_matches=tuple(VariantMatch(record.student, item.exercise.id, item.matches_variant_of)
+                              for record in graded for item in record.graded.items  # type: ignore[union-attr]
+                              if item.matches_variant_of))
+
+
+def written(raw: Any) -> str:
+    """An answer as the answers file held it, on one line: text with its spaces collapsed, lists as [a, b]."""
+    if isinstance(raw, str):
+        return " ".join(raw.split())
+    return json.dumps(raw, ensure_ascii=False, sort_keys=True, default=str)
+
+
+def shorten(text: str, limit: int = MAX_SHOWN) -> str:
+    return text if len(text) <= limit else text[: limit - 1] + "…"
+
+
+def _wrong_parts(table: dict[str, ItemResult], exercise: Exercise) -> Iterable[PartResult]:
+    item = table.get(exercise.id)
+    if item is None or item.status in PENDING:
+        return ()
+    return (part for part in item.parts if part.verdict.status in WRONG)
+
+
+def _wrong_answers(exercise: Exercise, items_of: list[dict[str, ItemResult]]) -> tuple[WrongAnswer, ...]:
+    groups: dict[tuple[str | None, str], list[PartResult]] = defaultdict(list)
+    for table in items_of:
+        for part in _wrong_parts(table, exercise):
+            read = part.answer.text if part.answer is not None and part.verdict.status is not Status.INVALID \
+                else written(part.raw)
+            groups[(part.name, read)].append(part)
+    ranked = sorted(groups.items(), key=lambda entry: (-len(entry[1]), entry[0][0] or "", entry[0][1]))
+    found = []
+    for (name, read), parts in ranked[:MAX_WRONG_ANSWERS]:
+        diagnosis = Counter(part.verdict.diagnosis for part in parts).most_common(1)[0][0]
+        status = Counter(part.verdict.status for part in parts).most_common(1)[0][0]
+        found.append(WrongAnswer(name, shorten(read), shorten(written(parts[0].raw)), diagnosis, status, len(parts)))
+    return tuple(found)
+
+
+def _shared_answers(exercises: list[Exercise], graded: list[SubmissionRecord], items_of: list[dict[str, ItemResult]],
+                    rare_limit: int, answer_types: Registry[AnswerType]) -> tuple[SharedAnswer, ...]:
+    """Identical wrong answers that no known mistake explains, given by at least two students and at most
+    `rare_limit`: answers that coincide by chance are common or are a known mistake."""
+    groups: dict[tuple[str, str | None, str], list[str]] = defaultdict(list)
+    explained: set[tuple[str, str | None, str]] = set()
+    for record, table in zip(graded, items_of):
+        for item in table.values():
+            for part in _wrong_parts(table, item.exercise):
+                answer_type = answer_types.get(part.settings.type)
+                if answer_type is None or answer_type.graded_by_person or answer_type.display in ("choices", "text") \
+                        or answer_type.name in FEW_ANSWERS or part.raw is None:
+                    continue
+                text = written(part.raw)
+                if len(text.replace(" ", "")) < MIN_SHARED_LENGTH:
+                    continue
+                key = (item.exercise.id, part.name, text)
+                groups[key].append(record.student)
+                if part.verdict.diagnosis is not None:
+                    explained.add(key)
+    order = {exercise.id: index for index, exercise in enumerate(exercises)}
+    keys = sorted(groups, key=lambda key: (order.get(key[0], len(order)), key[1] or "", key[2]))
+    return tuple(SharedAnswer(key[0], key[1], shorten(key[2]), tuple(sorted(set(groups[key])))) for key in keys
+                 if key not in explained and 2 <= len(set(groups[key])) <= rare_limit)
+
+
+def _pairs(shared: tuple[SharedAnswer, ...]) -> tuple[SharedPair, ...]:
+    together: dict[tuple[str, str], list[str]] = defaultdict(list)
+    for answer in shared:
+        if len(answer.students) > MAX_PAIRED_GROUP:
+            continue
+        for pair in combinations(answer.students, 2):
+            if answer.exercise not in together[pair]:
+                together[pair].append(answer.exercise)
+    ranked = sorted(together.items(), key=lambda entry: (-len(entry[1]), entry[0]))
+    return tuple(SharedPair(pair, tuple(exercises)) for pair, exercises in ranked[:MAX_PAIRS])

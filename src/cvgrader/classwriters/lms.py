@@ -1,0 +1,106 @@
+"""Who goes into an LMS export: the roster's students with a graded (or excused) submission, and who is left out."""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from ..classresults import ClassResults, GradingStatus, SubmissionRecord
+from ..roster import RosterEntry
+from .base import Notes, identifier_cell
+
+NAMES_SHOWN = 20  # students named in one note before "and N more"
+
+
+@dataclass(frozen=True, slots=True)
+class LmsRow:
+    """One student's row of an export: a graded submission, or an excusal from the roster."""
+
+    student: str
+    entry: RosterEntry | None  # None without a roster
+    record: SubmissionRecord | None  # None for an excused student who handed nothing in
+    excused: bool = False
+
+    @property
+    def score(self) -> float:
+        assert self.record is not None and not self.excused
+        return self.record.score
+
+
+class LeftOut:
+    """The students an export leaves out, grouped by the reason, as notes for the instructor."""
+
+    def __init__(self, filename: str):
+        self.filename = filename
+        self._by_reason: dict[str, list[str]] = defaultdict(list)
+
+    def add(self, reason: str, student: str) -> None:
+        self._by_reason[reason].append(student)
+
+    def notes(self) -> Notes:
+        notes = []
+        for reason, students in self._by_reason.items():
+            named = ", ".join(students[:NAMES_SHOWN])
+            more = f" and {len(students) - NAMES_SHOWN} more" if len(students) > NAMES_SHOWN else ""
+            notes.append(f"{self.filename}: left out {len(students)} student{'s' if len(students) != 1 else ''} "
+                         f"who {reason}: {named}{more}")
+        return tuple(notes)
+
+
+# The LMS matches on ids, so a student the export cannot identify is left out rather than guessed.
+Identify = Callable[[LmsRow], str | None]
+
+
+def lms_rows(results: ClassResults, filename: str, *, excusable: bool) -> tuple[list[LmsRow], LeftOut, Notes]:
+    """The rows an export writes, who it leaves out, and general notes.
+
+    With a roster: its students in its order; those excused (when the LMS can take an excusal,
+    `excusable`), and those with a graded submission. Without one: every graded submission, the
+    cvgrader id standing in for the LMS login.
+    """
+    left_out = LeftOut(filename)
+    by_student = {record.student: record for record in results.records}
+    rows: list[LmsRow] = []
+    if results.roster is None:
+        for record in results.records:
+            if record.status is GradingStatus.GRADED:
+                rows.append(LmsRow(record.student, None, record))
+            else:
+                left_out.add(_ungraded(record), record.student)
+        general = (f"{filename}: there is no roster, so each student's cvgrader id is used as their LMS login; "
+                   "give a roster (see the README) to match students by their LMS ids",)
+        return rows, left_out, general
+    for entry in results.roster:
+        record = by_student.get(entry.student)
+        if entry.is_excused(results.assignment, results.title):
+            if excusable:
+                rows.append(LmsRow(entry.student, entry, record, excused=True))
+            else:
+                left_out.add("are excused (this LMS's import cannot mark an excusal: set it by hand)", entry.student)
+        elif record is None:
+            left_out.add("handed nothing in", entry.student)
+        elif record.status is GradingStatus.GRADED:
+            rows.append(LmsRow(entry.student, entry, record))
+        else:
+            left_out.add(_ungraded(record), entry.student)
+    for record in results.records:
+        if results.roster.get(record.student) is None:
+            left_out.add("are not on the roster", record.student)
+    return rows, left_out, ()
+
+
+def _ungraded(record: SubmissionRecord) -> str:
+    return ("handed in a file that could not be read" if record.status is GradingStatus.UNREADABLE
+            else "have a submission cvgrader failed to grade")
+
+
+def checked_identifier(value: str, column: str, row: LmsRow, left_out: LeftOut) -> str | None:
+    """`value` as an identifier cell, or None (noting why) when it is blank or starts like a formula."""
+    if not value:
+        left_out.add(f"have no {column} in the roster", row.student)
+        return None
+    safe = identifier_cell(value)
+    if safe is None:
+        left_out.add(f"have a {column} starting like a spreadsheet formula", row.student)
+    return safe
