@@ -82,7 +82,7 @@ def read_roster(path: Path) -> Roster:
     try:
         if path.stat().st_size > MAX_ROSTER_BYTES:
             raise RosterError(f"{where}: the roster is larger than {MAX_ROSTER_BYTES // 1_000_000} MB")
-        text = path.read_bytes().decode("utf-8-sig")
+        text = path.read_bytes().decode("utf-8")
     except UnicodeDecodeError as error:
         raise RosterError(f"{where}: the roster is not UTF-8 text ({error.reason}); save it as CSV UTF-8") from None
     except OSError as error:
@@ -92,7 +92,7 @@ def read_roster(path: Path) -> Roster:
 
 def parse_roster(text: str, *, where: str = "roster", source: Path | None = None) -> Roster:
     """The roster in CSV `text`; `where` names it in messages. Raises RosterError as read_roster does."""
-    reader = csv.reader(io.StringIO(text, newline=""))
+    reader = csv.reader(io.StringIO(text.removeprefix("\ufeff"), newline=""))
     try:
         header = next(reader, None)
         if header is None:

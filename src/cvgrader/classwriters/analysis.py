@@ -85,7 +85,7 @@ class TestStats:
     alpha: float | None  # Cronbach's α
     sem: float | None  # its standard error of measurement, in points
     alpha_students: int  # students with every counted item scored
-    alpha_items: int  # exercises counted: those not waiting for a person for the whole class
+    alpha_items: int  # exercises counted: those scored (not waiting for a person) for most of the class
     histogram: tuple[Bin, ...]
 
 
@@ -136,7 +136,10 @@ def analyse(results: ClassResults, answer_types: Registry[AnswerType] = ANSWER_T
         item = table.get(exercise.id)
         return item is not None and item.status not in PENDING
 
-    counted = [exercise for exercise in exercises if any(final(table, exercise) for table in items_of)]
+    # The test statistics need every counted item scored: an exercise waiting for a person for most of
+    # the class (free text, say) is left out, then the students still waiting on a counted one.
+    counted = [exercise for exercise in exercises
+               if 2 * sum(final(table, exercise) for table in items_of) > len(items_of)]
     complete = [table for table in items_of if all(final(table, exercise) for exercise in counted)]
     matrix = [[table[exercise.id].score for exercise in counted] for table in complete]
     totals = [sum(row) for row in matrix]
@@ -188,6 +191,7 @@ def written(raw: Any) -> str:
 
 
 def shorten(text: str, limit: int = MAX_SHOWN) -> str:
+    """`text` cut to `limit` characters, an ellipsis marking the cut."""
     return text if len(text) <= limit else text[: limit - 1] + "…"
 
 

@@ -40,6 +40,7 @@ def grade_column(results: ClassResults) -> str:
 
 
 def tsv_cell(text: str) -> str:
+    """A cell that cannot split its row or column: tabs, line breaks and double quotes become a space."""
     return _SPLITS_A_ROW.sub(" ", text)
 
 

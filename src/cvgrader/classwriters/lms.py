@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from collections import defaultdict
-from collections.abc import Callable
 from dataclasses import dataclass
 
 from ..classresults import ClassResults, GradingStatus, SubmissionRecord
@@ -36,9 +35,11 @@ class LeftOut:
         self._by_reason: dict[str, list[str]] = defaultdict(list)
 
     def add(self, reason: str, student: str) -> None:
+        """Note that `student` is left out because they `reason` (a phrase after "who")."""
         self._by_reason[reason].append(student)
 
     def notes(self) -> Notes:
+        """One note per reason, naming the first students left out for it."""
         notes = []
         for reason, students in self._by_reason.items():
             named = ", ".join(students[:NAMES_SHOWN])
@@ -46,10 +47,6 @@ class LeftOut:
             notes.append(f"{self.filename}: left out {len(students)} student{'s' if len(students) != 1 else ''} "
                          f"who {reason}: {named}{more}")
         return tuple(notes)
-
-
-# The LMS matches on ids, so a student the export cannot identify is left out rather than guessed.
-Identify = Callable[[LmsRow], str | None]
 
 
 def lms_rows(results: ClassResults, filename: str, *, excusable: bool) -> tuple[list[LmsRow], LeftOut, Notes]:

@@ -18,6 +18,7 @@ DUBIOUS_BELOW = 0.15
 
 
 def mean(values: Sequence[float]) -> float | None:
+    """The arithmetic mean; None for no values."""
     return sum(values) / len(values) if values else None
 
 
@@ -30,6 +31,7 @@ def variance(values: Sequence[float]) -> float | None:
 
 
 def standard_deviation(values: Sequence[float]) -> float | None:
+    """The sample standard deviation; None for fewer than two values."""
     spread = variance(values)
     return None if spread is None else math.sqrt(spread)
 
@@ -54,6 +56,7 @@ def correlation(xs: Sequence[float], ys: Sequence[float]) -> float | None:
 
 
 def median(values: Sequence[float]) -> float | None:
+    """The middle value (the mean of the two middle ones for an even count); None for no values."""
     if not values:
         return None
     ordered = sorted(values)
@@ -62,7 +65,7 @@ def median(values: Sequence[float]) -> float | None:
 
 
 def item_rest(item: Sequence[float], totals: Sequence[float]) -> list[float]:
-    """Each student's score on the rest of the test: their total less this item."""
+    """Each student's score on the rest of the test: their total less this item. Raises ValueError for unpaired lists."""
     return [total - score for score, total in zip(item, totals, strict=True)]
 
 
@@ -113,6 +116,8 @@ def standard_error_of_measurement(totals: Sequence[float], alpha: float | None) 
 
 @dataclass(frozen=True, slots=True)
 class Bin:
+    """A histogram bin: how many scores lie from `low` up to `high`."""
+
     low: float
     high: float  # exclusive, except for the last bin, which holds the maximum score
     count: int
