@@ -129,9 +129,11 @@ CHROMIUM = Path("/usr/bin/chromium")
 ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking"]
 
 
-@pytest.fixture(scope="session")
+# Module-scoped: Playwright's sync API allows one instance at a time, and the report tests start their
+# own; tests/conftest.py is getting a session-wide browser fixture that will replace this one.
+@pytest.fixture(scope="module")
 def chromium() -> Iterator[Any]:
-    """Debian's Chromium under Playwright, for the session; skipped (or, in CI, failed) without them."""
+    """Debian's Chromium under Playwright, for one test module; skipped (or, in CI, failed) without them."""
     if os.environ.get("CVGRADER_REQUIRE_BROWSER"):
         from playwright import sync_api
 

@@ -19,8 +19,6 @@ from ..results import ItemResult, PartResult, Status
 from . import statistics
 from .statistics import Bin
 
-PENDING = frozenset({Status.MANUAL, Status.UNDECIDED, Status.ERROR})  # their points wait for a person
-WRONG = frozenset({Status.INCORRECT, Status.PARTIAL, Status.INVALID})
 MAX_WRONG_ANSWERS = 5  # per exercise, the most common first
 MAX_SHOWN = 120  # characters of an answer shown
 RARE_SHARE = 0.1  # a wrong answer is rare when at most this share of the class gives it (and at least 2 do)
@@ -131,17 +129,17 @@ def analyse(results: ClassResults, answer_types: Registry[AnswerType] = ANSWER_T
     graded = [record for record in results.records if record.status is GradingStatus.GRADED and record.graded]
     items_of = [{item.exercise.id: item for item in record.graded.items} for record in graded]  # type: ignore[union-attr]
     exercises = list(results.exercises)
-
-    def final(table: dict[str, ItemResult], exercise: Exercise) -> bool:
-        item = table.get(exercise.id)
-        return item is not None and item.status not in PENDING
+    # One column of item results per exercise (None where a submission lacks it), and whether each is
+    # final: a class has thousands of them, so each is looked at once.
+    columns = {exercise.id: [table.get(exercise.id) for table in items_of] for exercise in exercises}
+    finals = {exercise_id: [item is not None and not pending(item.status) for item in column]
+              for exercise_id, column in columns.items()}
 
     # The test statistics need every counted item scored: an exercise waiting for a person for most of
     # the class (free text, say) is left out, then the students still waiting on a counted one.
-    counted = [exercise for exercise in exercises
-               if 2 * sum(final(table, exercise) for table in items_of) > len(items_of)]
-    complete = [table for table in items_of if all(final(table, exercise) for exercise in counted)]
-    matrix = [[table[exercise.id].score for exercise in counted] for table in complete]
+    counted = [exercise for exercise in exercises if 2 * sum(finals[exercise.id]) > len(items_of)]
+    complete = [n for n in range(len(items_of)) if all(finals[exercise.id][n] for exercise in counted)]
+    matrix = [[columns[exercise.id][n].score for exercise in counted] for n in complete]  # type: ignore[union-attr]
     totals = [sum(row) for row in matrix]
     alpha = statistics.cronbach_alpha(matrix)
     raw_totals = [record.graded.score for record in graded]  # type: ignore[union-attr]
@@ -155,21 +153,21 @@ def analyse(results: ClassResults, answer_types: Registry[AnswerType] = ANSWER_T
     items = []
     for exercise in exercises:
         column = counted.index(exercise) if exercise in counted else None
-        scores = [table[exercise.id].score for table in items_of if final(table, exercise)]
-        right = [table[exercise.id].status is Status.CORRECT for table in items_of if final(table, exercise)]
+        scored = [item for item, done in zip(columns[exercise.id], finals[exercise.id]) if done]
         item_scores = [row[column] for row in matrix] if column is not None else []
-        average = statistics.mean(scores)
+        average = statistics.mean([item.score for item in scored])  # type: ignore[union-attr]
         items.append(ItemStats(
-            exercise=exercise, max_score=exercise.points, scored=len(scores), mean=average,
+            exercise=exercise, max_score=exercise.points, scored=len(scored), mean=average,
             facility=average / exercise.points if average is not None and exercise.points else None,
-            fully_right=sum(right) / len(right) if right else None,
+            fully_right=(sum(item.status is Status.CORRECT for item in scored) / len(scored)  # type: ignore[union-attr]
+                         if scored else None),
             discrimination=statistics.discrimination_index(item_scores, totals) if column is not None else None,
             efficiency=statistics.discriminative_efficiency(item_scores, totals) if column is not None else None,
             in_test_statistics=column is not None,
-            wrong_answers=_wrong_answers(exercise, items_of),
+            wrong_answers=_wrong_answers(columns[exercise.id]),
             pending=tuple(Pending(record.student, exercise.id, item.status, item.error)
-                          for record, table in zip(graded, items_of)
-                          if (item := table.get(exercise.id)) is not None and item.status in PENDING)))
+                          for record, item in zip(graded, columns[exercise.id])
+                          if item is not None and pending(item.status))))
 
     rare_limit = max(2, math.floor(RARE_SHARE * len(graded)))
     shared = _shared_answers(exercises, graded, items_of, rare_limit, answer_types)
@@ -195,20 +193,33 @@ def shorten(text: str, limit: int = MAX_SHOWN) -> str:
     return text if len(text) <= limit else text[: limit - 1] + "…"
 
 
-def _wrong_parts(table: dict[str, ItemResult], exercise: Exercise) -> Iterable[PartResult]:
-    item = table.get(exercise.id)
-    if item is None or item.status in PENDING:
+def pending(status: Status) -> bool:
+    """Whether an item's points wait for a person (compared by identity: hashing an Enum is slow)."""
+    return status is Status.MANUAL or status is Status.UNDECIDED or status is Status.ERROR
+
+
+def _wrong(status: Status) -> bool:
+    return status is Status.INCORRECT or status is Status.PARTIAL or status is Status.INVALID
+
+
+def _wrong_parts(item: ItemResult | None) -> Iterable[PartResult]:
+    if item is None or pending(item.status):
         return ()
-    return (part for part in item.parts if part.verdict.status in WRONG)
+    return (part for part in item.parts if _wrong(part.verdict.status))
 
 
-def _wrong_answers(exercise: Exercise, items_of: list[dict[str, ItemResult]]) -> tuple[WrongAnswer, ...]:
+def _wrong_answers(column: list[ItemResult | None]) -> tuple[WrongAnswer, ...]:
+    # Grouped by what was written first, so an answer is printed (SymPy, slow) once per distinct
+    # spelling rather than once per student; then spellings of one value are merged.
+    written_alike: dict[tuple[str | None, str], list[PartResult]] = defaultdict(list)
+    for item in column:
+        for part in _wrong_parts(item):
+            written_alike[(part.name, written(part.raw))].append(part)
     groups: dict[tuple[str | None, str], list[PartResult]] = defaultdict(list)
-    for table in items_of:
-        for part in _wrong_parts(table, exercise):
-            read = part.answer.text if part.answer is not None and part.verdict.status is not Status.INVALID \
-                else written(part.raw)
-            groups[(part.name, read)].append(part)
+    for (name, text), parts in written_alike.items():
+        first = parts[0]
+        read = first.answer.text if first.answer is not None and first.verdict.status is not Status.INVALID else text
+        groups[(name, read)].extend(parts)
     ranked = sorted(groups.items(), key=lambda entry: (-len(entry[1]), entry[0][0] or "", entry[0][1]))
     found = []
     for (name, read), parts in ranked[:MAX_WRONG_ANSWERS]:
@@ -226,7 +237,7 @@ def _shared_answers(exercises: list[Exercise], graded: list[SubmissionRecord], i
     explained: set[tuple[str, str | None, str]] = set()
     for record, table in zip(graded, items_of):
         for item in table.values():
-            for part in _wrong_parts(table, item.exercise):
+            for part in _wrong_parts(item):
                 answer_type = answer_types.get(part.settings.type)
                 if answer_type is None or answer_type.graded_by_person or answer_type.display in ("choices", "text") \
                         or answer_type.name in FEW_ANSWERS or part.raw is None:

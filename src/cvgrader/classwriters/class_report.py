@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 from typing import TextIO
 
@@ -74,7 +75,10 @@ def write_class_report(results: ClassResults, out: TextIO, options: ClassOutputO
     return ()
 
 
+@lru_cache(maxsize=8)
 def _environment(templates: Path | None) -> Environment:
+    # Kept: compiling the template costs more than rendering a class's report. Jinja2's loader
+    # checks the file's modification time, so an edited course template is compiled again.
     folders = ([templates] if templates is not None else []) + [paths.bundled("templates")]
     env = Environment(loader=ChoiceLoader([FileSystemLoader(folder) for folder in folders]), autoescape=True,
                       undefined=StrictUndefined, trim_blocks=True, lstrip_blocks=True)
