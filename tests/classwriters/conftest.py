@@ -52,13 +52,13 @@ def _with(**changes: Any) -> dict[str, Any]:
 
 
 # Each student's answers: the key with some typical mistakes, and a few unusual wrong answers that
-# two students share (dan and eve: 1i and 2k).
+# two students share (dan and eve: 1i and 2k; and a shape, 1h, which coincides by design).
 ANSWERS: dict[str, dict[str, Any]] = {
     "ann": _with(),
     "ben": _with(**{"1a": [-30, -20], "2a": [-1, -2]}),
     "cat": _with(**yaml.safe_load((REPO / "tests" / "fixtures" / "wrong-answers.yaml").read_text())["answers"]),
-    "dan": _with(**{"1i": [7, 7], "2k": [1.5, 2.5], "2e": "R T"}),
-    "eve": _with(**{"1i": [7, 7], "2k": [1.5, 2.5], "1a": [-30, -20]}),
+    "dan": _with(**{"1i": [7, 7], "2k": [1.5, 2.5], "2e": "R T", "1h": {**KEY["1h"], "M": "5x5"}}),
+    "eve": _with(**{"1i": [7, 7], "2k": [1.5, 2.5], "1a": [-30, -20], "1h": {**KEY["1h"], "M": "5x5"}}),
     "fay": _with(**{"1e": None, "2c": "cos(45", "3b": "R (P - T)"}),
     "gus": _with(**{"1a": [-30, -20], "2a": [-1, -2], "2e": "R T", "1i": [18, 46, 10], "2k": [1.2, 2.9]}),
     HOSTILE_ID: _with(**{"4b": HOSTILE_ANSWER, "2j": [3, 1]}),

@@ -165,6 +165,7 @@ def test_possible_collusion(klass: ClassResults) -> None:
     assert shared[("2j", "[3, 1]")] == ("<img src=x onerror=alert(1)>", "=1+2")
     # known mistakes coincide by chance: image_plane_behind is shared by four, and not listed
     assert ("1a", "[-30, -20]") not in shared and ("1i", "[18, 46, 10]") not in shared
+    assert not any(exercise == "1h" for exercise, _ in shared)  # shapes such as 5x5 coincide by design
     assert analysis.shared_pairs[0].students == ("dan", "eve") and analysis.shared_pairs[0].exercises == ("1i", "2k")
     [match] = analysis.variant_matches
     assert (match.student, match.exercise, match.others) == ("jon", "2a", ("kim",))

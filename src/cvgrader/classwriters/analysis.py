@@ -25,7 +25,7 @@ RARE_SHARE = 0.1  # a wrong answer is rare when at most this share of the class 
 MIN_SHARED_LENGTH = 3  # characters: "0" shared by two students says nothing
 MAX_PAIRED_GROUP = 10  # a shared answer given by more students is listed, but not split into pairs
 MAX_PAIRS = 20
-# Answer types whose answers coincide by design: a choice among options, a shape such as 3x4.
+# Answer types, besides choices and free text, whose answers coincide by design: a shape such as 3x4.
 FEW_ANSWERS = frozenset({"dimensions"})
 
 
