@@ -13,7 +13,7 @@ from click.testing import CliRunner
 
 from cvgrader import paths, yamlio
 from cvgrader.cli import main
-from cvgrader.submission import MAX_ID_LENGTH, AnswersFileError, read_answers
+from cvgrader.answers_file import MAX_ID_LENGTH, AnswersFileError, read_answers
 
 PARSERS = [pytest.param(yaml.SafeLoader, id="python")]
 if hasattr(yaml, "CSafeLoader"):

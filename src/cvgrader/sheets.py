@@ -40,7 +40,7 @@ def sheet_html(exercises: Sequence[Exercise], *, student: str, assignment: str) 
 def answers_template(exercises: Sequence[Exercise], *, student: str,
                      answer_types: Registry[AnswerType] = ANSWER_TYPES) -> str:
     """Every exercise id and part name, each with a comment saying what to write (from its answer type)."""
-    lines = [f"student: {json.dumps(student)}", "answers:"]
+    lines = [f"student: {json.dumps(student, ensure_ascii=False)}", "answers:"]
     for exercise in exercises:
         parts = exercise.answer_settings()
         if None in parts:
