@@ -21,6 +21,25 @@ class CourseConfigError(ValueError):
     """A course configuration that cannot be used; str() names the file."""
 
 
+VISIBILITIES = ("visible", "after_due_date", "after_published", "hidden")  # Gradescope's words
+GRADESCOPE_ID_FIELDS = ("email", "sid", "id", "name")  # fields of a user in submission_metadata.json
+
+
+@dataclass(frozen=True, slots=True)
+class GradescopeSettings:
+    """How results appear on Gradescope, and which field of a submitter is their student id."""
+
+    visibility: str = "visible"
+    student: str = "email"
+
+
+@dataclass(frozen=True, slots=True)
+class GitHubSettings:
+    """GitHub Classroom names each student's repository <prefix>-<login>; the prefix, where a course sets it."""
+
+    repository_prefix: str | None = None
+
+
 @dataclass(frozen=True, slots=True)
 class Course:
     """What a course has set. Without a config file, variants are off: everyone gets the printed numbers."""
@@ -31,6 +50,8 @@ class Course:
     path: Path | None = None
     # Python modules of the course's own kinds and answer types, imported from the course folder.
     extensions: tuple[str, ...] = ()
+    gradescope: GradescopeSettings = GradescopeSettings()
+    github: GitHubSettings = GitHubSettings()
 
     @property
     def folder(self) -> Path | None:
@@ -52,9 +73,10 @@ def load_course(path: Path | None = None) -> Course:
         return Course()
     where = display_path(path)
     data = _read(path, where)
-    unknown = sorted(set(data) - {"variants", "class", "extensions"})
+    unknown = sorted(set(data) - {"variants", "class", "extensions", "gradescope", "github"})
     if unknown:
-        raise CourseConfigError(f"{where}: unknown section {unknown[0]!r}; expected: variants, class, extensions")
+        raise CourseConfigError(f"{where}: unknown section {unknown[0]!r}; expected: variants, class, extensions, "
+                                "gradescope, github")
     extensions = data.get("extensions", [])
     if not isinstance(extensions, list) or not all(isinstance(name, str) and _MODULE_NAME.match(name)
                                                    for name in extensions):
@@ -77,7 +99,7 @@ def load_course(path: Path | None = None) -> Course:
     if secret is not None and len(str(secret)) < MIN_SECRET_LENGTH:
         raise CourseConfigError(f"{where}: variants.secret: use at least {MIN_SECRET_LENGTH} characters")
     return Course(enabled, None if secret is None else str(secret), _roster(roster_section, path, where), path,
-                  tuple(extensions))
+                  tuple(extensions), _gradescope(data, where), _github(data, where))
 
 
 def _read(path: Path, where: str) -> dict[str, Any]:
@@ -104,6 +126,25 @@ def _section(data: dict[str, Any], name: str, keys: set[str], where: str) -> dic
     if unknown:
         raise CourseConfigError(f"{where}: {name}.{unknown[0]}: unknown key; expected one of: {', '.join(sorted(keys))}")
     return section
+
+
+def _gradescope(data: dict[str, Any], where: str) -> GradescopeSettings:
+    section = _section(data, "gradescope", {"visibility", "student"}, where)
+    settings = GradescopeSettings(**section)
+    if settings.visibility not in VISIBILITIES:
+        raise CourseConfigError(f"{where}: gradescope.visibility: expected one of {', '.join(VISIBILITIES)}")
+    if settings.student not in GRADESCOPE_ID_FIELDS:
+        raise CourseConfigError(f"{where}: gradescope.student: expected one of {', '.join(GRADESCOPE_ID_FIELDS)}")
+    return settings
+
+
+def _github(data: dict[str, Any], where: str) -> GitHubSettings:
+    section = _section(data, "github", {"repository_prefix"}, where)
+    prefix = section.get("repository_prefix")
+    if prefix is not None and (not isinstance(prefix, str) or not prefix.strip()):
+        raise CourseConfigError(f"{where}: github.repository_prefix: expected the start of the repository names, "
+                                'e.g. "assignment-1"')
+    return GitHubSettings(prefix.strip() if prefix else None)
 
 
 def _roster(section: dict[str, Any], path: Path, where: str) -> tuple[str, ...]:

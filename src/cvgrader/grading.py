@@ -6,6 +6,7 @@ Items are isolated: an unexpected exception while grading one exercise makes tha
 
 from __future__ import annotations
 
+import time
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -24,19 +25,25 @@ ERROR_FEEDBACK = ("cvgrader could not grade this answer because of a fault of it
 
 def grade_submission(exercises: Sequence[Exercise], answers: Mapping[str, Any], *, student: str | None,
                      assignment: str, solutions: Mapping[str, Solution] | None = None,
-                     answer_types: Registry[AnswerType] = ANSWER_TYPES) -> GradedSubmission:
+                     answer_types: Registry[AnswerType] = ANSWER_TYPES,
+                     timings: dict[str, float] | None = None) -> GradedSubmission:
     """Grade every exercise (each a student's variant, or the spec as printed) against its solution.
 
     Returns the graded submission; ids in `answers` that no exercise has become warnings, and
     `solutions` default to solving each exercise. Never raises for a student's answer: an item
-    that fails inside cvgrader gets status `error`.
+    that fails inside cvgrader gets status `error`. `timings`, when given, receives each
+    exercise's grading time in seconds (for reports such as JUnit's; no verdict reads it).
     """
     known = {exercise.id for exercise in exercises}
     unknown = sorted(str(key) for key in answers if str(key) not in known)
     warnings = (f"These answers are for exercises this assignment does not have: {', '.join(unknown)}",) if unknown else ()
-    items = tuple(grade_isolated(exercise, answers.get(exercise.id), (solutions or {}).get(exercise.id), answer_types)
-                  for exercise in exercises)
-    return GradedSubmission(student, assignment, items, warnings)
+    items = []
+    for exercise in exercises:
+        start = time.perf_counter()
+        items.append(grade_isolated(exercise, answers.get(exercise.id), (solutions or {}).get(exercise.id), answer_types))
+        if timings is not None:
+            timings[exercise.id] = time.perf_counter() - start
+    return GradedSubmission(student, assignment, tuple(items), warnings)
 
 
 def grade_isolated(exercise: Exercise, raw: Any, solution: Solution | None,

@@ -16,9 +16,10 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("model", ("model", "parameters", "results", "classresults", "formatting", "prompts")),
     ("kinds and engine", ("kinds", "engine", "variants")),
     ("answer types", ("answers",)),
-    ("specs and grading", ("spec", "bankcache", "grading", "copies", "soundness", "answers_file")),
+    ("specs and grading", ("spec", "bankcache", "grading", "copies", "soundness", "answers_file", "identity",
+                           "answers_schema")),
     ("outputs", ("writers", "report", "sheets")),
-    ("api", ("api", "extensions")),
+    ("api", ("api", "extensions", "checks", "gradescope")),
     ("cli", ("cli", "__main__")),
 )
 LAYER_OF = {top: index for index, (_, tops) in enumerate(LAYERS) for top in tops}

@@ -105,6 +105,11 @@ class AnswerType:
         """The key written in the spec, for a type that is keyed_in_spec."""
         raise NotImplementedError(f"the {self.name} answer type has no key in the spec")
 
+    def answer_schema(self, settings: AnswerSettings) -> dict[str, Any]:
+        """A JSON Schema fragment of a raw answer of this type as a student writes it in answers.yaml
+        (for `cvgrade schema --answers`); the base type accepts anything."""
+        return {}
+
     def template_hint(self, settings: AnswerSettings) -> str:
         """What the answers template says to write for an answer of these settings."""
         return self.hint

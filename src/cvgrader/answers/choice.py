@@ -69,6 +69,13 @@ class ChoiceAnswer(AnswerType):
             raise ShapeError(f"{', '.join(unknown)} is not among the options")
         return frozenset(value)
 
+    def answer_schema(self, settings: AnswerSettings) -> dict[str, Any]:
+        ids = [option.id for option in settings.options]
+        if settings.select == "all":
+            return {"anyOf": [{"type": "array", "items": {"enum": ids}, "minItems": 1, "uniqueItems": True},
+                              {"type": "string", "maxLength": 1000}]}
+        return {"enum": ids}
+
     def read(self, raw: Any, context: Context) -> Any:
         settings = context.settings
         ids = {option.id.lower(): option.id for option in settings.options}

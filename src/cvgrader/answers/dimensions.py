@@ -6,6 +6,7 @@ import re
 from typing import Any
 
 from ..parsing import FormatFailure
+from ..model import AnswerSettings
 from ..values import Dimensions
 from .base import AnswerType, Context, Diagnosis, Match, ShapeError, answer_type
 
@@ -23,6 +24,11 @@ class DimensionsAnswer(AnswerType):
         if not isinstance(value, Dimensions):
             raise ShapeError(f"expected dimensions such as 3x4, got {type(value).__name__}")
         return value
+
+    def answer_schema(self, settings: AnswerSettings) -> dict[str, Any]:
+        return {"anyOf": [{"type": "string", "maxLength": 40},
+                          {"type": "array", "items": {"type": "integer", "minimum": 1, "maximum": 1000},
+                           "minItems": 2, "maxItems": 2}]}
 
     def read(self, raw: Any, context: Context) -> Any:
         if isinstance(raw, list) and len(raw) == 2 and all(isinstance(n, int) and not isinstance(n, bool) for n in raw):

@@ -8,7 +8,7 @@ from typing import Any
 from .base import AnswerType, Context, Match, answer_type
 from ..model import AnswerSettings
 from ..results import Status, Verdict
-from .numeric import conform_vector, read_shaped, same, scale_between
+from .numeric import VECTOR_SCHEMA, conform_vector, read_shaped, same, scale_between
 
 
 class _UpToScale(AnswerType):
@@ -16,6 +16,9 @@ class _UpToScale(AnswerType):
 
     def conform(self, value: Any, context: Context) -> Any:
         return conform_vector(value)
+
+    def answer_schema(self, settings: AnswerSettings) -> dict[str, Any]:
+        return VECTOR_SCHEMA
 
     def read(self, raw: Any, context: Context) -> Any:
         return read_shaped(raw, context, "vector", f"a {self.what}", self.example)

@@ -9,7 +9,8 @@ import sympy
 from ..parsing import FormatFailure
 from ..results import EntryVerdict, Shown
 from .base import GENERIC, AnswerType, Context, Match, ShapeError, answer_type, entries_feedback
-from .numeric import common_detectors, flat, read_shaped, same, scale_between
+from ..model import AnswerSettings
+from .numeric import MATRIX_SCHEMA, common_detectors, flat, read_shaped, same, scale_between
 
 
 def _rows(value: Any) -> list[tuple]:
@@ -34,6 +35,9 @@ class MatrixAnswer(AnswerType):
         if not isinstance(value, sympy.MatrixBase):
             raise ShapeError(f"expected a matrix (a list of rows), got {type(value).__name__}")
         return sympy.ImmutableMatrix(value)
+
+    def answer_schema(self, settings: AnswerSettings) -> dict[str, Any]:
+        return MATRIX_SCHEMA
 
     def read(self, raw: Any, context: Context) -> Any:
         value = read_shaped(raw, context, "matrix", "a matrix", self.example)

@@ -5,7 +5,8 @@ from __future__ import annotations
 from typing import Any
 
 from .base import AnswerType, Context, Match, answer_type
-from .numeric import common_detectors, conform_scalar, read_shaped, same
+from ..model import AnswerSettings
+from .numeric import SCALAR_SCHEMA, common_detectors, conform_scalar, read_shaped, same
 
 
 @answer_type
@@ -18,6 +19,9 @@ class NumberAnswer(AnswerType):
 
     def conform(self, value: Any, context: Context) -> Any:
         return conform_scalar(value, self.wanted)
+
+    def answer_schema(self, settings: AnswerSettings) -> dict[str, Any]:
+        return SCALAR_SCHEMA
 
     def read(self, raw: Any, context: Context) -> Any:
         return read_shaped(raw, context, "scalar", self.wanted, self.example)

@@ -7,10 +7,21 @@ from typing import Any
 import sympy
 
 from ..model import Tolerance
-from ..parsing import FormatFailure, parse_value
+from ..parsing import DEFAULT_LIMITS, FormatFailure, parse_value
 from ..results import EntryVerdict
 from . import tolerance as tol
 from .base import GENERIC, Context, ShapeError
+
+
+# What an editor can check of an answer before cvgrader reads it: the YAML shapes parse_value takes.
+TEXT_SCHEMA: dict[str, Any] = {"type": "string", "maxLength": DEFAULT_LIMITS.max_length}
+SCALAR_SCHEMA: dict[str, Any] = {"type": ["number", "string"], "maxLength": DEFAULT_LIMITS.max_length}
+VECTOR_SCHEMA: dict[str, Any] = {"anyOf": [
+    {"type": "array", "minItems": 1, "maxItems": DEFAULT_LIMITS.max_elements, "items": SCALAR_SCHEMA}, TEXT_SCHEMA]}
+MATRIX_SCHEMA: dict[str, Any] = {"anyOf": [
+    {"type": "array", "minItems": 1, "maxItems": DEFAULT_LIMITS.max_elements,
+     "items": {"type": "array", "minItems": 1, "maxItems": DEFAULT_LIMITS.max_elements, "items": SCALAR_SCHEMA}},
+    TEXT_SCHEMA]}
 
 
 def conform_scalar(value: Any, what: str) -> sympy.Expr:

@@ -35,6 +35,9 @@ class TextAnswer(AnswerType):
             raise ShapeError(f"expected text, got {type(value).__name__}")
         return value
 
+    def answer_schema(self, settings: AnswerSettings) -> dict[str, Any]:
+        return {"type": ["string", "number"], "maxLength": MAX_TEXT}
+
     def read(self, raw: Any, context: Context) -> Any:
         if not isinstance(raw, (str, int, float)) or isinstance(raw, bool):
             return FormatFailure("Write your explanation as text.", str(raw)[:200], None, self.example)

@@ -10,9 +10,11 @@ import sympy
 from ..transforms import ELEMENTARY, rotation, scaling, translation
 from ..parsing import FormatFailure, degrees_argument, parse_matrix_expression
 from ..results import Shown
+from ..model import AnswerSettings
 from ..values import Factor, Product
 from . import tolerance as tol
 from .base import GENERIC, AnswerType, Context, Match, ShapeError, answer_type
+from .numeric import TEXT_SCHEMA
 
 TRIALS = 3
 # Constructors a student may write; R takes degrees whether or not the student adds a ° sign.
@@ -87,6 +89,9 @@ class TransformProductAnswer(AnswerType):
         if not isinstance(value, Product) and not getattr(value, "is_Matrix", False):
             raise ShapeError(f"expected a product of transforms or a matrix expression, got {type(value).__name__}")
         return value
+
+    def answer_schema(self, settings: AnswerSettings) -> dict[str, Any]:
+        return TEXT_SCHEMA
 
     def read(self, raw: Any, context: Context) -> Any:
         if not isinstance(raw, str):

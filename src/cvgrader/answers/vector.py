@@ -5,7 +5,9 @@ from __future__ import annotations
 from typing import Any
 
 from .base import GENERIC, AnswerType, Context, Match, answer_type, entries_feedback
-from .numeric import common_detectors, conform_vector, entrywise, read_shaped, same, scale_between
+from ..model import AnswerSettings
+from .numeric import (VECTOR_SCHEMA, common_detectors, conform_vector, entrywise, read_shaped, same,
+                      scale_between)
 
 
 @answer_type
@@ -20,6 +22,9 @@ class VectorAnswer(AnswerType):
 
     def conform(self, value: Any, context: Context) -> Any:
         return conform_vector(value)
+
+    def answer_schema(self, settings: AnswerSettings) -> dict[str, Any]:
+        return VECTOR_SCHEMA
 
     def read(self, raw: Any, context: Context) -> Any:
         return read_shaped(raw, context, "vector", "a vector", _example(context))

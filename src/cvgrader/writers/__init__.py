@@ -3,7 +3,7 @@
 A new output format is a new writer, registered under its name, not a new keyword of `submit`.
 """
 
-from . import html, json, terminal  # noqa: F401
+from . import github, gradescope, html, json, junit, terminal  # noqa: F401
 from .base import STDOUT, WRITERS, OutputError, OutputOptions, Writer, atomic_text, writer
 
 __all__ = ["STDOUT", "WRITERS", "OutputError", "OutputOptions", "Writer", "atomic_text", "writer"]

@@ -46,6 +46,8 @@ class Writer:
     write: WriteFunction
     description: str = ""
     to_stdout: bool = True  # whether "-" (standard output) is a sensible destination
+    # Whether output is added to the end of the file, for files other steps share ($GITHUB_OUTPUT).
+    append: bool = False
 
     def write_to(self, graded: GradedSubmission, destination: Destination,
                  options: OutputOptions | None = None) -> None:
@@ -59,6 +61,13 @@ class Writer:
                 raise OutputError(f"the {self.name} output cannot go to standard output; give a file name")
             self.write(graded, sys.stdout, options)
             sys.stdout.flush()
+            return
+        if self.append:
+            path = Path(destination)
+            if path.is_symlink():
+                raise OutputError(f"{path} is a symbolic link; cvgrader does not write through links")
+            with path.open("a", encoding="utf-8", newline="") as stream:
+                self.write(graded, stream, options)
             return
         with atomic_text(Path(destination)) as stream:
             self.write(graded, stream, options)
@@ -84,12 +93,13 @@ def atomic_text(path: Path) -> Iterator[TextIO]:
 WRITERS: Registry[Writer] = Registry("output format")
 
 
-def writer(name: str, *, description: str = "", to_stdout: bool = True,
+def writer(name: str, *, description: str = "", to_stdout: bool = True, append: bool = False,
            registry: Registry[Writer] = WRITERS) -> Callable[[WriteFunction], WriteFunction]:
     """Register the decorated function as the writer of output format `name`."""
 
     def register(write: WriteFunction) -> WriteFunction:
-        registry.add(name, Writer(name, write, description or (write.__doc__ or "").strip().splitlines()[0], to_stdout))
+        registry.add(name, Writer(name, write, description or (write.__doc__ or "").strip().splitlines()[0], to_stdout,
+                                  append))
         return write
 
     return register
