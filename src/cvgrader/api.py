@@ -3,13 +3,18 @@
 from __future__ import annotations
 
 import dataclasses
+import json
+import sys
+import tempfile
+import traceback
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from . import bankcache, formatting, paths
-from .answers_file import AnswersFileError, read_answers
+from . import bankcache, formatting, gradescope, identity, paths
+from .answers_file import AnswersFile, AnswersFileError, read_answers
+from .checks import CheckReport, check_sets, codequality
 from .copies import note_other_variants
 from .course import Course, CourseConfigError, load_course
 from .engine import solve
@@ -23,10 +28,13 @@ from .spec import Problem, SpecError, load_exercises, schema_json
 from .variants import Variant, for_student
 from .writers import STDOUT, WRITERS, OutputError, OutputOptions, Writer
 from .registry import Registry
+from .gradescope import GradescopeError
 
-__all__ = ["AnswersFileError", "CourseConfigError", "ExtensionError", "KeyEntry", "OutputError", "Sheet", "SpecError",
-           "ValidationResult", "VariantCheck", "check_variants", "exercise_sets", "key", "load_assignment", "schema",
-           "sheet", "student_variants", "submit", "validate", "write_outputs"]
+__all__ = ["AnswersFileError", "CheckReport", "CourseConfigError", "ExtensionError", "GradescopeError", "KeyEntry",
+           "OutputError", "Sheet", "SpecError", "ValidationResult", "VariantCheck", "answers_schema", "below", "check",
+           "check_variants", "codequality_json", "exercise_sets", "graded_student", "gradescope_build",
+           "gradescope_run", "key", "load_assignment", "platform_failure", "platform_outputs", "schema", "sheet",
+           "student_variants", "submit", "validate", "write_outputs"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -156,40 +164,48 @@ def check_variants(*, exercises: Path | None = None, samples: int = 100, secret:
 
 def submit(*, answers: Path, exercises: Path | None = None, outputs: Mapping[str, Path | str] | None = None,
            templates: Path | None = None, config: Path | None = None,
-           writers: Registry[Writer] = WRITERS) -> GradedSubmission:
+           writers: Registry[Writer] = WRITERS, student: str | None = None,
+           environ: Mapping[str, str] | None = None, extra: Mapping[str, Any] | None = None) -> GradedSubmission:
     """Grade an answers file against an assignment and write each output asked for.
 
-    `outputs` maps a writer's name (html, json, table, or a course's own) to a destination: a
-    path, or "-" for standard output. With a course config that turns variants on, each answer
-    is graded against the student's own numbers. Returns the graded submission (an item cvgrader
-    failed to grade has status error). Raises AnswersFileError for an unusable answers file,
-    SpecError for a broken bank, CourseConfigError for a broken course config, ExtensionError for
-    a broken extension, OutputError for a destination that would overwrite the answers or go
-    through a symlink.
+    `outputs` maps a writer's name (html, json, table, junit, gradescope, summary, annotations,
+    classroom, or a course's own) to a destination: a path, or "-" for standard output. With a
+    course config that turns variants on, each answer is graded against the student's own
+    numbers. Who is graded: `student` when given, else the platform identity found in `environ`
+    (GitHub Actions), else the answers file's `student:`. `extra` reaches the writers (e.g.
+    Gradescope notes). Returns the graded submission (an item cvgrader failed to grade has status
+    error). Raises AnswersFileError for an unusable answers file or one whose `student:` is not the
+    student graded, SpecError for a broken bank, CourseConfigError for a broken course config,
+    ExtensionError for a broken extension, OutputError for a destination that would overwrite the
+    answers or go through a symlink.
     """
     answers_file = read_answers(answers)
     course = load_course(config)
     folder = exercises if exercises is not None else paths.assignment_dir()
     outputs = dict(outputs or {})
     _check_destinations(outputs, answers, writers)
-    if course.variants and not answers_file.student:
+    who = graded_student(answers_file, student=student, environ=environ, course=course)
+    if course.variants and not who:
         raise AnswersFileError(display_path(answers), None, "this course gives every student their own numbers: "
                                "add your student id to the answers file, e.g. student: jdoe")
     bank = load_assignment(exercises=folder, course=course)
-    mine = student_variants(bank, student=answers_file.student, course=course)
-    graded = grade_submission([v.exercise for v in mine], answers_file.answers, student=answers_file.student,
+    mine = student_variants(bank, student=who, course=course)
+    timings: dict[str, float] = {}
+    graded = grade_submission([v.exercise for v in mine], answers_file.answers, student=who,
                               assignment=answers_file.assignment or folder.name,
-                              solutions={v.exercise.id: v.solution for v in mine})
+                              solutions={v.exercise.id: v.solution for v in mine}, timings=timings)
     if course.variants and course.roster:
         assert course.secret is not None
         graded = note_other_variants(graded, answers_file.answers, bank, roster=course.roster, secret=course.secret)
-        if answers_file.student not in course.roster:
+        if who not in course.roster:
             # A mistyped id draws someone else's numbers: every answer would look wrong.
             graded = dataclasses.replace(graded, warnings=(*graded.warnings, (
-                f"The student id {answers_file.student!r} is not on the class roster, so these numbers may not "
+                f"The student id {who!r} is not on the class roster, so these numbers may not "
                 "be the ones on your sheet; check the student: line of your answers file.")))
-    write_outputs(graded, outputs, OutputOptions(templates=templates, answers_path=answers, lines=answers_file.lines),
-                  writers=writers)
+    settings = {"timings": timings, "gradescope": {"visibility": course.gradescope.visibility},
+                "annotation_path": _workspace_path(answers, environ or {}), **(extra or {})}
+    write_outputs(graded, outputs, OutputOptions(templates=templates, answers_path=answers, lines=answers_file.lines,
+                                                 extra=settings), writers=writers)
     return graded
 
 
@@ -230,3 +246,202 @@ def student_variants(exercises: list[Exercise], *, student: str | None, course: 
 def schema() -> str:
     """The JSON Schema of exercise spec files, as JSON text."""
     return schema_json()
+
+
+# --- who is graded, and the CI platforms ------------------------------------------------------
+
+def graded_student(answers_file: AnswersFile, *, student: str | None = None, environ: Mapping[str, str] | None = None,
+                   course: Course | None = None) -> str | None:
+    """The id graded: `student` when the caller binds one, else the platform's (GitHub Actions, from
+    `environ`), else the file's `student:`. A file's `student:` never picks the numbers when an
+    identity is bound: one that disagrees raises AnswersFileError, since its numbers are another's."""
+    course = course or Course()
+    who = identity.bound(student) if student else identity.from_github(
+        environ or {}, repository_prefix=course.github.repository_prefix)
+    if who is None:
+        return answers_file.student
+    if answers_file.student is not None and answers_file.student != who.student:
+        raise AnswersFileError(display_path(answers_file.path), None, (
+            f"this answers file says student: {answers_file.student}, but you are graded as {who.student} "
+            f"(from {who.source}). Write student: {who.student}, or delete the student: line; if your sheet "
+            f"was made for {answers_file.student}, ask your teacher for the sheet of {who.student}."))
+    return who.student
+
+
+def _workspace_path(answers: Path, environ: Mapping[str, str]) -> str:
+    """The answers file as GitHub annotations name it: relative to the workspace, where it lies inside."""
+    workspace = environ.get("GITHUB_WORKSPACE")
+    if workspace:
+        try:
+            return answers.resolve().relative_to(Path(workspace).resolve()).as_posix()
+        except ValueError:
+            pass
+    return Path(display_path(answers)).as_posix()
+
+
+def platform_outputs(environ: Mapping[str, str], *, classroom: bool, stdout_free: bool) -> dict[str, str]:
+    """The outputs a CI platform asks for, from its environment: under GitHub Actions the step summary
+    and annotations (on standard output, when free); with `classroom`, the Classroom result in
+    $GITHUB_OUTPUT (or on standard output outside GitHub Actions). Raises OutputError when the
+    Classroom result has nowhere to go."""
+    outputs: dict[str, str] = {}
+    in_actions = environ.get("GITHUB_ACTIONS") == "true"
+    if in_actions and environ.get("GITHUB_STEP_SUMMARY"):
+        outputs["summary"] = environ["GITHUB_STEP_SUMMARY"]
+    if classroom:
+        if environ.get("GITHUB_OUTPUT"):
+            outputs["classroom"] = environ["GITHUB_OUTPUT"]
+        elif stdout_free:
+            outputs["classroom"] = STDOUT
+            stdout_free = False
+        else:
+            raise OutputError("--classroom writes to $GITHUB_OUTPUT, which is not set, and standard output is taken")
+    if in_actions and stdout_free:
+        outputs["annotations"] = STDOUT
+    return outputs
+
+
+def platform_failure(error: AnswersFileError, *, environ: Mapping[str, str], classroom: bool) -> list[str]:
+    """When an answers file cannot be graded: append a Classroom result saying why (with `classroom`),
+    and return the error annotation to print under GitHub Actions. Raises OSError when
+    $GITHUB_OUTPUT cannot be written."""
+    from .writers import github  # lazy for start-up time: only a failed run in CI needs it
+
+    if classroom and environ.get("GITHUB_OUTPUT"):
+        with Path(environ["GITHUB_OUTPUT"]).open("a", encoding="utf-8") as stream:
+            stream.write(github.output_line("result", github.classroom_failure(str(error), Path(error.file).name)))
+    if environ.get("GITHUB_ACTIONS") != "true":
+        return []
+    return [github.command("error", error.message, {"file": Path(error.file).as_posix(), "line": error.line,
+                                                    "title": "cvgrade: the answers file cannot be graded"})]
+
+
+def below(graded: GradedSubmission, percent: float) -> bool:
+    """Whether the score is below `percent` of the points (an empty assignment is at 100 %)."""
+    return graded.max_score > 0 and graded.score * 100 < percent * graded.max_score
+
+
+# --- for students' editors, and for exercise repositories ------------------------------------
+
+def answers_schema(*, exercises: Path | None = None, config: Path | None = None) -> str:
+    """The JSON Schema of an answers file for one assignment (its ids, part names, value shapes), as JSON text.
+
+    Raises SpecError for a broken bank, CourseConfigError or ExtensionError for a broken course.
+    """
+    from .answers_schema import answers_schema as build  # lazy for start-up time: only this command needs it
+
+    folder = exercises if exercises is not None else paths.assignment_dir()
+    bank = load_assignment(exercises=folder, course=load_course(config))
+    return json.dumps(build(bank, assignment=folder.name), indent=2, ensure_ascii=False) + "\n"
+
+
+def check(*, directory: Path | None = None, solutions: Path | None = None, samples: int = 20,
+          config: Path | None = None) -> CheckReport:
+    """Every check an exercise repository's CI runs (see cvgrader.checks) on the sets under `directory`
+    (default: ./exercises where there is one, else the bundled bank), with keys in `solutions`
+    (default: the solutions folder beside the exercises folder, e.g. exercises/../solutions).
+    Returns the findings; raises CourseConfigError or ExtensionError for a broken course."""
+    load_extensions(load_course(config))
+    top = directory if directory is not None else (
+        Path("exercises") if Path("exercises").is_dir() else paths.bundled("exercises"))
+    folders = exercise_sets(top)
+    if solutions is None:
+        exercises_root = top.parent if folders == [top] else top
+        solutions = exercises_root.parent / "solutions"
+    return check_sets(folders, solutions=solutions, samples=samples, secret="cvgrade-check")
+
+
+def check_annotations(report: CheckReport, environ: Mapping[str, str]) -> list[str]:
+    """The findings as GitHub annotations at their files and lines (none outside GitHub Actions)."""
+    from .writers import github  # lazy for start-up time: only a check in CI needs it
+
+    if environ.get("GITHUB_ACTIONS") != "true":
+        return []
+    kinds = {"info": "notice", "minor": "warning"}
+    entries = [(kinds.get(finding.severity, "error"), f"{finding.file}:{finding.line or ''}", finding.message,
+                {"file": finding.file, "line": finding.line, "title": f"cvgrade check: {finding.check}"})
+               for finding in report.findings]
+    return github.capped(entries, lambda kind, names: github.command(
+        kind, f"{len(names)} more problems: {', '.join(names)}. The log lists each.", {"title": "cvgrade check"}))
+
+
+def codequality_json(report: CheckReport) -> str:
+    """The findings as GitLab Code Quality JSON text."""
+    return json.dumps(codequality(report.findings), indent=2, ensure_ascii=False) + "\n"
+
+
+# --- Gradescope -------------------------------------------------------------------------------
+
+def gradescope_build(*, output: Path, exercises: Path | None = None, config: Path | None = None,
+                     wheel: Path | None = None, dependencies: Path | None = None) -> list[str]:
+    """Write the Gradescope autograder zip for one assignment folder; returns notes for the instructor.
+
+    The zip carries a cvgrader wheel (`wheel`, or one built from this checkout), the set, and the
+    course config with its secret and roster written in; `dependencies`, a folder of wheels, makes
+    setup.sh install without a package index. Raises SpecError for a broken set, CourseConfigError
+    or ExtensionError for a broken course, GradescopeError when no wheel can be had, OSError when a
+    file cannot be read or written.
+    """
+    course = load_course(config)
+    folder = exercises if exercises is not None else paths.assignment_dir()
+    load_assignment(exercises=folder, course=course)  # a set that does not load must not reach students
+    extra = sorted(dependencies.glob("*.whl")) if dependencies is not None else []
+    notes = []
+    with tempfile.TemporaryDirectory() as scratch:
+        built = wheel if wheel is not None else gradescope.build_wheel(Path(scratch))
+        gradescope.build_zip(output, exercises=folder, course=course, wheels=[built, *extra], offline=bool(extra))
+    if not extra:
+        notes.append("setup.sh installs cvgrader's dependencies from the package index; pass --dependencies DIR "
+                     "(pip download -d DIR cvgrader's wheel) to carry them in the zip")
+    if course.variants:
+        notes.append("the zip holds the variants secret: upload it to Gradescope and share it with no one else")
+    if course.gradescope.visibility == "hidden":
+        notes.append("gradescope.visibility is hidden: students see no test, and no total, until you change it")
+    return notes
+
+
+def gradescope_run(*, root: Path) -> dict[str, Any]:
+    """Grade a Gradescope submission: root/submission/answers.yaml into root/results/results.json.
+
+    The student and due date come from root/submission_metadata.json. Returns the results written;
+    never raises for a submission: a missing or unusable one gets a results file that says what to do.
+    Raises OSError only when results.json itself cannot be written.
+    """
+    results = root / "results" / "results.json"
+    visibility = "visible"
+    try:
+        package = gradescope.load_package(root)
+        course = load_course(package.config)
+        visibility = course.gradescope.visibility
+        metadata = identity.read_gradescope_metadata(root / "submission_metadata.json",
+                                                     field=course.gradescope.student)
+        answers = gradescope.find_answers(root / "submission")
+        if answers is None:
+            written = gradescope.failure_results(
+                f"Your submission has no {gradescope.ANSWERS_NAME} (or has several): upload your answers file, "
+                f"named {gradescope.ANSWERS_NAME}, and submit again.", visibility=visibility)
+            gradescope.write_results(results, written)
+            return written
+        notes = []
+        if metadata.late:
+            notes.append(f"You submitted after the due date ({metadata.due_date:%Y-%m-%d %H:%M %Z}); cvgrader "
+                         "applies no late penalty itself: your course's policy does.")
+        if len(metadata.group) > 1:
+            notes.append(f"A group submission: graded with the numbers of {metadata.group[0]}.")
+        submit(answers=answers, exercises=package.exercises, config=package.config, outputs={"gradescope": results},
+               student=metadata.student.student, extra={"gradescope": {"visibility": visibility, "notes": notes}})
+        return json.loads(results.read_text(encoding="utf-8"))
+    except AnswersFileError as error:
+        message = f"Your answers file could not be graded: {error}. Fix it and submit again."
+    except (identity.IdentityError, gradescope.GradescopeError, SpecError, CourseConfigError, ExtensionError,
+            OutputError, OSError) as error:
+        print(f"cvgrader: the autograder is misconfigured: {error}", file=sys.stderr)
+        message = ("The autograder could not grade your submission because of its own setup, not because of "
+                   "your answers. Your teacher has been told; you do not need to submit again.")
+    except Exception:  # noqa: BLE001 - a student must get a results file, never a traceback
+        traceback.print_exc()  # Gradescope shows standard error to instructors only
+        message = ("The autograder failed while grading, through a fault of its own, not of your answers. "
+                   "Your teacher has been told; you do not need to submit again.")
+    written = gradescope.failure_results(message, visibility=visibility)
+    gradescope.write_results(results, written)
+    return written

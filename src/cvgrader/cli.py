@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -82,7 +83,7 @@ def key(directory: Path | None, student: str | None, config: Path | None, as_jso
                 click.echo(f"      {' ' * len(label)}LaTeX: {forms['latex']}")
 
 
-EXIT_GRADED, EXIT_UNUSABLE, EXIT_GRADER_FAULT = 0, 2, 3
+EXIT_GRADED, EXIT_BELOW_GATE, EXIT_UNUSABLE, EXIT_GRADER_FAULT = 0, 1, 2, 3
 
 
 class _Destination(click.ParamType):
@@ -105,31 +106,63 @@ class _Destination(click.ParamType):
               help="Where to write the HTML feedback report: a file, - for standard output, or none.")
 @click.option("--json", "json_path", type=_Destination(), help="Also write the results as JSON to this file, or - "
               "for standard output.")
+@click.option("--junit", "junit_path", type=_Destination(), help="Also write JUnit XML (GitLab, GitHub reporters).")
+@click.option("--gradescope", "gradescope_path", type=_Destination(), help="Also write Gradescope's results.json.")
+@click.option("--classroom", is_flag=True, help="Write the GitHub Classroom grader result (`result`) to "
+              "$GITHUB_OUTPUT, or to standard output where that is not set.")
+@click.option("--fail-under", type=click.FloatRange(0, 100), metavar="PCT",
+              help="Exit 1 when the score is below PCT percent of the points (a CI gate).")
+@click.option("--student", help="Grade as this student id; a different student: in the file is an error.")
 @click.option("--templates", type=_DIR, help="A folder of report templates that override the bundled ones.")
 @_CONFIG
 def submit(answers: Path, directory: Path | None, report: Path | str | None, json_path: Path | str | None,
-           templates: Path | None, config: Path | None) -> None:
+           junit_path: Path | str | None, gradescope_path: Path | str | None, classroom: bool,
+           fail_under: float | None, student: str | None, templates: Path | None, config: Path | None) -> None:
     """Grade ANSWERS (an answers.yaml) and write a feedback report.
 
-    Exit status: 0 once graded, 2 when the answers file (or the bank, or the course config) is
-    unusable, 3 when cvgrader failed to grade some answer (its fault: see the table and the JSON).
+    \b
+    Who is graded: --student, else under GitHub Actions the student of the repository
+    (<assignment>-<login>, see the README) or the account that started the run, else the
+    answers file's student:. A student: that disagrees with the first two is an error.
+    Under GitHub Actions a summary goes to $GITHUB_STEP_SUMMARY and annotations to the log.
+
+    \b
+    Exit status:
+      0  graded (at or above --fail-under, when given)
+      1  graded, but the score is below --fail-under
+      2  the answers file (or the bank, or the course config) is unusable
+      3  cvgrader failed to grade some answer (its fault: see the table and the JSON)
     """
-    outputs = {name: destination for name, destination in (("html", report), ("json", json_path))
+    outputs = {name: destination for name, destination in (("html", report), ("json", json_path),
+                                                           ("junit", junit_path), ("gradescope", gradescope_path))
                if destination is not None}
     # The table goes to standard output unless another output does; then to standard error.
     table_stream = sys.stderr if any(str(d) == "-" for d in outputs.values()) else sys.stdout
     try:
-        graded = api.submit(answers=answers, exercises=directory, outputs=outputs, templates=templates, config=config)
-    except (api.AnswersFileError, api.SpecError, api.CourseConfigError, api.ExtensionError, api.OutputError) as error:
+        outputs |= api.platform_outputs(os.environ, classroom=classroom,
+                                        stdout_free=not any(str(d) == "-" for d in outputs.values()))
+        graded = api.submit(answers=answers, exercises=directory, outputs=outputs, templates=templates, config=config,
+                            student=student, environ=os.environ)
+    except api.AnswersFileError as error:
+        for line in api.platform_failure(error, environ=os.environ, classroom=classroom):
+            click.echo(line)
+        _fail(error, EXIT_UNUSABLE)
+    except (api.SpecError, api.CourseConfigError, api.ExtensionError, api.OutputError) as error:
         _fail(error, EXIT_UNUSABLE)
     except OSError as error:
         _fail(error, EXIT_UNUSABLE)
+    if outputs.get("classroom") == "-":
+        table_stream = sys.stderr
     WRITERS["table"].write(graded, table_stream, OutputOptions())
     if isinstance(report, Path):
         click.echo(f"Report: {report}", err=table_stream is sys.stderr)
     if any(item.status is Status.ERROR for item in graded.items):
         click.echo("error: cvgrader failed to grade some answers (status error); tell your teacher", err=True)
         sys.exit(EXIT_GRADER_FAULT)
+    if fail_under is not None and api.below(graded, fail_under):
+        click.echo(f"Below the pass mark: {formatting.points(graded.score)} of {formatting.points(graded.max_score)} "
+                   f"points is under {fail_under:g} %.", err=True)
+        sys.exit(EXIT_BELOW_GATE)
 
 
 @main.command()
@@ -186,6 +219,86 @@ def check_variants(directory: Path | None, samples: int, config: Path | None) ->
 
 
 @main.command()
-def schema() -> None:
-    """Print the JSON Schema of exercise spec files, for editors to validate and complete them."""
-    click.echo(api.schema(), nl=False)
+@click.option("--answers", "for_answers", is_flag=True,
+              help="Print the JSON Schema of an assignment's answers file instead (its ids, parts and value shapes).")
+@click.option("--exercises", "directory", type=_DIR, help="With --answers: the assignment folder (default: Assignment 1).")
+@_CONFIG
+def schema(for_answers: bool, directory: Path | None, config: Path | None) -> None:
+    """Print the JSON Schema of exercise spec files (or, with --answers, of an answers file), for editors."""
+    if not for_answers:
+        click.echo(api.schema(), nl=False)
+        return
+    try:
+        click.echo(api.answers_schema(exercises=directory, config=config), nl=False)
+    except (api.SpecError, api.CourseConfigError, api.ExtensionError) as error:
+        _fail(error, 1)
+
+
+@main.command()
+@click.argument("directory", required=False, type=_DIR)
+@click.option("--solutions", type=_DIR, help="The folder of keys, <set>.yaml (default: solutions/ beside the "
+              "exercises folder).")
+@click.option("--samples", type=click.IntRange(1, 10_000), default=20, show_default=True,
+              help="Variants to draw per spec when comparing mistakes with the right answer.")
+@click.option("--codequality", "codequality_path", type=click.Path(dir_okay=False, path_type=Path),
+              help="Also write the problems as GitLab Code Quality JSON to this file.")
+@_CONFIG
+def check(directory: Path | None, solutions: Path | None, samples: int, codequality_path: Path | None,
+          config: Path | None) -> None:
+    """Check an exercise repository: specs, solutions, mistakes, rendering, choice bias; exit 1 on any problem.
+
+    DIRECTORY is the exercises folder (default: ./exercises if there is one, else the bundled bank).
+    Each problem is printed as file:line: message, and as an annotation under GitHub Actions.
+    """
+    try:
+        report = api.check(directory=directory, solutions=solutions, samples=samples, config=config)
+    except (api.CourseConfigError, api.ExtensionError) as error:
+        _fail(error, 1)
+    for line in api.check_annotations(report, os.environ):
+        click.echo(line)
+    for finding in report.findings:
+        click.echo(str(finding), err=True)
+    for sentence in report.checked:
+        click.echo(f"checked: {sentence}")
+    if codequality_path is not None:
+        codequality_path.write_text(api.codequality_json(report), encoding="utf-8")
+    if report.findings:
+        click.echo(f"{len(report.findings)} problems found.", err=True)
+        sys.exit(1)
+    click.echo("No problems found.")
+
+
+@main.group()
+def gradescope() -> None:
+    """Package an assignment as a Gradescope autograder, and run it there."""
+
+
+@gradescope.command("build")
+@click.option("--exercises", "directory", type=_DIR, help="The assignment folder (default: Assignment 1).")
+@_CONFIG
+@click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path), default=Path("autograder.zip"),
+              show_default=True, help="The zip to upload to Gradescope.")
+@click.option("--wheel", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              help="A cvgrader wheel to carry (default: one built from this checkout).")
+@click.option("--dependencies", type=_DIR, help="A folder of dependency wheels to carry, so setup.sh needs no index.")
+def gradescope_build(directory: Path | None, config: Path | None, output: Path, wheel: Path | None,
+                     dependencies: Path | None) -> None:
+    """Write autograder.zip: setup.sh and run_autograder, a cvgrader wheel, the set and the course config."""
+    try:
+        notes = api.gradescope_build(output=output, exercises=directory, config=config, wheel=wheel,
+                                     dependencies=dependencies)
+    except (api.SpecError, api.CourseConfigError, api.ExtensionError, api.GradescopeError, OSError) as error:
+        _fail(error, 1)
+    for note in notes:
+        click.echo(f"note: {note}", err=True)
+    click.echo(f"Autograder: {output}")
+
+
+@gradescope.command("run")
+@click.option("--root", type=click.Path(file_okay=False, path_type=Path),
+              default=lambda: Path(os.environ.get("CVGRADER_AUTOGRADER_ROOT", "/autograder")),
+              help="The autograder tree (default: $CVGRADER_AUTOGRADER_ROOT or /autograder).")
+def gradescope_run(root: Path) -> None:
+    """Grade root/submission/answers.yaml into root/results/results.json (what run_autograder calls)."""
+    results = api.gradescope_run(root=root)
+    click.echo(f"score: {results.get('score')}; results: {root / 'results' / 'results.json'}")
