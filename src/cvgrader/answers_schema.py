@@ -42,8 +42,9 @@ def _exercise_schema(exercise: Exercise, answer_types: Registry[AnswerType]) -> 
     parts = {name: {"description": f"{settings_of.label or name}: {_hint(settings_of, answer_types)}",
                     **_value(settings_of, answer_types)}
              for name, settings_of in settings.items() if name is not None}
-    return {"description": f"{exercise.id}. {exercise.title}", "anyOf": [
-        {"type": "object", "properties": parts, "additionalProperties": False}, {"type": "null"}]}
+    # Not anyOf: an editor then points at the part that is wrong, not at the whole answer.
+    return {"description": f"{exercise.id}. {exercise.title}", "type": ["object", "null"], "properties": parts,
+            "additionalProperties": False}
 
 
 def _value(settings: AnswerSettings, answer_types: Registry[AnswerType]) -> dict[str, Any]:
