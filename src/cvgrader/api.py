@@ -432,7 +432,7 @@ def gradescope_run(*, root: Path) -> dict[str, Any]:
                student=metadata.student.student, extra={"gradescope": {"visibility": visibility, "notes": notes}})
         return json.loads(results.read_text(encoding="utf-8"))
     except AnswersFileError as error:
-        message = f"Your answers file could not be graded: {error}. Fix it and submit again."
+        message = f"Your answers file could not be graded: {str(error).rstrip('.')}. Fix it and submit again."
     except (identity.IdentityError, gradescope.GradescopeError, SpecError, CourseConfigError, ExtensionError,
             OutputError, OSError) as error:
         print(f"cvgrader: the autograder is misconfigured: {error}", file=sys.stderr)

@@ -229,7 +229,7 @@ def _check_choice_positions(folder: Path, exercises: list[Exercise], lines: _Lin
     first = positions[0][0]
     where = (_file(first), lines.of(first, "answer"))
     found = []
-    if len({index for _, index, _ in positions} ) == 1:
+    if len({index for _, index, _ in positions}) == 1:
         found.append(Finding(*where, "choice-position", f"{folder.name}: the right option is option "
                              f"{positions[0][1] + 1} in all {len(positions)} single-answer choice questions; "
                              "vary its position, so that a student cannot score by always picking it"))

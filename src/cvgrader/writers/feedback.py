@@ -15,10 +15,6 @@ def score_text(item: ItemResult) -> str:
     return f"{points(item.score)}/{points(item.max_score)} points"
 
 
-def is_right(item: ItemResult) -> bool:
-    return item.status is Status.CORRECT
-
-
 def feedback_lines(item: ItemResult, *, with_answers: bool = True) -> list[str]:
     """Each part not fully right as "part: feedback", then what was written and, where the spec
     reveals it, what was expected; the item's own line when no part says more."""
