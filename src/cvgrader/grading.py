@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
+import time
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -27,12 +28,14 @@ ERROR_FEEDBACK = ("cvgrader could not grade this answer because of a fault of it
 
 def grade_submission(exercises: Sequence[Exercise], answers: Mapping[str, Any], *, student: str | None,
                      assignment: str, solutions: Mapping[str, Solution] | None = None,
-                     answer_types: Registry[AnswerType] = ANSWER_TYPES) -> GradedSubmission:
+                     answer_types: Registry[AnswerType] = ANSWER_TYPES,
+                     timings: dict[str, float] | None = None) -> GradedSubmission:
     """Grade every exercise (each a student's variant, or the spec as printed) against its solution.
 
     Returns the graded submission; ids in `answers` that no exercise has become warnings, and
     `solutions` default to solving each exercise. Never raises for a student's answer: an item
-    that fails inside cvgrader gets status `error`.
+    that fails inside cvgrader gets status `error`. `timings`, when given, receives each
+    exercise's grading time in seconds (for reports such as JUnit's; no verdict reads it).
     """
     known = {exercise.id for exercise in exercises}
     unknown = sorted(str(key) for key in answers if str(key) not in known)
@@ -43,9 +46,13 @@ def grade_submission(exercises: Sequence[Exercise], answers: Mapping[str, Any], 
             stray = sorted(str(key) for key in raw if str(key) not in exercise.parts)
             if stray:
                 warnings.append(f"{exercise.id}: {unknown_parts_sentence(stray, list(exercise.parts))}")
-    items = tuple(grade_isolated(exercise, answers.get(exercise.id), (solutions or {}).get(exercise.id), answer_types)
-                  for exercise in exercises)
-    return GradedSubmission(student, assignment, items, tuple(warnings))
+    items = []
+    for exercise in exercises:
+        start = time.perf_counter()  # for JUnit's `time` only: no verdict reads it
+        items.append(grade_isolated(exercise, answers.get(exercise.id), (solutions or {}).get(exercise.id), answer_types))
+        if timings is not None:
+            timings[exercise.id] = time.perf_counter() - start
+    return GradedSubmission(student, assignment, tuple(items), tuple(warnings))
 
 
 def grade_isolated(exercise: Exercise, raw: Any, solution: Solution | None,
