@@ -59,6 +59,7 @@ class Course:
 
 
 def find_config(start: Path | None = None) -> Path | None:
+    """cvgrade.toml or cvgrade.yaml in `start` (default: the working directory), or None."""
     folder = (start or Path.cwd()).resolve()
     for name in CONFIG_NAMES:
         if (folder / name).is_file():

@@ -15,6 +15,7 @@ class ValueProblem(ValueError):
 
 
 def scalar(raw: object, symbols: Mapping[str, sympy.Symbol]) -> sympy.Expr:
+    """The exact value of a number or expression a spec writes. Raises ValueProblem saying what was expected."""
     if isinstance(raw, bool) or raw is None:
         raise ValueProblem(f"expected a number, got {describe(raw)}")
     if isinstance(raw, sympy.Rational):
@@ -35,12 +36,14 @@ def scalar(raw: object, symbols: Mapping[str, sympy.Symbol]) -> sympy.Expr:
 
 
 def vector(raw: object, symbols: Mapping[str, sympy.Symbol]) -> tuple[sympy.Expr, ...]:
+    """A spec's list of numbers as a tuple of exact values. Raises ValueProblem naming the bad entry."""
     if not isinstance(raw, list) or not raw:
         raise ValueProblem(f"expected a list of numbers, got {describe(raw)}")
     return tuple(_entry(item, index, symbols) for index, item in enumerate(raw))
 
 
 def matrix(raw: object, symbols: Mapping[str, sympy.Symbol]) -> sympy.ImmutableMatrix:
+    """A spec's list of rows as an exact ImmutableMatrix. Raises ValueProblem for ragged or unreadable rows."""
     if not isinstance(raw, list) or not raw or not all(isinstance(row, list) for row in raw):
         raise ValueProblem(f"expected a list of rows, got {describe(raw)}")
     widths = {len(row) for row in raw}

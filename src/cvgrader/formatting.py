@@ -31,6 +31,7 @@ def plain(value: Any) -> str:
 
 
 def latex(value: Any) -> str:
+    """The value as LaTeX, for reports and sheets."""
     if isinstance(value, (Dimensions, Product)):
         return value.latex()
     if isinstance(value, frozenset):

@@ -21,6 +21,7 @@ DEFAULT_ASSIGNMENT = "assignment-1"
 
 
 def assignment_dir(assignment: str = DEFAULT_ASSIGNMENT) -> Path:
+    """The folder of one bundled assignment's specs (default: Assignment 1)."""
     return bundled("exercises") / assignment
 
 

@@ -15,6 +15,7 @@ PLACEHOLDER = re.compile(r"\{\{\s*([A-Za-z_][A-Za-z0-9_]*)\s*\}\}")
 
 
 def placeholders(prompt: str) -> list[str]:
+    """The parameter names a prompt's {{name}} placeholders refer to, in order."""
     return PLACEHOLDER.findall(prompt)
 
 
@@ -38,14 +39,17 @@ def render_text(text: str, exercise: Exercise, *, as_latex: bool = True) -> str:
 
 
 def param_text(value: Any) -> str:
+    """A parameter as plain text: (3, 2, 1), 45, R(45) T(1, 2)."""
     if isinstance(value, tuple):
         return "(" + ", ".join(sympy.sstr(entry) for entry in value) + ")"
     return plain(value)
 
 
 def render_label(text: str, exercise: Exercise) -> str:
+    """A part's label with the exercise's (possibly drawn) parameters in place, as text."""
     return render_text(text, exercise, as_latex=False)
 
 
 def render_prompt(exercise: Exercise) -> str:
+    """The exercise's prompt with its (possibly drawn) parameters in place, as LaTeX in Markdown."""
     return render_text(exercise.prompt, exercise)

@@ -14,6 +14,7 @@ from .registry import Registry
 from .report.mathml import markdown_to_html
 
 def sheet_markdown(exercises: Sequence[Exercise], *, student: str, assignment: str) -> str:
+    """The student's assignment as Markdown: each exercise's title, points, prompt, parts and options in their order."""
     lines = [f"# {assignment}", "", f"Student: {student}", ""]
     for exercise in exercises:
         worth = points(exercise.points)
@@ -29,6 +30,7 @@ def sheet_markdown(exercises: Sequence[Exercise], *, student: str, assignment: s
 
 
 def sheet_html(exercises: Sequence[Exercise], *, student: str, assignment: str) -> str:
+    """The student's assignment as one self-contained HTML page, its math as MathML."""
     body = markdown_to_html(sheet_markdown(exercises, student=student, assignment=assignment))
     return (f'<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8"><title>{escape(assignment)}: '
             f'{escape(student)}</title><style>body{{font-family:system-ui,sans-serif;max-width:48rem;margin:2rem auto;'

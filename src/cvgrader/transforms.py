@@ -13,10 +13,12 @@ def degrees(angle: sympy.Expr) -> sympy.Expr:
 
 
 def translation(tx: sympy.Expr, ty: sympy.Expr) -> sympy.ImmutableMatrix:
+    """The 3x3 homogeneous translation by (tx, ty)."""
     return sympy.ImmutableMatrix([[1, 0, tx], [0, 1, ty], [0, 0, 1]])
 
 
 def scaling(sx: sympy.Expr, sy: sympy.Expr) -> sympy.ImmutableMatrix:
+    """The 3x3 homogeneous scaling by (sx, sy) about the origin."""
     return sympy.ImmutableMatrix([[sx, 0, 0], [0, sy, 0], [0, 0, 1]])
 
 

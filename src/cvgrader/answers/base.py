@@ -266,6 +266,7 @@ GENERIC: dict[str, Detector] = {detector.name: detector for detector in (
 
 
 def invalid(failure: FormatFailure) -> Verdict:
+    """The verdict of an unreadable answer: no points, the reader's message and an example of the form."""
     feedback = failure.message + (f" {failure.example}" if failure.example else "")
     return Verdict(Status.INVALID, 0.0, feedback, failure=failure)
 

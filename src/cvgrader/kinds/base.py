@@ -29,15 +29,18 @@ def kind(registry: Registry[Kind] = KINDS, **fields: Any) -> Callable[[Callable[
 
 
 def column(values: tuple[sympy.Expr, ...]) -> sympy.ImmutableMatrix:
+    """A column vector of exact values."""
     return sympy.ImmutableMatrix(len(values), 1, list(values))
 
 
 def as_tuple(matrix: sympy.MatrixBase) -> tuple[sympy.Expr, ...]:
+    """A matrix's entries as a tuple, each expanded and rationalised as a key shows it."""
     # radsimp puts 1/sqrt(2) as sqrt(2)/2, the form a key shows; exact arithmetic does the rest.
     return tuple(sympy.radsimp(sympy.expand(entry)) for entry in matrix)
 
 
 def homogeneous(point: tuple[sympy.Expr, ...]) -> sympy.ImmutableMatrix:
+    """A point with a 1 appended, as a column: its homogeneous coordinates."""
     return column((*point, sympy.Integer(1)))
 
 

@@ -159,6 +159,7 @@ def calibrate(world: sympy.ImmutableMatrix, image: sympy.ImmutableMatrix,
 
 
 def check_correspondences(params: Params) -> list[tuple[str, str]]:
+    """Problems with a calibration's world and image points, as (parameter, message)."""
     world, image = params["world"], params["image"]
     if world.cols != 3:
         return [("world", f"each world point needs 3 coordinates (X, Y, Z), got {world.cols}")]

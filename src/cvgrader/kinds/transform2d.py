@@ -20,6 +20,7 @@ def factor_matrix(factor: Factor) -> sympy.ImmutableMatrix:
 
 
 def product_matrix(product: Product) -> sympy.ImmutableMatrix:
+    """The exact 3x3 matrix of a product of elementary transforms."""
     result = sympy.ImmutableMatrix(sympy.eye(3))
     for factor in product.factors:
         result = result * factor_matrix(factor)

@@ -8,10 +8,12 @@ from .base import Param, Params, ParamType, degrees, kind
 
 
 def translation(tx: sympy.Expr, ty: sympy.Expr, tz: sympy.Expr) -> sympy.ImmutableMatrix:
+    """The 4x4 homogeneous translation by (tx, ty, tz)."""
     return sympy.ImmutableMatrix([[1, 0, 0, tx], [0, 1, 0, ty], [0, 0, 1, tz], [0, 0, 0, 1]])
 
 
 def scaling(sx: sympy.Expr, sy: sympy.Expr, sz: sympy.Expr) -> sympy.ImmutableMatrix:
+    """The 4x4 homogeneous scaling by (sx, sy, sz)."""
     return sympy.ImmutableMatrix(sympy.diag(sx, sy, sz, 1))
 
 
@@ -35,6 +37,7 @@ def homogeneous4(linear: sympy.MatrixBase) -> sympy.ImmutableMatrix:
 
 
 def rotation(axis: str, angle_degrees: sympy.Expr) -> sympy.ImmutableMatrix:
+    """The 4x4 homogeneous rotation about an axis (x, y or z) by an angle in degrees."""
     return homogeneous4(rotation3(axis, angle_degrees))
 
 

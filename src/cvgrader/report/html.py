@@ -109,6 +109,7 @@ def _bytecode_cache() -> FileSystemBytecodeCache | None:
 
 # Only the output of our own converters is marked safe; everything else is autoescaped.
 def markdown(text: str) -> Markup:
+    """Markdown with $…$ math as safe HTML (raw HTML in the text is escaped)."""
     return Markup(markdown_to_html(text))
 
 
@@ -119,14 +120,17 @@ def mathtext(text: str) -> Markup:
 
 
 def math(shown: Shown, display: bool = False) -> Markup:
+    """A shown value as MathML."""
     return Markup(latex_to_mathml(shown.latex, display=display))
 
 
 def status_label(status: Status) -> str:
+    """The words a report shows for a status."""
     return STATUS_LABELS[status][0]
 
 
 def status_icon(status: Status) -> str:
+    """The symbol a report shows beside a status, so it never rests on colour alone."""
     return STATUS_LABELS[status][1]
 
 

@@ -15,6 +15,7 @@ _TYPE_NAMES = {"number": "a number", "string": "text", "array": "a list", "objec
 
 
 def schema_messages(error: Any, kinds: Registry[Kind], data: dict[str, Any]) -> Iterable[tuple[tuple[str | int, ...], str]]:
+    """A JSON Schema error as (path, sentence) pairs an instructor can act on."""
     path = tuple(error.absolute_path)
     check, expected, instance = error.validator, error.validator_value, error.instance
     if check == "type":

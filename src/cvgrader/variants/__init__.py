@@ -41,6 +41,7 @@ class Variant:
 
 
 def default_variant(exercise: Exercise) -> Variant:
+    """The exercise with its printed numbers, as every student gets it when nothing varies."""
     return Variant(exercise, solve(exercise), {})
 
 

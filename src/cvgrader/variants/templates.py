@@ -29,6 +29,7 @@ class Template:
 
 
 def template_for(exercise: Exercise) -> Template:
+    """The exercise solved once with symbols for its drawn parameters (no solution where the kind branches on values)."""
     rules = exercise.variants
     assert rules is not None
     stand_ins: dict[str, Any] = {}

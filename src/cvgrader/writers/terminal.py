@@ -36,6 +36,7 @@ def total_line(graded: GradedSubmission) -> str:
 
 
 def print_results(graded: GradedSubmission, console: Console) -> None:
+    """The table of items and the total on `console`; student text printed literally."""
     who = f" for {graded.student}" if graded.student else ""
     table = Table(title=Text(f"{graded.display_title}{who}"), title_justify="left", expand=True, show_lines=False)
     table.add_column("id", no_wrap=True)
