@@ -13,13 +13,16 @@ prompt: |
     columns in the order of $p$);
   - `a44_fixed`: with $a_{44} = 1$, the two rows it adds to $D q = b$ (eleven coefficients of
     $q = (a_{11}, \dots, a_{43})$), each followed by its right-hand side, as a $2 \times 12$ matrix.
+
+  Each row is one equation: the two may come in either order, and a row times any nonzero number
+  (e.g. $-1$) is the same equation.
 params:
   world: [2, 1, 3]
   image: [4, 5]
 answer:
   parts:
-    homogeneous: {type: matrix, label: the two rows of C}
-    a44_fixed: {type: matrix, label: "the two rows of [D | b]"}
+    homogeneous: {type: equations, label: the two rows of C}
+    a44_fixed: {type: equations, label: "the two rows of [D | b]"}
 mistakes:
   - name: image_terms_sign
     part: homogeneous
