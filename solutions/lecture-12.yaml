@@ -38,10 +38,10 @@ answers:
     - [0.454062, -1.038487, -0.2153301, 327.5166]
     - [-0.5947942, -0.5478502, 0.7364845, 269.2812]
     - [-0.000839991, -0.000775040, -0.000669015, 1]
-  l12-16: {f_x: 808.82, f_y: 788.40, o_x: 323.58, o_y: 246.03, centre: [484.73, 452.22, 362.24]}
+  l12-16: {f_x: 808.82, f_y: 788.40, o_x: 323.58, o_y: 246.03, centre: [484.74, 452.21, 362.24]}
   # The camera from its matrix
   l12-17: [320, -550, -640]
-  l12-18: {centre: [320, -550, -640], normal: [1, -2, -2]}
+  l12-18: {centre: [320, -550, -640], facing: [-1, 2, 2]}
   l12-19:
     scale: 3
     sigma: -1
@@ -60,7 +60,7 @@ answers:
     f_y: 640
     M_int: [[-800, 0, 320], [0, -640, 240], [0, 0, 1]]
     M: [[-800, 320, 0, 160000], [0, 240, 640, 56000], [0, 1, 0, 500]]
-  l12-21: {centre: [1200, -300, 430], height: 430, heading: -157.38, tilt: -8.746}
+  l12-21: {centre: [1200, -300, 430], height: 430, heading: 157.38, tilt: -8.171}
 
 explanations:
   l12-01: |
@@ -115,7 +115,8 @@ explanations:
     $(X, Y, Z) = (2, 1, 3)$ and $x = 4$ the row is $(2, 1, 3, 1, 0, 0, 0, 0, -8, -4, -12, -4)$; the
     $y$ row (with $y = 5$) is $(0, 0, 0, 0, 2, 1, 3, 1, -10, -5, -15, -5)$. With $a_{44} = 1$ the last
     term $-x$ moves to the right side as $+x$: the rows of $D$ are the first eleven entries and
-    $b = (4, 5)$.
+    $b = (4, 5)$. Each row is an equation, so the two may come in either order and each may be
+    multiplied by any nonzero number (its negative, say) without changing it.
   l12-12: |
     Each correspondence gives two equations (one from $x$, one from $y$), so 5 points give 10. The
     camera matrix has 12 entries, but $C p = 0$ is homogeneous: any multiple of a solution is one,
@@ -139,10 +140,11 @@ explanations:
     uncertain by up to about 4 % (three standard deviations over 2,000 simulated noise draws), so
     the tolerance is 4 %: the unit-norm solution rescaled to $a_{44} = 1$ agrees as well.
   l12-16: |
-    Decompose the matrix of l12-15: divide by $|q_3|$, take $\sigma = +1$ ($m_{34} > 0$ and the
-    origin is in front), $o_x = q_1\cdot q_3 \approx 323.6$, $o_y = q_2\cdot q_3 \approx 246.0$,
+    Decompose the matrix of l12-15: divide by $\|(m_{31}, m_{32}, m_{33})\|$, take $\sigma = +1$
+    ($m_{34} > 0$ and the origin is in front), $o_x = q_1\cdot q_3 \approx 323.6$, $o_y = q_2\cdot q_3 \approx 246.0$,
     $f_x = \sqrt{q_1\cdot q_1 - o_x^2} \approx 808.8$, $f_y \approx 788.4$, and the centre from the
-    null space of $M$, $\approx (484.7, 452.2, 362.2)$ mm. The camera that made the data had
+    null space of $M$ (solve $M (X, Y, Z, 1)^T = 0$), $\approx (484.74, 452.21, 362.24)$ mm; $-R^T T$
+    with the decomposed $R$, which the noise leaves not quite orthonormal, lands 0.01 mm away. The camera that made the data had
     $f_x = 800$, $f_y = 780$, $(o_x, o_y) = (320, 240)$ and stood at $(480, 450, 360)$: the noise of
     0.5 px moves the estimates by a few pixels and millimetres, inside the tolerances (three
     standard deviations of each estimate under that noise).
@@ -155,10 +157,13 @@ explanations:
     Solve $M (X, Y, Z, 1)^T = 0$: the third row gives $X - 2Y - 2Z = 2700$; with the other two rows the
     solution is $(320, -550, -640)$ (check: $320 + 1100 + 1280 = 2700$). Each back-projected ray
     passes through this point, so it is where they meet. The plane $c_{h4} = 0$ is
-    $X - 2Y - 2Z - 2700 = 0$, with normal $(a_{41}, a_{42}, a_{43}) = (1, -2, -2)$: the direction of
-    the optical axis (the plane through the lens parallel to the image plane).
+    $X - 2Y - 2Z - 2700 = 0$ (the plane through the lens parallel to the image plane), with normal
+    $\pm(1, -2, -2)$ along the optical axis. A point in front of the camera has $c_{h4} > 0$ when the
+    normal points at it; the world origin is in front, and its $c_{h4} = a_{44} = -2700 < 0$, so
+    $(1, -2, -2)$ points behind the camera and the camera looks along $(-1, 2, 2)$.
   l12-19: |
-    $|q_3| = \sqrt{1 + 4 + 4} = 3$; divided by 3 the last row is $(1/3, -2/3, -2/3, -900)$. The origin
+    $|\gamma| = \|(\hat m_{31}, \hat m_{32}, \hat m_{33})\| = \sqrt{1 + 4 + 4} = 3$, because $r_3$ is a
+    unit vector; divided by 3 the last row is $(1/3, -2/3, -2/3, -900)$. The origin
     is in front, so $T_z = \sigma m_{34} > 0$ and $\sigma = -1$: $T_z = 900$,
     $r_3 = -(1/3, -2/3, -2/3) = (-1/3, 2/3, 2/3)$. With $q_1 = (640, -480, 320)$,
     $q_2 = (480, 240, -360)$, $q_3 = (1/3, -2/3, -2/3)$: $o_x = q_1\cdot q_3 = 320$,
@@ -174,7 +179,10 @@ explanations:
     $(0, 1, 0, 500)$.
   l12-21: |
     The centre solves $M (X, Y, Z, 1)^T = 0$: $(1200, -300, 430)$, so the camera stood 430 feet above
-    sea level. The plane $c_{h4} = 0$ has normal $(-12, -5, -2)$; the landmark at the origin gives
-    $c_{h4} = 13760 > 0$, so this sign points into the scene. Its heading is
-    $\operatorname{atan2}(-5, -12) \approx -157.4°$ (south of west) and its tilt
-    $\operatorname{atan2}(-2, 13) \approx -8.75°$: the camera looked slightly down at the city.
+    sea level. The plane $c_{h4} = 0$ has normal $\pm(-2340, 975, -364) = \pm 13\,(-180, 75, -28)$; the
+    landmark at the origin gives $c_{h4} = a_{44} = 3257020 > 0$, so the sign as printed points into
+    the scene. Its heading is $\operatorname{atan2}(75, -180) = 180° - \operatorname{atan}(5/12)
+    \approx 157.4°$ (north of west) and its tilt $\operatorname{atan2}(-28, 195) \approx -8.17°$
+    ($\sqrt{180^2 + 75^2} = 195$): the camera looked slightly down at the city. (Decomposed, $M$ has
+    $f_x = f_y = 1500$ px and $(o_x, o_y) = (960, 540)$, the middle of the 1920 × 1080 frame, and
+    the landmark is imaged at $(a_{14}/a_{44}, a_{24}/a_{44}) \approx (742, 837)$, inside it.)

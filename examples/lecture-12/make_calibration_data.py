@@ -74,6 +74,8 @@ def decompose(M: np.ndarray) -> dict[str, float]:
     q1, q2, q3 = N[0, :3], N[1, :3], N[2, :3]
     o_x, o_y = q1 @ q3, q2 @ q3
     f_x, f_y = math.sqrt(q1 @ q1 - o_x**2), math.sqrt(q2 @ q2 - o_y**2)
+    # The centre is the null space of M, as the lecture (and the key of l12-16) take it: -RᵀT would
+    # differ, since the R of a noisy calibration is not quite orthonormal.
     _, _, vt = np.linalg.svd(M)
     centre = vt[-1, :3] / vt[-1, 3]
     del sigma  # the centre and the intrinsics do not depend on it

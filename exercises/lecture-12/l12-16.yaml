@@ -79,7 +79,8 @@ prompt: |
 
   - `f_x`, `f_y`: the focal lengths in pixels, $f/s_x$ and $f/s_y$;
   - `o_x`, `o_y`: the image centre in pixels;
-  - `centre`: where the camera is, in world coordinates (mm).
+  - `centre`: where the camera is, in world coordinates (mm): as in the lecture, the null space of
+    the calibrated $M$, the point with $M\,(X, Y, Z, 1)^T = 0$ where every back-projected ray meets.
 
   The lecture's form: $x_{im} = -f_x\,(r_1 \cdot P + T_x)/(r_3 \cdot P + T_z) + o_x$, and the
   same for $y$ with $f_y$, $r_2$, $T_y$, $o_y$. The noise limits what the data can tell: any
@@ -224,15 +225,15 @@ mistakes:
     credit: 0
     feedback: >-
       (T_x, T_y, T_z) is where the world origin is in camera coordinates (P_c = R P_w + T), not
-      where the camera is in the world. The centre C satisfies R C + T = 0: C = −Rᵀ T, or the
-      null space of M.
+      where the camera is in the world. The centre is the null space of M, the point with
+      M (X, Y, Z, 1)ᵀ = 0 (for an exact rotation R that is C = −Rᵀ T).
   - name: o_x_before_normalising
     part: o_x
     formula: "o_x*scale^2"
     credit: 0.25
     feedback: >-
-      o_x = q1·q3 holds only after M is divided by |q3|, so that r3 is a unit vector. With a44 = 1
-      the rows are far from that scale.
+      o_x = q1·q3 holds only after M is divided by ‖(m31, m32, m33)‖, so that q3 is a unit vector.
+      With a44 = 1 the rows are far from that scale.
   - name: f_x_without_o_x
     part: f_x
     formula: "sqrt(f_x^2 + o_x^2)"

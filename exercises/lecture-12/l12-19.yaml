@@ -12,7 +12,8 @@ prompt: |
   The world origin is in front of the camera ($T_z > 0$). Write $q_1, q_2, q_3$ for the first
   three entries of the rows of $\hat M / |\gamma|$. Give the steps:
 
-  - `scale`: $|\gamma| = |q_3|$ of $\hat M$; `sigma`: the sign $\sigma$ of $\gamma$ (`1` or `-1`);
+  - `scale`: $|\gamma| = \|(\hat m_{31}, \hat m_{32}, \hat m_{33})\|$, since $r_3$ is a unit vector;
+    `sigma`: the sign $\sigma$ of $\gamma$ (`1` or `-1`);
   - `T_z`, `r3`: the third row;
   - `o_x` $= q_1 \cdot q_3$, `o_y` $= q_2 \cdot q_3$;
   - `f_x` $= \sqrt{q_1 \cdot q_1 - o_x^2}$, `f_y`;
@@ -25,7 +26,7 @@ params:
   origin: front
 answer:
   parts:
-    scale: {type: number, label: "|γ| = |q3|"}
+    scale: {type: number, label: "|γ| = ‖(m̂31, m̂32, m̂33)‖"}
     sigma: {type: number, label: the sign σ}
     T_z: {type: number, label: T_z}
     r3: {type: vector, label: r3}
@@ -43,62 +44,64 @@ mistakes:
     params: {origin: behind}
     credit: 0
     feedback: >-
-      Your sign σ is wrong. T_z = σ m34 must be positive, since the world origin is in front of
-      the camera: σ is the sign of m34 (for the printed M̂, m34 < 0 and σ = −1), and it multiplies T_z,
-      r3, r1, r2, T_x and T_y.
+      Your sign σ is wrong. T_z = σ m̂34/|γ| must be positive, since the world origin is in front
+      of the camera: σ is the sign of m̂34 (for the printed M̂, m̂34 < 0 and σ = −1), and it
+      multiplies T_z, r3, r1, r2, T_x and T_y.
   - name: sigma_wrong_T_z
     part: T_z
     params: {origin: behind}
     credit: 0
     feedback: >-
-      Your sign σ is wrong. T_z = σ m34 must be positive, since the world origin is in front of
-      the camera: σ is the sign of m34 (for the printed M̂, m34 < 0 and σ = −1), and it multiplies T_z,
-      r3, r1, r2, T_x and T_y.
+      Your sign σ is wrong. T_z = σ m̂34/|γ| must be positive, since the world origin is in front
+      of the camera: σ is the sign of m̂34 (for the printed M̂, m̂34 < 0 and σ = −1), and it
+      multiplies T_z, r3, r1, r2, T_x and T_y.
   - name: sigma_wrong_r3
     part: r3
     params: {origin: behind}
     credit: 0
     feedback: >-
-      Your sign σ is wrong. T_z = σ m34 must be positive, since the world origin is in front of
-      the camera: σ is the sign of m34 (for the printed M̂, m34 < 0 and σ = −1), and it multiplies T_z,
-      r3, r1, r2, T_x and T_y.
+      Your sign σ is wrong. T_z = σ m̂34/|γ| must be positive, since the world origin is in front
+      of the camera: σ is the sign of m̂34 (for the printed M̂, m̂34 < 0 and σ = −1), and it
+      multiplies T_z, r3, r1, r2, T_x and T_y.
   - name: sigma_wrong_r1
     part: r1
     params: {origin: behind}
     credit: 0
     feedback: >-
-      Your sign σ is wrong. T_z = σ m34 must be positive, since the world origin is in front of
-      the camera: σ is the sign of m34 (for the printed M̂, m34 < 0 and σ = −1), and it multiplies T_z,
-      r3, r1, r2, T_x and T_y.
+      Your sign σ is wrong. T_z = σ m̂34/|γ| must be positive, since the world origin is in front
+      of the camera: σ is the sign of m̂34 (for the printed M̂, m̂34 < 0 and σ = −1), and it
+      multiplies T_z, r3, r1, r2, T_x and T_y.
   - name: sigma_wrong_r2
     part: r2
     params: {origin: behind}
     credit: 0
     feedback: >-
-      Your sign σ is wrong. T_z = σ m34 must be positive, since the world origin is in front of
-      the camera: σ is the sign of m34 (for the printed M̂, m34 < 0 and σ = −1), and it multiplies T_z,
-      r3, r1, r2, T_x and T_y.
+      Your sign σ is wrong. T_z = σ m̂34/|γ| must be positive, since the world origin is in front
+      of the camera: σ is the sign of m̂34 (for the printed M̂, m̂34 < 0 and σ = −1), and it
+      multiplies T_z, r3, r1, r2, T_x and T_y.
   - name: sigma_wrong_T_x
     part: T_x
     params: {origin: behind}
     credit: 0
     feedback: >-
-      Your sign σ is wrong. T_z = σ m34 must be positive, since the world origin is in front of
-      the camera: σ is the sign of m34 (for the printed M̂, m34 < 0 and σ = −1), and it multiplies T_z,
-      r3, r1, r2, T_x and T_y.
+      Your sign σ is wrong. T_z = σ m̂34/|γ| must be positive, since the world origin is in front
+      of the camera: σ is the sign of m̂34 (for the printed M̂, m̂34 < 0 and σ = −1), and it
+      multiplies T_z, r3, r1, r2, T_x and T_y.
   - name: sigma_wrong_T_y
     part: T_y
     params: {origin: behind}
     credit: 0
     feedback: >-
-      Your sign σ is wrong. T_z = σ m34 must be positive, since the world origin is in front of
-      the camera: σ is the sign of m34 (for the printed M̂, m34 < 0 and σ = −1), and it multiplies T_z,
-      r3, r1, r2, T_x and T_y.
+      Your sign σ is wrong. T_z = σ m̂34/|γ| must be positive, since the world origin is in front
+      of the camera: σ is the sign of m̂34 (for the printed M̂, m̂34 < 0 and σ = −1), and it
+      multiplies T_z, r3, r1, r2, T_x and T_y.
   - name: scale_squared
     part: scale
     formula: "scale^2"
     credit: 0.25
-    feedback: "|q3|² = q3·q3; the scale is its square root, |q3| = sqrt(m31² + m32² + m33²)."
+    feedback: >-
+      m̂31² + m̂32² + m̂33² is |γ|² (r3 is a unit vector); the scale is its square root,
+      |γ| = sqrt(m̂31² + m̂32² + m̂33²).
   - name: o_x_before_normalising
     part: o_x
     formula: "o_x*scale^2"

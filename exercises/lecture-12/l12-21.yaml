@@ -4,22 +4,25 @@ topic: camera calibration
 points: 4
 kind: camera_location
 prompt: |
-  As in the lecture's San Francisco example, a photograph of a city was calibrated against
-  landmarks of known position: $X$ east, $Y$ north, $Z$ up (feet above sea level), the origin a
-  downtown landmark that is in the picture. The camera matrix (rows $a_1$, $a_2$, $a_4$, up to
-  scale) is
-  $$M = \begin{bmatrix} -3932 & -23012 & -1920 & -1359600 \\ -9249 & -3854 & 18420 & 2022000 \\ -12 & -5 & -2 & 13760 \end{bmatrix}.$$
+  As in the lecture's San Francisco example, a 1920 × 1080 pixel photograph of a city was
+  calibrated against landmarks of known position: $X$ east, $Y$ north, $Z$ up (feet above sea
+  level), the origin a downtown landmark that is in the picture. The camera matrix (rows $a_1$,
+  $a_2$, $a_4$, up to scale) is
+  $$M = \begin{bmatrix} -768900 & 4482000 & -349440 & 2417539200 \\ -759600 & 316500 & -3999060 & 2726065800 \\ -2340 & 975 & -364 & 3257020 \end{bmatrix}.$$
 
   - `centre`: where did the camera stand? `[X, Y, Z]`;
   - `height`: at what height above sea level (feet)?
   - `heading`: which way did it face? The horizontal direction of the normal of the plane
-    $c_{h4} = 0$, taken pointing towards the landmark, as an angle in degrees counter-clockwise
-    from east, between −180 and 180;
+    $c_{h4} = 0$, with the sign that points the way the camera looks (to the landmark's side of
+    the plane), as an angle in degrees counter-clockwise from east, between −180 and 180;
   - `tilt`: the angle of that normal above the horizontal, in degrees (negative: looking down).
 
   Decimals with three significant figures are fine.
 params:
-  M: [[-3932, -23012, -1920, -1359600], [-9249, -3854, 18420, 2022000], [-12, -5, -2, 13760]]
+  # a camera of the lecture's form, f_x = f_y = 1500 px and (o_x, o_y) = (960, 540) (the middle of
+  # the frame), at (1200, -300, 430) looking along (-180, 75, -28)/197 with no roll; the landmark at
+  # the origin is imaged at (742.3, 837.0), inside the frame
+  M: [[-768900, 4482000, -349440, 2417539200], [-759600, 316500, -3999060, 2726065800], [-2340, 975, -364, 3257020]]
   visible: [0, 0, 0]
 answer:
   parts:
@@ -30,7 +33,7 @@ answer:
 mistakes:
   - name: normal_taken_backwards
     part: heading
-    formula: "180*atan(5/12)/pi"
+    formula: "-180*atan(5/12)/pi"
     credit: 0.25
     feedback: >-
       (a41, a42, a43) is only known up to sign. Take the sign that points at the scene: the
@@ -38,7 +41,7 @@ mistakes:
       normal as given points towards it.
   - name: tilt_sign
     part: tilt
-    formula: "180*atan(2/13)/pi"
+    formula: "180*atan(28/195)/pi"
     credit: 0.25
     feedback: >-
       The camera looks down at the city (the normal's Z component is negative), so the tilt is
@@ -48,4 +51,4 @@ mistakes:
     formula: ["a14/a44", "a24/a44", "1"]
     credit: 0
     feedback: The camera centre is the null space of M, the point with M (X, Y, Z, 1) = 0.
-variants: {fixed: true}  # the lecture's "where was the camera" matrix (its San Francisco example), and its mistakes are its own angles
+variants: {fixed: true}  # after the lecture's San Francisco camera (430 ft up, about 8° down); its mistakes are its own angles

@@ -64,3 +64,23 @@ class DirectionAnswer(_UpToScale):
     example = "Write the direction as [x, y], e.g. [-3, 1]; any nonzero multiple is accepted."
     hint = "a direction, e.g. [-3, 1]"
     grades = frozenset({"direction", "vector"})
+    settings_schema = {"oriented": {"type": "boolean", "description": "which way it points is asked: only positive "
+                                                                      "multiples are right, the opposite is not"}}
+
+    def template_hint(self, settings: AnswerSettings) -> str:
+        return "a direction pointing the way asked, e.g. [-3, 1]" if settings.extra.get("oriented") else self.hint
+
+    def match(self, answer: Any, target: Any, context: Context) -> Match:
+        if not context.settings.extra.get("oriented"):
+            return super().match(answer, target, context)
+        k = scale_between(answer, target, context.tolerance) if isinstance(target, tuple) else None
+        return Match(k is not None and bool(k > 0))
+
+    def mismatch_feedback(self, answer: Any, match: Match, context: Context) -> str:
+        expected = context.expected
+        if context.settings.extra.get("oriented") and isinstance(expected, tuple):
+            k = scale_between(answer, expected, context.tolerance)
+            if k is not None and bool(k < 0):
+                return ("Your direction points the opposite way: the question asks which way it points, "
+                        "not only its line.")
+        return super().mismatch_feedback(answer, match, context)

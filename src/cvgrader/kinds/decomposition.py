@@ -29,7 +29,7 @@ def _dot(u: sympy.MatrixBase, v: sympy.MatrixBase) -> sympy.Expr:
 
 
 def decompose(M: sympy.MatrixBase, origin: str = "front") -> dict[str, object]:
-    """Every step of the decomposition, as the lecture takes them, plus R, T and the centre -RᵀT."""
+    """Every step of the decomposition, as the lecture takes them, plus R, T and the centre (the null space of M)."""
     M = sympy.Matrix(M)
     scale = _s(sympy.sqrt(_dot(M[2, :3], M[2, :3])))
     N = M / scale
@@ -44,7 +44,9 @@ def decompose(M: sympy.MatrixBase, origin: str = "front") -> dict[str, object]:
     r3 = tuple(_s(sigma * q3[i]) for i in range(3))
     T = (_s(sigma * (o_x * m34 - N[0, 3]) / f_x), _s(sigma * (o_y * m34 - N[1, 3]) / f_y), _s(sigma * m34))
     R = sympy.ImmutableMatrix([r1, r2, r3])
-    centre = tuple(_s(entry) for entry in -R.T * sympy.Matrix(T))
+    # The lecture's centre is where M (X, Y, Z, 1) = 0. It is -RᵀT only while R is exactly orthonormal,
+    # which a matrix calibrated from noisy data never gives.
+    centre = tuple(_s(entry) for entry in M[:, :3].LUsolve(-M[:, 3]))
     return {"scale": scale, "sigma": sigma, "T_z": T[2], "r3": r3, "o_x": o_x, "o_y": o_y, "f_x": f_x, "f_y": f_y,
             "r1": r1, "r2": r2, "T_x": T[0], "T_y": T[1], "R": R, "T": T, "centre": centre}
 
@@ -55,6 +57,9 @@ def _decomposable(M: sympy.MatrixBase) -> list[tuple[str, str]]:
         return [("M", "the third row starts (0, 0, 0): |q3| = 0 and the matrix is no camera")]
     if M[2, 3] == 0:
         return [("M", "m34 = 0: the world origin lies in the camera's focal plane and the sign σ is undetermined")]
+    if M[:, :3].det() == 0:
+        return [("M", "the first three columns are singular: the centre is at infinity, so this is no camera "
+                      "of the lecture's form")]
     N = M / sympy.sqrt(_dot(q3, q3))
     for row, name in ((0, "f_x"), (1, "f_y")):
         o = _dot(N[row, :3], N[2, :3])
@@ -165,12 +170,14 @@ def _location_check(params: Params) -> list[tuple[str, str]]:
 @kind(
     params=(Param("M", ParamType.MATRIX, "the camera matrix (rows a1, a2, a4 of A), up to scale", shape=(3, 4)),
             Param("visible", ParamType.VECTOR, "a world point seen in the picture, which fixes the front", length=3)),
-    answer={"centre": "vector", "normal": "vector", "height": "number", "heading": "number", "tilt": "number"},
+    answer={"centre": "vector", "normal": "vector", "facing": "vector", "height": "number", "heading": "number",
+            "tilt": "number"},
     check=_location_check,
     namespace=lambda params: {f"a{r}{c + 1}": params["M"][i, c] for i, r in enumerate((1, 2, 4)) for c in range(4)},
 )
 def camera_location(params: Params) -> dict[str, object]:
-    """Where the camera is (the null space of M) and how it is turned (the normal (a41, a42, a43) of ch4 = 0)."""
+    """Where the camera is (the null space of M) and how it is turned (the normal (a41, a42, a43) of ch4 = 0,
+    and `facing`, that normal's sign that points at the visible point: where the camera looks)."""
     M = params["M"]
     C = centre(M)
     normal = tuple(M[2, :3])
@@ -179,7 +186,7 @@ def camera_location(params: Params) -> dict[str, object]:
     horizontal = sympy.sqrt(view[0] ** 2 + view[1] ** 2)
     heading = sympy.expand(sympy.atan2(view[1], view[0]) * 180 / sympy.pi)
     tilt = sympy.expand(sympy.atan2(view[2], horizontal) * 180 / sympy.pi)
-    return {"centre": C, "normal": normal, "height": C[2], "heading": heading, "tilt": tilt}
+    return {"centre": C, "normal": normal, "facing": tuple(view), "height": C[2], "heading": heading, "tilt": tilt}
 
 
 @kind(
