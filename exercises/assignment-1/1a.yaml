@@ -6,7 +6,8 @@ kind: pinhole_projection
 prompt: |
   Let $f = {{f}}$ be the focal length of a camera and $P = {{P}}$ a world point. Find the
   coordinates of the image point $p$ when projecting $P$ onto the image. The projection is done
-  in the camera coordinate system, so no transformation is needed.
+  in the camera coordinate system, so no transformation is needed. Use the course's model, with
+  the image plane at distance $f$ in front of the centre of projection.
 
   Write the point as `[x, y]`.
 params:

@@ -4,7 +4,8 @@ topic: modeling transformations
 points: 1
 kind: rotate_2d
 prompt: |
-  Given the point ${{point}}$, find its coordinates after rotating it by ${{angle}}°$.
+  Given the point ${{point}}$, find its coordinates after rotating it by ${{angle}}°$ about the
+  origin (a positive angle turns counter-clockwise).
 
   Write the point as `[x, y]`; exact values such as `sqrt(2)` are welcome.
 params:

@@ -5,7 +5,7 @@ points: 2
 kind: rotate_about_point
 prompt: |
   Given the point ${{point}}$, find its coordinates after rotating it by ${{angle}}°$ about the point
-  ${{centre}}$.
+  ${{centre}}$ (a positive angle turns counter-clockwise).
 
   Write the point as `[x, y]`; exact values such as `2 - sqrt(2)` are welcome.
 params:

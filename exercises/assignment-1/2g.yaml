@@ -29,16 +29,16 @@ answer:
           text: a rotation about the origin
           feedback: A rotation's upper-left block is [[cos θ, −sin θ], [sin θ, cos θ]].
         - id: rigid
-          text: a rotation followed by a translation
-          feedback: That needs a rotation block and a nonzero last column.
+          text: a rotation by a nonzero angle followed by a translation
+          feedback: That needs a rotation block other than the identity and a nonzero last column.
         - id: identity
           text: nothing (the identity)
           feedback: The identity has ones on the diagonal and nothing else.
         - id: affine
-          text: a general affine transform (shear or non-uniform mix)
+          text: a shear, or another affine map that is no single translation, scaling or rotation
           feedback: Look for a pattern first; this matrix is one of the elementary transforms.
         - id: projective
-          text: a projective transform
+          text: a projective transform whose last row is not (0, 0, 1)
           feedback: A projective transform changes the last row from (0, 0, 1).
     parameters:
       type: vector

@@ -7,7 +7,8 @@ prompt: |
   Let $M = {{M}}$ (in the printed assignment, the matrix of 2f). What transformation matrix
   reverses its effect?
 
-  Write the 3x3 matrix as a list of rows, e.g. `[[a, b, c], [d, e, f], [g, h, i]]`.
+  Write the 3x3 matrix as a list of rows, e.g. `[[a, b, c], [d, e, f], [g, h, i]]`, with its
+  bottom-right entry 1.
 params:
   M: [[3, 0, 0], [0, 2, 0], [0, 0, 1]]
 answer:

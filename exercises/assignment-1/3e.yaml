@@ -8,7 +8,8 @@ prompt: |
   direction, and the optical centre of the camera is translated by $(u_0, v_0) = ({{u0}}, {{v0}})$
   pixels. Write the transformation matrix that converts camera coordinates to image coordinates.
 
-  Write the 3x3 matrix as a list of rows; use `k_u` and `k_v` (or `ku`, `kv`).
+  Write the 3x3 matrix as a list of rows, with its bottom-right entry 1; use `k_u` and `k_v`
+  (or `ku`, `kv`).
 symbols:
   k_u: []
   k_v: []

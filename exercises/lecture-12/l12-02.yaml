@@ -4,10 +4,10 @@ topic: 3D transformations
 points: 2
 kind: scaling_3d
 prompt: |
-  A point is scaled about the origin by $(S_x, S_y, S_z) = {{s}}$. In homogeneous
-  coordinates write
+  A point $(x_1, y_1, z_1)$ is scaled about the origin by $(S_x, S_y, S_z) = {{s}}$ to
+  $(x_2, y_2, z_2)$. In homogeneous coordinates write
 
-  - `matrix`: the $4 \times 4$ scaling matrix $S$;
+  - `matrix`: the $4 \times 4$ scaling matrix $S$, with $(x_2, y_2, z_2, 1)^T = S\,(x_1, y_1, z_1, 1)^T$;
   - `inverse`: its inverse $S^{-1}$, which undoes the scaling ($S^{-1} S = I$).
 
   Write each as a list of rows; fractions such as `1/4` are welcome.

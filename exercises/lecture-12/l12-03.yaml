@@ -7,7 +7,7 @@ prompt: |
   A point is rotated about the $z$ axis by $\theta = {{angle}}°$, counter-clockwise (looking down the
   $z$ axis towards the origin, $x$ turns towards $y$). In homogeneous coordinates write
 
-  - `matrix`: the $4 \times 4$ rotation matrix $R_\theta$;
+  - `matrix`: the $4 \times 4$ rotation matrix $R_\theta$, with last row $(0, 0, 0, 1)$;
   - `inverse`: $R_\theta^{-1}$. (The lecture's shortcut: a rotation is orthonormal, so its
     inverse is its transpose.)
 

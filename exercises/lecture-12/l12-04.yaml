@@ -7,7 +7,7 @@ prompt: |
   Rotate about the $y$ axis by $\beta = {{angle}}°$, counter-clockwise looking down the $y$ axis towards
   the origin (so $z$ turns towards $x$). In homogeneous coordinates write
 
-  - `matrix`: the $4 \times 4$ rotation matrix $R_\beta$;
+  - `matrix`: the $4 \times 4$ rotation matrix $R_\beta$, with last row $(0, 0, 0, 1)$;
   - `inverse`: its inverse.
 
   Write each as a list of rows; exact entries such as `sqrt(2)/2` are welcome.

@@ -17,7 +17,7 @@ answer:
       label: is A orthonormal?
       options:
         - {id: "yes", text: "Yes.", feedback: "Row 1 · row 1 = 1 + k², not 1, and row 1 · row 2 = k, not 0 (k the entry above the diagonal)."}
-        - {id: "no", text: "No: its rows are neither of unit length nor perpendicular.", feedback: "Row 1 · row 1 = 1 + k² (k the entry above the diagonal), not 1."}
+        - {id: "no", text: "No: row 1 is neither of unit length nor perpendicular to row 2.", feedback: "Row 1 · row 1 = 1 + k² (k the entry above the diagonal), not 1."}
     inverse: {type: matrix, label: A⁻¹}
 mistakes:
   - name: transpose_as_inverse
