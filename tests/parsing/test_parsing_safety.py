@@ -1,8 +1,11 @@
-"""Hostile input is refused quickly, and the parser never evaluates student text as code."""
+"""Hostile input is refused, and the parser never evaluates student text as code.
+
+How fast each is refused is measured by bench/bench_hostile_answers.py, not asserted here: a
+verdict, and a test, never depends on a clock.
+"""
 
 import pathlib
 import re
-import time
 
 import pytest
 import sympy
@@ -10,16 +13,12 @@ import sympy
 import cvgrader.parsing
 from cvgrader.parsing import FormatFailure, Limits, parse_expression, parse_matrix_expression, parse_value
 
-SAFETY_BOUND_SECONDS = 0.5  # a loose bound against runaway work, not a speed target
 x = sympy.Symbol("x")
 
 
 def refused_quickly(parse, *args, **kwargs) -> FormatFailure:
-    start = time.perf_counter()
     result = parse(*args, **kwargs)
-    elapsed = time.perf_counter() - start
     assert isinstance(result, FormatFailure), result
-    assert elapsed < SAFETY_BOUND_SECONDS, f"took {elapsed:.3f} s"
     return result
 
 

@@ -1,6 +1,7 @@
 """Allow-list parsing of student answers into exact SymPy values, without ever evaluating code."""
 
-from .expression import Value, parse_expression, parse_value
+from . import evaluate
+from .expression import Value, describe_raw, parse_expression, parse_value
 from .failure import FormatFailure
 from .limits import DEFAULT_LIMITS, Limits
 from .products import degrees_argument, parse_matrix_expression
@@ -11,6 +12,8 @@ __all__ = [
     "Limits",
     "Value",
     "degrees_argument",
+    "describe_raw",
+    "evaluate",
     "parse_expression",
     "parse_matrix_expression",
     "parse_value",

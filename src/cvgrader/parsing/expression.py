@@ -7,8 +7,11 @@ from collections.abc import Mapping, Sequence
 from types import MappingProxyType
 from typing import TypeAlias
 
+import mpmath
 import sympy
 
+from . import evaluate
+from .evaluate import MAX_TRIG_ARGUMENT
 from .failure import FormatFailure, Refused
 from .limits import DEFAULT_LIMITS, Limits
 from .parser import NameKind, Operand, parse
@@ -26,6 +29,10 @@ FUNCTIONS = MappingProxyType({
 })
 CONSTANTS = MappingProxyType({"pi": sympy.pi, "π": sympy.pi})
 _UNDEFINED = (sympy.zoo, sympy.nan, sympy.oo, -sympy.oo)
+_TRIGONOMETRY = frozenset({"sin", "cos", "tan"})
+_NOT_REAL_EXAMPLE = ("A square root or log of a negative number, or a fractional power of one such as "
+                     "(-8)^(1/3) (read as the principal, complex root), is not real. For the real cube root "
+                     "of -8 write -8^(1/3).")
 _DIGITS_PER_BIT = math.log10(2)
 _MATRIX_EXAMPLE = "Write a vector as [1, 2] and a matrix as [[1, 0], [0, 1]]."
 
@@ -39,6 +46,7 @@ class ScalarAlgebra:
         self.text = text
         self.symbols = symbols
         self.limits = limits
+        self.memo = evaluate.Memo()  # constants checked so far, so each subtree is evaluated once
 
     def fail(self, message: str, offset: int | None, example: str | None = None) -> Refused:
         return Refused(FormatFailure(message, self.text, offset, example))
@@ -79,7 +87,13 @@ class ScalarAlgebra:
         argument = self.scalar(args[0], f"take {spelling} of")
         if name == "sqrt":
             self.check_root_base(argument, args[0])
-        return sympy_call(self, FUNCTIONS[name], argument)
+        if name in _TRIGONOMETRY and argument.is_number:
+            # SymPy's own evaluation of trigonometry raises its precision with the argument's size.
+            size = self.settled(argument, args[0])
+            if abs(size) > MAX_TRIG_ARGUMENT:
+                raise self.fail(f"The angle {self.quote(args[0])} is too large to check: simplify it to "
+                                f"one between -{MAX_TRIG_ARGUMENT:,} and {MAX_TRIG_ARGUMENT:,}.", args[0].start)
+        return self.checked(sympy_call(self, FUNCTIONS[name], argument), start, end)
 
     def negate(self, operand: Operand) -> object:
         return -self.scalar(operand, "negate")
@@ -87,22 +101,52 @@ class ScalarAlgebra:
     def binary(self, op: str, left: Operand, right: Operand, op_offset: int) -> object:
         doing = {"+": "add", "-": "subtract", "*": "multiply", "/": "divide"}[op]
         a, b = self.scalar(left, doing), self.scalar(right, doing)
-        if op == "+":
-            return a + b
-        if op == "-":
-            return a - b
-        if op == "/" and b.is_zero:
+        if op == "/" and self.is_zero(b, right):
             raise self.fail("You divided by zero.", op_offset)
-        result = sympy_call(self, (lambda p, q: p * q) if op == "*" else (lambda p, q: p / q), a, b)
-        # SymPy merges sqrt(a)*sqrt(b) into sqrt(a*b) and factors it, so radicands must stay small.
-        for factor in sympy.Mul.make_args(result):
-            if isinstance(factor, sympy.Pow) and not factor.exp.is_Integer:
-                self.check_root_base(factor.base, right)
-        return result
+        build = {"+": lambda p, q: p + q, "-": lambda p, q: p - q, "*": lambda p, q: p * q,
+                 "/": lambda p, q: p / q}[op]
+        result = sympy_call(self, build, a, b)
+        if op in "*/":
+            # SymPy merges sqrt(a)*sqrt(b) into sqrt(a*b) and factors it, so radicands must stay small.
+            for factor in sympy.Mul.make_args(result):
+                if isinstance(factor, sympy.Pow) and not factor.exp.is_Integer:
+                    self.check_root_base(factor.base, right)
+        return self.checked(result, left.start, right.end)
 
     def power(self, base: Operand, exponent: Operand) -> object:
-        return checked_power(self, base, self.scalar(base, "raise to a power"),
-                             exponent, self.scalar(exponent, "use as a power"))
+        value = checked_power(self, base, self.scalar(base, "raise to a power"),
+                              exponent, self.scalar(exponent, "use as a power"))
+        return self.checked(value, base.start, exponent.end)
+
+    def is_zero(self, value: sympy.Expr, where: Operand) -> bool:
+        """Whether a divisor is zero: exactly, or (a constant) numerically at both precisions."""
+        if value == 0 or not value.is_number or value.is_Rational:
+            return value == 0
+        return self.settled(value, where) == 0
+
+    def settled(self, value: sympy.Expr, where: Operand):
+        """The number a constant stands for; raises Refused if it cannot be computed or is not real."""
+        return self.checked_number(value, where.start, where.end)
+
+    def checked(self, value: sympy.Expr, start: int, end: int) -> sympy.Expr:
+        """Value itself, once a constant has been shown real, defined and small enough to check."""
+        if value.is_number and not value.is_Rational:
+            self.checked_number(value, start, end)
+        return value
+
+    def checked_number(self, value: sympy.Expr, start: int, end: int):
+        quoted = self.text[start:end].strip()
+        if len(quoted) > 40:
+            quoted = quoted[:39] + "…"
+        try:
+            number = evaluate.settle(value, memo=self.memo)
+        except evaluate.NotComputable as problem:
+            message, example = _not_computable(problem, quoted)
+            raise self.fail(message, start, example) from None
+        if not evaluate.is_real(number):
+            raise self.fail(f"The value of {quoted} is not a real number (it is {_complex_text(number)}); "
+                            "answers here are real numbers.", start, _NOT_REAL_EXAMPLE)
+        return number
 
     def check_root_base(self, base: sympy.Expr, where: Operand) -> None:
         """Refuse roots of big exact numbers: SymPy factors them, which is slow (and can fail)."""
@@ -132,12 +176,15 @@ def checked_power(algebra: ScalarAlgebra, base_operand: Operand, base: sympy.Exp
     limits = algebra.limits
     too_big = (f"You raised {algebra.quote(base_operand)} to the power {algebra.quote(exponent_operand)}, "
                f"which is too large; powers can be at most {limits.max_exponent}.")
+    if base.has(*_UNDEFINED) or exponent.has(*_UNDEFINED):
+        raise algebra.fail("Your answer is undefined: it divides by zero or takes the log of zero.",
+                           exponent_operand.start)
     trivial_base = base in (sympy.S.Zero, sympy.S.One, sympy.S.NegativeOne)
     # A symbolic exponent such as 10^10 x becomes huge as soon as x is given a value.
     if not trivial_base and any(abs(r) > limits.max_exponent for r in exponent.atoms(sympy.Rational)):
         raise algebra.fail(too_big, exponent_operand.start)
     if not trivial_base and exponent.is_number:
-        size = abs(exponent) if exponent.is_Rational else abs(exponent.evalf(15))
+        size = abs(exponent) if exponent.is_Rational else abs(algebra.settled(exponent, exponent_operand))
         if size > limits.max_exponent:
             raise algebra.fail(too_big, exponent_operand.start)
         if exponent.is_Rational:
@@ -160,12 +207,33 @@ def checked_power(algebra: ScalarAlgebra, base_operand: Operand, base: sympy.Exp
 
 
 def sympy_call(algebra: ScalarAlgebra, build, *args: sympy.Expr) -> sympy.Expr:
-    """Build a SymPy value, turning SymPy's own arithmetic errors on odd numbers into a refusal."""
+    """Build a SymPy value, turning any error SymPy raises on odd numbers into a refusal."""
     try:
         return build(*args)
-    except (ValueError, ArithmeticError) as error:  # e.g. SymPy's factor cache on some big radicands
+    # SymPy's automatic evaluation raises many kinds of error on odd inputs (its factor cache on some
+    # big radicands, a failed comparison inside atan(tan(x))); whatever it is, the answer is refused.
+    except Exception as error:  # noqa: BLE001
         raise algebra.fail("Your answer could not be computed exactly; try writing it more simply.",
                            None) from error
+
+
+def _not_computable(problem: evaluate.NotComputable, quoted: str) -> tuple[str, str | None]:
+    """A message and an example for a constant that the evaluator would not compute."""
+    if isinstance(problem, evaluate.Undefined):
+        return (f"Your answer is undefined at {quoted}: it divides by zero, takes the log of zero or inverts "
+                "something that has no inverse.", None)
+    if isinstance(problem, evaluate.Imprecise):
+        return (f"The value of {quoted} cannot be computed reliably, because large terms in it cancel: "
+                "simplify it.", None)
+    return (f"The value of {quoted} is too large to check: simplify it.",
+            "Numbers, and arguments of exp, sin, cos and tan, must stay moderate, e.g. below 10^300.")
+
+
+def _complex_text(number) -> str:
+    real, imag = (mpmath.nstr(part, 4, strip_zeros=True).removesuffix(".0") for part in (number.real, number.imag))
+    if real == "0":
+        return f"{imag}i"
+    return f"{real} + {imag}i" if not imag.startswith("-") else f"{real} - {imag[1:]}i"
 
 
 def _digits(number: sympy.Rational) -> float:
@@ -202,6 +270,34 @@ def check_defined(algebra: ScalarAlgebra, value: object) -> None:
         elif any(_digits(r) > algebra.limits.max_power_digits for r in entry.atoms(sympy.Rational)):
             raise algebra.fail(f"Your answer contains a number with more than "
                                f"{algebra.limits.max_power_digits} digits.", None)
+        elif getattr(entry, "is_Matrix", False):
+            continue  # matrix expressions are evaluated where their symbols get values
+        elif entry.is_number:
+            algebra.checked_number(entry, 0, len(algebra.text))
+        else:
+            check_computable(algebra, entry)
+
+
+# Where a symbolic answer is tried once while it is read; any value would do, one that is no
+# special point of the usual functions is best.
+_PROBE = 0.7548776662466927
+
+
+def check_computable(algebra: ScalarAlgebra, entry: sympy.Expr) -> None:
+    """Refuse a symbolic value that the evaluator could not compute at any point, or only beyond its bounds.
+
+    A value undefined at the probe (1/(x - 0.75...)) is left to be graded: elsewhere it is defined.
+    """
+    point = {symbol: _PROBE for symbol in entry.free_symbols}
+    try:
+        evaluate.settle(entry, point)
+    except (evaluate.TooLarge, evaluate.TooMuchWork):
+        raise algebra.fail("Your answer is too large to check: simplify it.", None,
+                           "Numbers, powers and arguments of exp, sin, cos and tan must stay moderate.") from None
+    except evaluate.Unsupported:
+        raise algebra.fail("Your answer could not be computed; try writing it more simply.", None) from None
+    except evaluate.NotComputable:
+        pass
 
 
 def _parse_text(text: str, symbols: Mapping[str, sympy.Symbol], limits: Limits) -> Value:
@@ -236,7 +332,7 @@ def parse_value(raw: object, *, symbols: Mapping[str, sympy.Symbol] = NO_SYMBOLS
 
 
 def _from_yaml(raw: object, symbols: Mapping[str, sympy.Symbol], limits: Limits, depth: int) -> Value:
-    shown = _describe(raw)
+    shown = describe_raw(raw)
     if isinstance(raw, bool):  # before int: bool is a subclass of int
         raise Refused(FormatFailure(
             f"Your answer was read as the yes/no value {str(raw).lower()}, not as a number.", shown, None,
@@ -266,13 +362,17 @@ def _from_yaml(raw: object, symbols: Mapping[str, sympy.Symbol], limits: Limits,
 
 def _from_yaml_list(raw: list | tuple, symbols: Mapping[str, sympy.Symbol], limits: Limits,
                     depth: int) -> tuple:
-    shown = _describe(raw)
+    shown = describe_raw(raw)
     if depth >= 2:  # checked before looking inside, so a 10,000-deep list costs nothing
         raise Refused(FormatFailure("Your lists are nested too deeply; a matrix is a list of rows.",
                                     shown, None, _MATRIX_EXAMPLE))
     if not raw:
         raise Refused(FormatFailure("Your list is empty.", shown, None, _MATRIX_EXAMPLE))
-    # Counted before any entry is parsed, so a huge list costs nothing.
+    # Counted before any entry is parsed, and only from the lengths of at most max_elements rows, so
+    # a huge list costs nothing.
+    if len(raw) > limits.max_elements:
+        raise Refused(FormatFailure(f"Your answer has more than {limits.max_elements} entries; the limit is "
+                                    f"{limits.max_elements}.", shown, None))
     count = sum(len(item) if isinstance(item, (list, tuple)) else 1 for item in raw)
     if count > limits.max_elements:
         raise Refused(FormatFailure(f"Your answer has {count} entries; the limit is {limits.max_elements}.",
@@ -298,10 +398,14 @@ def _count_entries(value: Value) -> int:
     return sum(_count_entries(v) for v in value) if isinstance(value, tuple) else 1
 
 
-def _describe(raw: object) -> str:
-    """A short printable rendering of a YAML value for FormatFailure.text (never huge)."""
+def describe_raw(raw: object) -> str:
+    """A short printable rendering of a YAML value for FormatFailure.text: never huge, and never the
+    repr of a nested list (which recurses as deep as the list does)."""
     if isinstance(raw, (list, tuple, dict)):
         return f"<a {type(raw).__name__} with {len(raw)} {'entry' if len(raw) == 1 else 'entries'}>"
     if isinstance(raw, int) and not isinstance(raw, bool) and abs(raw) >= 10**50:
         return f"<a {raw.bit_length()}-bit integer>"
-    return str(raw)[:200]
+    try:
+        return str(raw)[:200]
+    except Exception:  # noqa: BLE001 - an object whose str() fails is described by its type alone
+        return f"<a {type(raw).__name__}>"
