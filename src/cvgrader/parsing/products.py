@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import inspect
+import math
 from collections.abc import Callable, Mapping
 from types import MappingProxyType
 
 import sympy
 
+from . import evaluate
 from .expression import CONSTANTS, FUNCTIONS, NO_SYMBOLS, ScalarAlgebra, check_defined
 from .failure import FormatFailure, Refused
 from .limits import DEFAULT_LIMITS, Limits
@@ -17,6 +19,9 @@ MatrixFunction = Callable[..., sympy.ImmutableMatrix]
 _NO_FUNCTIONS: Mapping[str, MatrixFunction] = MappingProxyType({})
 _MATRIX_BUILTINS = ("inv", "transpose")
 _EXACT_INVERSE_MAX_SIZE = 4  # larger concrete inverses stay unevaluated: their entries can explode
+_CHEAP_NODES = 40  # the largest entry (in expression nodes) an exact product of concrete matrices may have
+_CHEAP_INVERSE_NODES = 8  # the largest entry of a concrete non-rational matrix inverted exactly
+_DIGITS_PER_BIT = math.log10(2)
 
 
 def degrees_argument(angle: sympy.Expr | int) -> sympy.Expr:
@@ -34,6 +39,95 @@ def degrees_argument(angle: sympy.Expr | int) -> sympy.Expr:
 
 def _is_matrix(value: object) -> bool:
     return bool(getattr(value, "is_Matrix", False))
+
+
+def _explicit(value: object) -> bool:
+    return isinstance(value, sympy.MatrixBase)
+
+
+def _holds_explicit(value: object) -> bool:
+    """Whether a matrix expression has a concrete matrix inside it (T(1, 2) R, but not T R)."""
+    stack = [value]
+    while stack:
+        node = stack.pop()
+        if _explicit(node):
+            return True
+        stack.extend(arg for arg in node.args if _is_matrix(arg))
+    return False
+
+
+def _lazy(value: object) -> bool:
+    """A matrix expression that holds a concrete matrix unevaluated.
+
+    SymPy's own operators on such an expression call doit(), which multiplies the concrete
+    matrices out: R(1)^64 eight times over has entries of millions of terms. So these are combined
+    only by building nodes (MatMul, MatAdd, MatPow, Inverse, Transpose), and evaluated numerically.
+    """
+    return not _explicit(value) and _holds_explicit(value)
+
+
+def _nodes(entry: sympy.Basic, limit: int) -> int:
+    """The number of nodes of an expression, counting no further than limit + 1."""
+    count = 0
+    for _ in sympy.preorder_traversal(entry):
+        count += 1
+        if count > limit:
+            break
+    return count
+
+
+def _rational_digits(matrix: sympy.MatrixBase) -> float | None:
+    """The most digits of an entry's numerator or denominator, or None if some entry is not a Rational."""
+    if not all(entry.is_Rational for entry in matrix):
+        return None
+    return max(max(abs(entry.p).bit_length(), entry.q.bit_length()) for entry in matrix) * _DIGITS_PER_BIT
+
+
+def _cheap_product(a: sympy.MatrixBase, b: sympy.MatrixBase, limits: Limits) -> bool:
+    """Whether the exact product's entries stay small: few digits, or few nodes."""
+    a_digits, b_digits = _rational_digits(a), _rational_digits(b)
+    if a_digits is not None and b_digits is not None:
+        return 2 * (a_digits + b_digits) + 2 <= limits.max_power_digits  # the sum of products has a common denominator
+    a_sizes = [[_nodes(a[i, k], _CHEAP_NODES) for k in range(a.cols)] for i in range(a.rows)]
+    b_sizes = [[_nodes(b[k, j], _CHEAP_NODES) for j in range(b.cols)] for k in range(b.rows)]
+    for i in range(a.rows):
+        for j in range(b.cols):
+            size = sum(a_sizes[i][k] + b_sizes[k][j] + 1 for k in range(a.cols) if a[i, k] != 0 and b[k, j] != 0)
+            if size > _CHEAP_NODES:
+                return False
+    return True
+
+
+def _cheap_inverse(matrix: sympy.MatrixBase, limits: Limits) -> bool:
+    digits = _rational_digits(matrix)
+    if digits is not None:
+        return 2 * matrix.rows * digits <= limits.max_power_digits
+    return matrix.rows <= 3 and all(_nodes(entry, _CHEAP_INVERSE_NODES) <= _CHEAP_INVERSE_NODES for entry in matrix)
+
+
+def _multiply(a: object, b: object, limits: Limits) -> object:
+    """The product a·b: exact where that stays cheap, otherwise a MatMul node left unevaluated."""
+    if _explicit(a) and _explicit(b):
+        return a * b if _cheap_product(a, b, limits) else sympy.MatMul(a, b)
+    if _lazy(a) or _lazy(b):
+        return sympy.MatMul(a, b)
+    return a * b
+
+
+def _explicit_power(matrix: sympy.MatrixBase, n: int, limits: Limits) -> object:
+    """matrix^n (n ≥ 2) by squaring, exact while each product stays cheap, otherwise left as MatPow."""
+    result, square, k = None, matrix, n
+    while k:
+        if k & 1:
+            if result is not None and not _cheap_product(result, square, limits):
+                return sympy.MatPow(matrix, n)
+            result = square if result is None else result * square
+        k >>= 1
+        if k:
+            if not _cheap_product(square, square, limits):
+                return sympy.MatPow(matrix, n)
+            square = square * square
+    return result
 
 
 def _shape(value: sympy.MatrixExpr) -> str:
@@ -82,7 +176,7 @@ class MatrixAlgebra(ScalarAlgebra):
         if name in _MATRIX_BUILTINS:
             if len(args) != 1 or not _is_matrix(args[0].value):
                 raise self.fail(f"'{spelling}' takes one matrix.", start, f"{spelling}(R)")
-            return self.inverse(args[0]) if name == "inv" else args[0].value.T
+            return self.inverse(args[0]) if name == "inv" else self.transpose(args[0])
         return super().call(name, spelling, args, start, end)
 
     def construct(self, name: str, spelling: str, args: list[Operand], start: int) -> sympy.ImmutableMatrix:
@@ -107,16 +201,38 @@ class MatrixAlgebra(ScalarAlgebra):
         if rows != cols:
             raise self.fail(f"Only square matrices have an inverse, but {self.describe(operand)} is not square.",
                             operand.start)
-        if isinstance(value, sympy.ImmutableMatrix):
-            if value.det().is_zero:
-                raise self.fail(f"The matrix {self.quote(operand)} has no inverse (its determinant is 0).",
-                                operand.start)
-            if rows > _EXACT_INVERSE_MAX_SIZE:
-                return sympy.Inverse(value)
-        return value.I
+        if not _explicit(value):
+            return sympy.Inverse(value) if _holds_explicit(value) else value.I
+        self.check_invertible(operand)
+        if rows <= _EXACT_INVERSE_MAX_SIZE and _cheap_inverse(value, self.limits):
+            return value.inv()
+        return sympy.Inverse(value)
+
+    def check_invertible(self, operand: Operand) -> None:
+        """Refuse a concrete matrix that has no inverse: decided exactly, or numerically at two precisions."""
+        value = operand.value
+        no_inverse = f"The matrix {self.quote(operand)} has no inverse (its determinant is 0)."
+        if all(entry.is_Rational for entry in value):
+            if value.det() == 0:
+                raise self.fail(no_inverse, operand.start)
+            return
+        if value.free_symbols:
+            if _cheap_inverse(value, self.limits) and value.det() == 0:
+                raise self.fail(no_inverse, operand.start)
+            return  # a matrix singular only for some values of a symbol is tried at random points
+        try:
+            evaluate.settle(sympy.Inverse(value))
+        except evaluate.Undefined:
+            raise self.fail(no_inverse, operand.start) from None
+        except evaluate.NotComputable:
+            raise self.fail(f"The inverse of {self.quote(operand)} is too large to check: simplify it.",
+                            operand.start) from None
 
     def negate(self, operand: Operand) -> object:
-        return -operand.value if _is_matrix(operand.value) else super().negate(operand)
+        value = operand.value
+        if not _is_matrix(value):
+            return super().negate(operand)
+        return sympy.MatMul(-1, value) if _lazy(value) else -value
 
     def binary(self, op: str, left: Operand, right: Operand, op_offset: int) -> object:
         a, b = left.value, right.value
@@ -130,20 +246,22 @@ class MatrixAlgebra(ScalarAlgebra):
             if a.shape != b.shape:
                 raise self.fail(f"You cannot add or subtract {self.describe(left)} and {self.describe(right)}: "
                                 "their shapes differ.", op_offset)
+            if _lazy(a) or _lazy(b):
+                return sympy.MatAdd(a, b if op == "+" else sympy.MatMul(-1, b))
             return a + b if op == "+" else a - b
         if op == "/":
             if _is_matrix(b):
                 raise self.fail(f"You cannot divide by the matrix {self.quote(right)}.", op_offset,
                                 f"Multiply by its inverse: inv({self.quote(right)}) or {self.quote(right)}^-1.")
-            if b.is_zero:
+            if self.is_zero(b, right):
                 raise self.fail("You divided by zero.", op_offset)
-            return a / b
+            return sympy.MatMul(1 / b, a) if _lazy(a) else a / b
         if _is_matrix(a) and _is_matrix(b) and a.shape[1] != b.shape[0]:
             raise self.fail(
                 f"You multiplied {self.describe(left)} by {self.describe(right)}; these shapes do not fit, "
                 "because the first needs as many columns as the second has rows.", op_offset,
                 "Check the order of the factors.")
-        return a * b
+        return _multiply(a, b, self.limits)
 
     def power(self, base: Operand, exponent: Operand) -> object:
         if _is_matrix(exponent.value):
@@ -167,15 +285,15 @@ class MatrixAlgebra(ScalarAlgebra):
             return value
         if power == 0:
             return sympy.Identity(rows)
-        # Concrete numeric powers are cheap; symbolic entries could grow exponentially, so keep MatPow.
-        if isinstance(value, sympy.ImmutableMatrix) and all(entry.is_number for entry in value):
-            return value ** abs(power)
+        if _explicit(value):
+            return _explicit_power(value, int(abs(power)), self.limits)
+        # Symbolic entries could grow exponentially, and SymPy would multiply a held product out.
         return sympy.MatPow(value, abs(power))
 
     def transpose(self, operand: Operand) -> object:
         if not _is_matrix(operand.value):
             return super().transpose(operand)
-        return operand.value.T
+        return sympy.Transpose(operand.value) if _lazy(operand.value) else operand.value.T
 
     def degrees(self, operand: Operand) -> object:
         if _is_matrix(operand.value):
