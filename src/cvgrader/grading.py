@@ -6,7 +6,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from .answers import ANSWER_TYPES, Context
-from .answers.base import invalid
+from .answers.base import Undecided, invalid
 from .engine import Solution, part_of, solve
 from .model import Exercise, Reveal
 from .parsing import FormatFailure
@@ -50,8 +50,14 @@ def right_for(exercise: Exercise, raw: Any, solution: Solution) -> bool:
         expected = solution.part(name)
         context = Context.for_part(exercise, name, expected)
         value = answer_type.read(part_raw, context)
-        if isinstance(value, FormatFailure) or not answer_type.match(value, expected, context).equal:
+        if isinstance(value, FormatFailure):
             return False
+        try:
+            if not answer_type.match(value, expected, context).equal:
+                return False
+        except Undecided:
+            return False  # not known to be right for that variant: nothing to note
+
     return True
 
 
@@ -111,6 +117,8 @@ def _item(exercise: Exercise, parts: tuple[PartResult, ...]) -> ItemResult:
         status = Status.MISSING
     elif Status.MANUAL in statuses and statuses <= {Status.MANUAL, Status.CORRECT}:
         status = Status.MANUAL
+    elif Status.UNDECIDED in statuses:
+        status = Status.UNDECIDED  # a person has to look before the item's score means anything
     elif score > 0:
         status = Status.PARTIAL
     elif statuses <= {Status.INVALID, Status.MISSING}:

@@ -20,6 +20,7 @@ class Status(Enum):
     MISSING = "missing"
     INVALID = "invalid"  # the answer could not be read; FormatFailure says why and where
     MANUAL = "manual"  # free text, recorded for a person to grade
+    UNDECIDED = "undecided"  # the checker could not decide within its bounds; a person looks at it
 
 
 @dataclass(frozen=True, slots=True)

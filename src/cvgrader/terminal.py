@@ -10,7 +10,7 @@ from .formatting import points
 from .results import GradedSubmission, Status
 
 STYLES = {Status.CORRECT: "green", Status.PARTIAL: "yellow", Status.INCORRECT: "red", Status.MISSING: "magenta",
-          Status.INVALID: "red", Status.MANUAL: "cyan"}
+          Status.INVALID: "red", Status.MANUAL: "cyan", Status.UNDECIDED: "blue"}
 
 
 def print_results(graded: GradedSubmission, console: Console) -> None:

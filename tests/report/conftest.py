@@ -11,6 +11,7 @@ import sympy
 from cvgrader.api import load_assignment
 from cvgrader.model import AnswerSpec, Exercise
 from cvgrader.parsing.failure import FormatFailure
+from cvgrader.answers.bounds import UNDECIDED_FEEDBACK
 from cvgrader.results import EntryVerdict, GradedSubmission, ItemResult, PartResult, Shown, Status, Verdict
 
 HOSTILE_NAME = "<script>alert(1)</script>"
@@ -92,6 +93,9 @@ def submission(exercises: dict[str, Exercise]) -> GradedSubmission:
               _part(ex["4g"], "use", "luminance", _choice("luminance"), None, Verdict(Status.CORRECT, 1.0, right)),
               _part(ex["4g"], "Y", 0.18, _shown(sympy.Rational(18, 100), "0.18", "0.18"), None,
                     Verdict(Status.INCORRECT, 0.0, "Y of (1, 0, 0) is its R weight, 0.17697: round it as 0.177."))),
+        _item(ex["1i"], Status.UNDECIDED, _part(
+            ex["1i"], None, ["exp(-x) + 9/5", "23/5"], None, None,
+            Verdict(Status.UNDECIDED, 0.0, UNDECIDED_FEEDBACK))),
     )
     return GradedSubmission(HOSTILE_NAME, "Assignment 1", items, ("These answers are for exercises this "
                                                                  "assignment does not have: 9z",))

@@ -33,7 +33,7 @@ def test_page_is_self_contained_html(rendered: str, parse) -> None:
 
 def test_header_sums_up(rendered: str, parse) -> None:
     header = text(parse, rendered[: rendered.index("</header>")])
-    assert "Assignment 1: feedback" in header and "Total: 4.67 / 13 points (36%)" in header
+    assert "Assignment 1: feedback" in header and "Total: 4.67 / 15 points (31%)" in header
     for count in ("Correct: 2", "Partly correct: 2", "Incorrect: 1", "Missing: 1", "Unreadable: 1",
                   "To be graded by hand: 1"):
         assert count in header
@@ -118,7 +118,7 @@ def test_free_text_keeps_its_lines(rendered: str, parse) -> None:
 
 def test_a_course_template_comes_first(tmp_path: Path, submission: GradedSubmission) -> None:
     (tmp_path / "report.html.j2").write_text("<p>{{ submission.student }} {{ items|length }}</p>")
-    assert render_html(submission, templates=tmp_path) == "<p>&lt;script&gt;alert(1)&lt;/script&gt; 8</p>"
+    assert render_html(submission, templates=tmp_path) == "<p>&lt;script&gt;alert(1)&lt;/script&gt; 9</p>"
     assert render_html(submission, templates=tmp_path / "absent").startswith("<!DOCTYPE html>")
 
 

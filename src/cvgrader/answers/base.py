@@ -11,6 +11,7 @@ from ..model import AnswerSpec, Exercise, Mistake, Tolerance
 from ..parsing import FormatFailure
 from ..registry import Registry
 from ..results import EntryVerdict, Shown, Status, Verdict
+from .bounds import UNDECIDED_FEEDBACK, Undecided
 
 
 @dataclass(frozen=True, slots=True)
@@ -74,7 +75,17 @@ class AnswerType:
         return "Your answer does not match the expected one."
 
     def grade(self, answer: Any, context: Context) -> Verdict:
-        """Right, one of the spec's mistakes, one of the generic mistakes, or wrong."""
+        """Right, one of the spec's mistakes, one of the generic mistakes, wrong, or undecided.
+
+        Undecided when a comparison could not be decided within its bounds (a comparator raised
+        Undecided), whether for the right answer or for a mistake that could earn credit.
+        """
+        try:
+            return self.graded(answer, context)
+        except Undecided as undecided:
+            return undecided_verdict(undecided)
+
+    def graded(self, answer: Any, context: Context) -> Verdict:
         match = self.match(answer, context.expected, context)
         if match.equal:
             return Verdict(Status.CORRECT, 1.0, RIGHT, entries=match.entries)
@@ -142,6 +153,11 @@ GENERIC: dict[str, Detector] = {detector.name: detector for detector in (
 )}
 
 
+def undecided_verdict(undecided: Undecided) -> Verdict:
+    """The verdict on an answer that a person has to check, saying why in the student's words."""
+    return Verdict(Status.UNDECIDED, 0.0, f"{UNDECIDED_FEEDBACK} (Why: {undecided.reason}.)")
+
+
 def invalid(failure: FormatFailure) -> Verdict:
     feedback = failure.message + (f" {failure.example}" if failure.example else "")
     return Verdict(Status.INVALID, 0.0, feedback, failure=failure)
@@ -156,5 +172,5 @@ def entries_feedback(entries: tuple[EntryVerdict, ...]) -> str:
     return f"Check {noun} {', '.join(names)}: {'it is' if len(names) == 1 else 'they are'} not right."
 
 
-__all__ = ["ANSWER_TYPES", "AnswerType", "Context", "Diagnosis", "GENERIC", "Match", "RIGHT", "answer_type",
-           "entries_feedback", "invalid"]
+__all__ = ["ANSWER_TYPES", "AnswerType", "Context", "Diagnosis", "GENERIC", "Match", "RIGHT", "Undecided",
+           "answer_type", "entries_feedback", "invalid", "undecided_verdict"]

@@ -24,6 +24,7 @@ STATUS_LABELS = {
     Status.MISSING: ("Missing", "–"),
     Status.INVALID: ("Unreadable", "!"),
     Status.MANUAL: ("To be graded by hand", "✎"),
+    Status.UNDECIDED: ("To be checked by a person", "?"),
 }
 
 
