@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from ..results import Status, Verdict
 from .base import AnswerType, Context, Match, answer_type
 from .numeric import read_shaped, same, scale_between
 
@@ -21,7 +22,7 @@ class _UpToScale(AnswerType):
         expected = context.expected
         if len(answer) != len(expected):
             return f"Your {self.what} has {len(answer)} entries; {len(expected)} are expected."
-        if all(same(entry, 0 * entry, context.tolerance) for entry in answer):
+        if all(entry == 0 for entry in answer):  # exactly: a tiny multiple is still a multiple
             return f"The zero vector is not a {self.what}: at least one entry must be nonzero."
         return f"Your {self.what} is not a multiple of the expected one: the ratios of its entries differ."
 
@@ -32,13 +33,11 @@ class HomogeneousAnswer(_UpToScale):
     what = "homogeneous point"
     example = "Write the point as [x, y, w], e.g. [2, 4, 2]."
 
-    def grade(self, answer: Any, context: Context):
-        verdict = super().grade(answer, context)
+    def graded(self, answer: Any, context: Context) -> Verdict:
+        verdict = super().graded(answer, context)
         other = context.sibling(context.spec.distinct_from) if context.spec.distinct_from and context.sibling else None
         if verdict.credit == 1 and isinstance(other, tuple) and len(other) == len(answer) \
                 and all(same(a, b, context.tolerance) for a, b in zip(answer, other)):
-            from ..results import Status, Verdict
-
             return Verdict(Status.INCORRECT, 0.0, "That is the same triple as your previous answer. Another "
                            "homogeneous form of the same point is any nonzero multiple other than 1, e.g. twice it.",
                            "same_representative")

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import random
 from typing import Any
 
+import mpmath
 import sympy
 
 from ..model import Tolerance
-from ..parsing import FormatFailure, parse_value
+from ..parsing import FormatFailure, evaluate, parse_value
 from ..results import EntryVerdict
 from . import tolerance as tol
 from .base import GENERIC, Context
@@ -40,36 +42,62 @@ def entrywise(answer: tuple, expected: tuple, tolerance: Tolerance) -> tuple[Ent
 
 
 def scale_between(answer: tuple, expected: tuple, tolerance: Tolerance) -> sympy.Expr | None:
-    """The nonzero k with answer = k·expected (entry by entry, within tolerance), or None."""
-    if len(answer) != len(expected):
+    """The nonzero real k with answer = k·expected (entry by entry, within tolerance), or None.
+
+    The test is relative to the answer's own size: answer/k is compared with expected under the
+    tolerance, so [1e-11, 1e-11, 1e-11] is a multiple of (1, 1, 1) like [1, 1, 1] is. Only an answer
+    whose entries are all exactly zero is the zero vector. Raises Undecided if an entry cannot be computed.
+    """
+    if len(answer) != len(expected) or all(a == 0 for a in answer):
         return None
-    values = [(tol.numeric(a), tol.numeric(e)) for a, e in zip(answer, expected)]
-    if any(a is None or e is None for a, e in values):
+    if any(a.free_symbols for a in answer) or any(e.free_symbols for e in expected):
         return _symbolic_scale(answer, expected, tolerance)
+    values = [(tol.answer_number(a), tol.numeric(e)) for a, e in zip(answer, expected)]
+    if any(e is None or not tol.is_real(a) for a, e in values):
+        return None  # an imaginary multiple of a point is not the point
     pivot = max(range(len(values)), key=lambda i: abs(values[i][1]))
     a_pivot, e_pivot = values[pivot]
-    if abs(e_pivot) == 0:
+    if e_pivot == 0 or a_pivot == 0:
         return None
     k = a_pivot / e_pivot
-    # Guard near zero: a vanishing multiple is the zero vector, which is no point or direction.
-    largest_answer = max(abs(a) for a, _ in values)
-    if abs(k) < 1e-12 or largest_answer < tolerance.absolute:
-        return None
-    scaled = Tolerance(tolerance.mode, tolerance.value, tolerance.absolute * max(1.0, abs(k)))
-    if all(tol.within(a, k * e, scaled) for a, e in values):
+    if all(tol.within(a / k, e, tolerance) for a, e in values):
         return answer[pivot] / expected[pivot]
     return None
 
 
 def _symbolic_scale(answer: tuple, expected: tuple, tolerance: Tolerance) -> sympy.Expr | None:
+    """The constant k with answer = k·expected where entries have symbols, tried at random points.
+
+    No cancel() or simplify(): on an answer such as (x + y + 1)^64 either expands without bound.
+    """
     pivot = next((i for i, e in enumerate(expected) if e != 0), None)
     if pivot is None or answer[pivot] == 0:
         return None
-    k = sympy.cancel(answer[pivot] / expected[pivot])
+    k = answer[pivot] / expected[pivot]
     if k.free_symbols:
-        return None  # a factor that varies with the symbols is a different formula, not a rescaling
+        value = _value_somewhere(k)
+        if value is None:
+            return None
+        # A factor that varies with the symbols is a different formula, not a rescaling.
+        if not same(k, sympy.Float(mpmath.nstr(value, evaluate.LOW_DPS), evaluate.LOW_DPS), tolerance):
+            return None
     if all(same(a, k * e, tolerance) for a, e in zip(answer, expected)):
         return k
+    return None
+
+
+def _value_somewhere(k: sympy.Expr):
+    """k at the first random point where it is real and nonzero (the points equivalence tries), or None."""
+    generator = random.Random(tol.SEED)
+    symbols = sorted(k.free_symbols, key=str)
+    for _ in range(tol.MAX_POINTS):
+        point = {symbol: generator.uniform(0.5, 1.5) for symbol in symbols}
+        try:
+            value = evaluate.settle(k, point)
+        except evaluate.NotComputable:
+            continue
+        if tol.is_real(value) and value != 0:
+            return value.real
     return None
 
 
@@ -98,8 +126,8 @@ def common_detectors(answer: tuple, expected: tuple, context: Context):
 
 def _rounded_too_coarsely(answer: tuple, expected: tuple, tolerance: Tolerance) -> bool:
     loose = Tolerance(tolerance.mode, 0.05, tolerance.absolute)
-    pairs = [(tol.numeric(a), tol.numeric(e)) for a, e in zip(answer, expected)]
-    if any(a is None or e is None for a, e in pairs):
+    pairs = [(tol.answer_number(a), tol.numeric(e)) for a, e in zip(answer, expected)]
+    if any(a is None or e is None or not tol.is_real(a) for a, e in pairs):
         return False
     if not all(tol.within(a, e, loose) for a, e in pairs):
         return False

@@ -1,54 +1,86 @@
-"""Numeric closeness under a tolerance, and equivalence of expressions with free symbols."""
+"""Numeric closeness under a tolerance, and equivalence of expressions, decided by counts of work, never time."""
 
 from __future__ import annotations
 
-import cmath
 import functools
 import math
 import random
-import time
 
 import mpmath
 import sympy
 
 from ..model import Tolerance, ToleranceMode
+from ..parsing import evaluate
+from ..parsing.evaluate import is_real
+from .bounds import Undecided
 
-# Expressions with free symbols are compared at random points; a fixed seed keeps a verdict
-# reproducible, and the budget keeps a pathological answer from stalling a whole class's run.
+# Expressions with free symbols are compared at seeded random points: a fixed number that must
+# agree, out of a fixed number tried, so a verdict is the same on every machine however loaded.
 RANDOM_POINTS = 6
-EQUIVALENCE_BUDGET_SECONDS = 0.5
-_PRECISION = 20  # digits; tolerances are far coarser, and more digits cost evalf time
+MAX_POINTS = 18
+MAX_EXPANDED_TERMS = 400  # the algebraic fallback expands only what stays this small
+SEED = 20261214
+
+__all__ = ["MAX_POINTS", "RANDOM_POINTS", "SEED", "Undecided", "answer_number", "close", "equivalent", "is_real",
+           "numeric", "rounded", "within"]
 
 
 @functools.lru_cache(maxsize=4096)
-def numeric(value: sympy.Expr) -> complex | None:
-    """A value as a complex number, or None if it has free symbols or is not finite.
+def numeric(value: sympy.Expr):
+    """The value of a trusted constant (a key, a mistake) as an mpf or mpc, or None if it has free
+    symbols or cannot be computed.
 
     Memoised: one grading asks for the same expected entries again for every detector it tries.
     """
-    if value.is_Rational:
-        # Most answers and keys are integers and fractions: no need for arbitrary-precision evalf.
-        return complex(value.p / value.q) if abs(value.p) < 10**300 and value.q < 10**300 else None
     if value.free_symbols:
         return None
     try:
-        number = complex(sympy.N(value, _PRECISION))
-    except (TypeError, ValueError):
+        return evaluate.settle(value)
+    except evaluate.Unsupported:
+        return _trusted_evalf(value)
+    except evaluate.NotComputable:
         return None
-    return number if math.isfinite(number.real) and math.isfinite(number.imag) else None
+
+
+@functools.lru_cache(maxsize=4096)
+def answer_number(value: sympy.Expr):
+    """The value of a constant built from a student's answer, as an mpf or mpc; None if it has free symbols.
+
+    Raises Undecided if it cannot be computed within the evaluator's bounds (parsing refuses most
+    such answers; a value derived from one, such as a ratio of two entries, may still be out of bounds).
+    """
+    if value.free_symbols:
+        return None
+    try:
+        return evaluate.settle(value)
+    except evaluate.NotComputable as problem:
+        raise Undecided(_reason(problem)) from None
+
+
+def _trusted_evalf(value: sympy.Expr, point: dict | None = None):
+    """SymPy's own evaluation, for keys with functions the evaluator does not know; never for answers."""
+    try:
+        number = sympy.N(value.xreplace(point) if point else value, evaluate.HIGH_DPS)
+        return mpmath.mpmathify(complex(number)) if not number.is_real else mpmath.mpf(float(number))
+    except (TypeError, ValueError, ArithmeticError):
+        return None
 
 
 def close(answer: sympy.Expr, expected: sympy.Expr, tolerance: Tolerance) -> bool:
-    """Whether a constant answer is within tolerance of a constant expected value."""
+    """Whether a constant answer is within tolerance of a constant expected value; raises Undecided."""
     if answer == expected:
         return True
-    a, e = numeric(answer), numeric(expected)
+    a, e = answer_number(answer), numeric(expected)
     if a is None or e is None:
         return False
     return within(a, e, tolerance)
 
 
-def within(a: complex, e: complex, tolerance: Tolerance) -> bool:
+def within(a, e, tolerance: Tolerance) -> bool:
+    """Whether a is within tolerance of e; a value that is not real is never within tolerance of a real one."""
+    if not is_real(a) or not is_real(e):
+        return False  # moduli of complex numbers are never compared: 30 + 1e-9i is not 30
+    a, e = a.real, e.real
     error = abs(a - e)
     if error <= tolerance.absolute:
         return True
@@ -61,38 +93,43 @@ def within(a: complex, e: complex, tolerance: Tolerance) -> bool:
     # significant figures: a half unit in the last significant place of the expected value
     if e == 0:
         return error <= tolerance.absolute
-    place = math.floor(math.log10(abs(e))) - int(tolerance.value) + 1
-    return error <= 0.5 * 10**place * (1 + 1e-9)
+    place = int(mpmath.floor(mpmath.log10(abs(e)))) - int(tolerance.value) + 1
+    return error <= 0.5 * mpmath.mpf(10) ** place * (1 + 1e-9)
 
 
 def equivalent(answer: sympy.Expr, expected: sympy.Expr, tolerance: Tolerance) -> bool:
-    """Equal as functions of their symbols: structurally, by expansion, or at every random point."""
+    """Whether two expressions are equal as functions of their symbols.
+
+    True when they agree at RANDOM_POINTS seeded random points (or, where too few points are in
+    both domains, when a bounded expansion of their difference is zero); False as soon as they
+    differ at a point. Raises Undecided when neither decides: an answer is never wrong for want
+    of a proof.
+    """
     if answer == expected:
         return True
     symbols = sorted(answer.free_symbols | expected.free_symbols, key=str)
     if not symbols:
         return close(answer, expected, tolerance)
-    deadline = time.perf_counter() + EQUIVALENCE_BUDGET_SECONDS
-    generator = random.Random(20261214)
-    agreed = tried = 0
+    generator = random.Random(SEED)
+    agreed = 0
     # Random points first: most wrong answers differ at the first one, and agreement at several
     # random points is what establishes equivalence of the functions that appear here.
-    while agreed < RANDOM_POINTS and tried < RANDOM_POINTS * 3 and time.perf_counter() < deadline:
-        tried += 1
+    for _ in range(MAX_POINTS):
         point = _random_point(symbols, generator)
-        a, e = _at(answer, point), _at(expected, point)
-        if a is None or e is None:
-            continue  # outside a domain (a log of a negative, a division by zero): try another point
+        e = _expected_at(expected, point)
+        if e is None:
+            continue  # outside the expected value's domain (a log of a negative): try another point
+        a = _answer_at(answer, point)
+        if a is None:
+            continue  # the answer cannot be computed here (a division by zero at this very point)
         if not within(a, e, tolerance):
             return False
         agreed += 1
-    if agreed == RANDOM_POINTS:
+        if agreed == RANDOM_POINTS:
+            return True
+    if _expands_to_zero(answer - expected):
         return True
-    # The points were inconclusive (out of budget, or outside the domain): fall back on algebra.
-    try:
-        return sympy.expand(answer - expected) == 0
-    except (TypeError, ValueError, RecursionError):
-        return False
+    raise Undecided("your expression could not be compared with the expected one at enough points")
 
 
 def _random_point(symbols: list[sympy.Symbol], generator: random.Random) -> dict[sympy.Symbol, float]:
@@ -101,57 +138,78 @@ def _random_point(symbols: list[sympy.Symbol], generator: random.Random) -> dict
     return {symbol: generator.uniform(0.5, 1.5) for symbol in symbols}
 
 
-_FLOAT_FUNCTIONS = {sympy.sin: cmath.sin, sympy.cos: cmath.cos, sympy.tan: cmath.tan, sympy.asin: cmath.asin,
-                    sympy.acos: cmath.acos, sympy.atan: cmath.atan, sympy.exp: cmath.exp, sympy.log: cmath.log,
-                    sympy.Abs: abs}
-
-
-def _at(expression: sympy.Expr, point: dict[sympy.Symbol, float]) -> complex | None:
-    """The value at a point in double precision: an order of magnitude cheaper than SymPy's evalf,
-    and at random points, away from cancellation, precise far beyond any tolerance."""
+def _expected_at(expected: sympy.Expr, point: dict[sympy.Symbol, float]):
     try:
-        value = _float_eval(expression, point)
-    except (TypeError, ValueError, ZeroDivisionError, OverflowError, KeyError):
-        value = None
-    if value is None:  # something the float walker does not know: let SymPy evaluate it
-        try:
-            with mpmath.workdps(_PRECISION):
-                return numeric(expression.xreplace({s: sympy.Float(v, _PRECISION) for s, v in point.items()}))
-        except (TypeError, ValueError, ZeroDivisionError, OverflowError):
-            return None
-    return value if cmath.isfinite(value) else None
+        value = evaluate.settle(expected, point)
+    except evaluate.Unsupported:
+        value = _trusted_evalf(expected, {symbol: sympy.Float(v, evaluate.HIGH_DPS) for symbol, v in point.items()})
+    except evaluate.NotComputable:
+        return None
+    return value if value is not None and is_real(value) else None
 
 
-def _float_eval(expression: sympy.Basic, point: dict[sympy.Symbol, float]) -> complex | None:
-    if expression.is_Symbol:
-        return complex(point[expression])
-    if expression.is_Rational:
-        return complex(expression.p / expression.q)
-    if expression.is_Number or expression.is_NumberSymbol:
-        return complex(expression)
-    if expression.is_Add or expression.is_Mul:
-        values = [_float_eval(arg, point) for arg in expression.args]
-        if None in values:
-            return None
-        result = values[0]
-        for value in values[1:]:
-            result = result + value if expression.is_Add else result * value
-        return result
-    if expression.is_Pow:
-        base, exponent = (_float_eval(arg, point) for arg in expression.args)
-        if base is None or exponent is None:
-            return None
-        return base**exponent
-    function = _FLOAT_FUNCTIONS.get(expression.func)
-    if function is not None and len(expression.args) == 1:
-        argument = _float_eval(expression.args[0], point)
-        return None if argument is None else complex(function(argument))
-    return None
+def _answer_at(answer: sympy.Expr, point: dict[sympy.Symbol, float]):
+    try:
+        return evaluate.settle(answer, point)
+    except evaluate.NotComputable:
+        return None
 
 
-def rounded(value: complex, sigfigs: int) -> float:
+def _expands_to_zero(difference: sympy.Expr) -> bool:
+    """Whether expand() makes the difference 0, tried only where the expansion stays small."""
+    if _expanded_terms(difference, MAX_EXPANDED_TERMS) > MAX_EXPANDED_TERMS:
+        return False
+    try:
+        return sympy.expand(difference) == 0
+    except Exception:  # noqa: BLE001 - whatever SymPy raises, the expansion decided nothing
+        return False
+
+
+def _expanded_terms(expr: sympy.Basic, limit: int) -> int:
+    """An upper estimate of the terms expand() gives, stopping once it passes limit.
+
+    Products multiply term counts and integer powers give multinomial counts, so (a + b + c)^64 is
+    known to be too large before it is expanded.
+    """
+    if expr.is_Add:
+        total = 0
+        for arg in expr.args:
+            total += _expanded_terms(arg, limit)
+            if total > limit:
+                return limit + 1
+        return total
+    if expr.is_Mul:
+        total = 1
+        for arg in expr.args:
+            total *= _expanded_terms(arg, limit)
+            if total > limit:
+                return limit + 1
+        return total
+    if expr.is_Pow:
+        base = _expanded_terms(expr.base, limit)
+        exponent = expr.exp
+        if exponent.is_Integer and base > 1:
+            n = abs(int(exponent))
+            terms = math.comb(base + n - 1, n) if n <= limit else limit + 1
+            return terms if terms <= limit else limit + 1
+        return 1 if _expanded_terms(exponent, limit) <= limit and base <= limit else limit + 1
+    for arg in expr.args:  # a function's argument is expanded too, but stays one term outside it
+        if _expanded_terms(arg, limit) > limit:
+            return limit + 1
+    return 1
+
+
+def _reason(problem: evaluate.NotComputable) -> str:
+    if isinstance(problem, evaluate.Imprecise):
+        return "part of your answer could not be computed reliably, because large terms in it cancel"
+    if isinstance(problem, evaluate.Undefined):
+        return "part of your answer is undefined"
+    return "part of your answer is too large to compute"
+
+
+def rounded(value, sigfigs: int) -> float:
     """The real part of value rounded to `sigfigs` significant figures."""
-    real = value.real
+    real = float(value.real)
     if real == 0:
         return 0.0
     return round(real, sigfigs - 1 - math.floor(math.log10(abs(real))))

@@ -8,11 +8,12 @@ from typing import Any
 import sympy
 
 from ..kinds.transform2d import ELEMENTARY, rotation, scaling, translation
-from ..parsing import FormatFailure, degrees_argument, parse_matrix_expression
+from ..parsing import FormatFailure, degrees_argument, describe_raw, evaluate, parse_matrix_expression
 from ..results import Shown
 from ..values import Factor, Product
 from . import tolerance as tol
 from .base import GENERIC, AnswerType, Context, Match, answer_type
+from .bounds import Undecided
 
 TRIALS = 3
 # Constructors a student may write; R takes degrees whether or not the student adds a ° sign.
@@ -67,13 +68,29 @@ def _concrete(symbol: sympy.MatrixSymbol, planar: bool, generator: random.Random
     return sympy.ImmutableMatrix(rows, cols, lambda i, j: ints())
 
 
-def _evaluate(expression: Any, values: dict[sympy.MatrixSymbol, sympy.ImmutableMatrix]) -> sympy.ImmutableMatrix | None:
-    try:
-        result = expression.xreplace(values) if values else expression
-        result = result.doit() if hasattr(result, "doit") else result
-        return sympy.ImmutableMatrix(result.as_explicit() if hasattr(result, "as_explicit") else result)
-    except (ValueError, TypeError, ArithmeticError, sympy.matrices.exceptions.NonInvertibleMatrixError):
-        return None
+def _trials(context: Context) -> list[dict[sympy.Basic, Any]]:
+    """The concrete values every comparison gives the symbols: the same on every call, seeded.
+
+    Matrix symbols get exact random transforms of their kind; the exercise's scalar symbols (R(θ))
+    get random numbers, as for expressions.
+    """
+    symbols = sorted(_symbols_of(context.expected).values(), key=str)
+    scalars = sorted({symbol for symbol in context.exercise.symbols.values()}, key=str)
+    planar = isinstance(context.expected, Product)
+    generator = random.Random(1214)
+    trials = []
+    for _ in range(TRIALS if symbols or scalars else 1):
+        values: dict[sympy.Basic, Any] = {symbol: _concrete(symbol, planar, generator) for symbol in symbols}
+        values.update({symbol: generator.uniform(0.5, 1.5) for symbol in scalars})
+        trials.append(values)
+    return trials
+
+
+def _value(expression: Any, values: dict[sympy.Basic, Any]):
+    """The numeric matrix expression stands for with these values; raises evaluate.NotComputable."""
+    matrices = {symbol: value for symbol, value in values.items() if isinstance(symbol, sympy.MatrixSymbol)}
+    point = {symbol: value for symbol, value in values.items() if not isinstance(symbol, sympy.MatrixSymbol)}
+    return evaluate.settle(expression, point, matrices=matrices)
 
 
 @answer_type
@@ -83,26 +100,51 @@ class TransformProductAnswer(AnswerType):
 
     def read(self, raw: Any, context: Context) -> Any:
         if not isinstance(raw, str):
-            return FormatFailure("Write the product as text, e.g. T R or T(1, 2) R(45).", str(raw), None, self.example)
+            return FormatFailure("Write the product as text, e.g. T R or T(1, 2) R(45).", describe_raw(raw), None,
+                                 self.example)
         # Constructors only where the answer is a product of 2D transforms; in Rᵀ(P − T), "R (" is
         # a product with a bracket, not a call.
         functions = FUNCTIONS if isinstance(context.expected, Product) else {}
-        return parse_matrix_expression(raw, matrices=_symbols_of(context.expected), functions=functions,
-                                       symbols=context.exercise.symbols)
+        value = parse_matrix_expression(raw, matrices=_symbols_of(context.expected), functions=functions,
+                                        symbols=context.exercise.symbols)
+        if isinstance(value, FormatFailure):
+            return value
+        # Tried once on the first concrete transforms, so that an answer too large to check is told
+        # so now, while the student can still simplify it.
+        try:
+            _value(value, _trials(context)[0])
+        except evaluate.TooLarge:
+            return FormatFailure("Your product is too large to check: simplify it.", raw, None,
+                                 "Combine repeated factors: R(1)^64 R(1)^64 is R(128).")
+        except evaluate.TooMuchWork:
+            return FormatFailure("Your product has too many factors to check: simplify it.", raw, None,
+                                 "Combine repeated factors: R(1)^64 R(1)^64 is R(128).")
+        except evaluate.Imprecise:
+            return FormatFailure("Your product cannot be computed reliably (it is nearly singular, or large "
+                                 "terms cancel): simplify it.", raw, None, self.example)
+        except evaluate.NotComputable:
+            pass  # undefined for these transforms only (a singular sum of them): graded as usual
+        return value
 
     def match(self, answer: Any, target: Any, context: Context) -> Match:
         target_expression = as_matrix_expression(target)
         if getattr(answer, "shape", None) != getattr(target_expression, "shape", None):
             return Match(False)
-        symbols = sorted(_symbols_of(context.expected).values(), key=str)
-        planar = isinstance(context.expected, Product)
-        generator = random.Random(1214)
-        for _ in range(TRIALS if symbols else 1):
-            values = {symbol: _concrete(symbol, planar, generator) for symbol in symbols}
-            a, e = _evaluate(answer, values), _evaluate(target_expression, values)
-            if a is None or e is None or a.shape != e.shape:
+        for values in _trials(context):
+            try:
+                e = _value(target_expression, values)
+            except evaluate.NotComputable as problem:
+                raise Undecided("the expected transform could not be computed") from problem
+            try:
+                a = _value(answer, values)
+            except evaluate.Undefined:
+                return Match(False)  # e.g. the inverse of a matrix that has none, where the key has a value
+            except evaluate.NotComputable:
+                raise Undecided("your product could not be computed for every set of test transforms") from None
+            if (a.rows, a.cols) != (e.rows, e.cols):
                 return Match(False)
-            if not all(tol.close(x, y, context.tolerance) for x, y in zip(a, e)):
+            if not all(tol.within(a[i, j], e[i, j], context.tolerance)
+                       for i in range(e.rows) for j in range(e.cols)):
                 return Match(False)
         return Match(True)
 
