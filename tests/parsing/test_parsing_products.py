@@ -3,7 +3,8 @@
 import pytest
 import sympy
 
-from cvgrader.parsing import FormatFailure, degrees_argument, parse_matrix_expression
+from cvgrader.parsing import FormatFailure, degrees_argument, evaluate, parse_matrix_expression
+from cvgrader.parsing.held import Held
 
 
 def translation(tx, ty):
@@ -36,6 +37,9 @@ def transforms(text):
 
 
 def matrices_equal(a, b) -> bool:
+    if isinstance(a, Held):  # held unevaluated (an inverse of a non-rational matrix): compare numerically
+        a_value, b_value = evaluate.settle(a), evaluate.settle(sympy.ImmutableMatrix(b))
+        return all(abs(a_value[i, j] - b_value[i, j]) < 1e-20 for i in range(3) for j in range(3))
     difference = sympy.ImmutableMatrix(a) - sympy.ImmutableMatrix(b)
     return all(sympy.simplify(entry) == 0 for entry in difference)
 

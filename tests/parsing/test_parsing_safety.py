@@ -88,7 +88,7 @@ def test_deep_parentheses_refused_by_depth_when_length_allows():
 
 def test_deep_nesting_at_maximum_depth_limit_does_not_reach_recursion_limit():
     limits = Limits(max_length=100_000, max_nodes=100_000, max_depth=100)
-    for text in ["(" * 99 + "1" + ")" * 99, "-" * 99 + "1", "1^" * 99 + "2", "sqrt(" * 49 + "4" + ")" * 49]:
+    for text in ["(" * 99 + "1" + ")" * 99, "-" * 99 + "1", "1^" * 99 + "2", "abs(" * 49 + "4" + ")" * 49]:
         assert not isinstance(parse_expression(text, limits=limits), FormatFailure), text
 
 

@@ -9,6 +9,7 @@ import sympy
 
 from ..kinds.transform2d import ELEMENTARY, rotation, scaling, translation
 from ..parsing import FormatFailure, degrees_argument, describe_raw, evaluate, parse_matrix_expression
+from ..parsing.held import Held
 from ..results import Shown
 from ..values import Factor, Product
 from . import tolerance as tol
@@ -162,6 +163,6 @@ class TransformProductAnswer(AnswerType):
 
 
 def _product_forms(value: Any) -> tuple[str, str]:
-    if isinstance(value, (Product, Factor)):
-        return str(value), value.latex()
+    if isinstance(value, (Product, Factor, Held)):
+        return (value.text() if isinstance(value, Held) else str(value)), value.latex()
     return sympy.sstr(value), sympy.latex(value)

@@ -8,6 +8,8 @@ from dataclasses import dataclass, field
 import mpmath
 import sympy
 
+from .held import Held
+
 # Two fixed precisions: a value is trusted only where both agree, so a cancellation that a fixed
 # precision gets wrong is noticed instead of being graded (SymPy's evalf would raise its precision
 # without bound instead).
@@ -254,6 +256,8 @@ class _Evaluator:
     # -- matrices ------------------------------------------------------------------------
     def matrix(self, expr: sympy.Basic):
         ctx = self.ctx
+        if isinstance(expr, Held):
+            return self.held(expr)
         if isinstance(expr, sympy.MatrixBase):
             self.work.spend(expr.rows * expr.cols)
             return ctx.matrix([[self.value(expr[i, j]) for j in range(expr.cols)] for i in range(expr.rows)])
@@ -295,6 +299,28 @@ class _Evaluator:
             return self.value(expr.args[0]).T
         raise Unsupported(f"cannot evaluate {type(expr).__name__}")
 
+    def held(self, node: Held):
+        if node.op == "mul":
+            result = None
+            for arg in node.args:
+                value = self.value(arg)
+                result = value if result is None else self.product(result, value)
+            return result
+        if node.op == "add":
+            result = None
+            for arg in node.args:
+                value = self.value(arg)
+                self.work.spend(value.rows * value.cols)
+                result = value if result is None else result + value
+            return result
+        if node.op == "scale":
+            return self.value(node.args[1]) * self.value(node.args[0])
+        if node.op == "pow":
+            return self.matrix_power(self.value(node.args[0]), node.args[1])
+        if node.op == "inverse":
+            return self.inverse(self.value(node.args[0]))
+        return self.value(node.args[0]).T
+
     def product(self, a, b):
         if a.cols != b.rows:
             raise Unsupported("matrix shapes do not fit")
@@ -319,9 +345,23 @@ class _Evaluator:
         return result
 
     def inverse(self, matrix):
-        if matrix.rows != matrix.cols:
+        """Gauss-Jordan elimination with partial pivoting (mpmath's own raises odd errors on singular input)."""
+        n = matrix.rows
+        if n != matrix.cols:
             raise Unsupported("an inverse of a matrix that is not square")
-        self.work.spend(matrix.rows**3)
-        if self.ctx.det(matrix) == 0:
-            raise Undefined("the matrix has no inverse")
-        return self.ctx.inverse(matrix)
+        self.work.spend(2 * n**3)
+        ctx = self.ctx
+        rows = [[matrix[i, j] for j in range(n)] + [ctx.mpf(i == j) for j in range(n)] for i in range(n)]
+        for column in range(n):
+            pivot = max(range(column, n), key=lambda i: abs(rows[i][column]))
+            if rows[pivot][column] == 0:
+                raise Undefined("the matrix has no inverse")
+            rows[column], rows[pivot] = rows[pivot], rows[column]
+            top = rows[column]
+            scale = top[column]
+            top[:] = [entry / scale for entry in top]
+            for i in range(n):
+                if i != column and rows[i][column] != 0:
+                    factor = rows[i][column]
+                    rows[i] = [a - factor * b for a, b in zip(rows[i], top)]
+        return ctx.matrix([row[n:] for row in rows])

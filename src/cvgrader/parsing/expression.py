@@ -13,6 +13,7 @@ import sympy
 from . import evaluate
 from .evaluate import MAX_TRIG_ARGUMENT
 from .failure import FormatFailure, Refused
+from .held import Held
 from .limits import DEFAULT_LIMITS, Limits
 from .parser import NameKind, Operand, parse
 
@@ -30,6 +31,7 @@ FUNCTIONS = MappingProxyType({
 CONSTANTS = MappingProxyType({"pi": sympy.pi, "π": sympy.pi})
 _UNDEFINED = (sympy.zoo, sympy.nan, sympy.oo, -sympy.oo)
 _TRIGONOMETRY = frozenset({"sin", "cos", "tan"})
+MAX_ROOT_ORDER = 1000  # the largest q of a fractional power p/q, so SymPy's exact roots stay cheap
 _NOT_REAL_EXAMPLE = ("A square root or log of a negative number, or a fractional power of one such as "
                      "(-8)^(1/3) (read as the principal, complex root), is not real. For the real cube root "
                      "of -8 write -8^(1/3).")
@@ -130,6 +132,13 @@ class ScalarAlgebra:
 
     def checked(self, value: sympy.Expr, start: int, end: int) -> sympy.Expr:
         """Value itself, once a constant has been shown real, defined and small enough to check."""
+        for factor in sympy.Mul.make_args(value):
+            # SymPy merges powers of a number in a product (2^(1/997)·2^(1/991) is 2^(1988/988027)) and
+            # its exact roots cost grows with the order: each step stays cheap only from small orders.
+            if factor.is_Pow and factor.base.is_number and _root_order(factor.exp) > MAX_ROOT_ORDER:
+                raise self.fail(f"Part of your answer ({self.text[start:end].strip()[:40]}) combines into a "
+                                f"root of order {factor.exp.q}, which is too large to check: simplify it.", start,
+                                f"Roots and fractional powers may be of order at most {MAX_ROOT_ORDER}, e.g. 2^(1/3).")
         if value.is_number and not value.is_Rational:
             self.checked_number(value, start, end)
         return value
@@ -198,6 +207,10 @@ def checked_power(algebra: ScalarAlgebra, base_operand: Operand, base: sympy.Exp
                                    exponent_operand.start)
     if exponent.is_number and not exponent.is_Integer:
         algebra.check_root_base(base, base_operand)
+    if _root_order(exponent) > MAX_ROOT_ORDER:
+        raise algebra.fail(f"You raised {algebra.quote(base_operand)} to the power {algebra.quote(exponent_operand)}, "
+                           f"a root of order {exponent.q}; the limit is {MAX_ROOT_ORDER}.", exponent_operand.start,
+                           "Write a fractional power as a simple fraction, e.g. x^(1/3) rather than x^0.3333.")
     result = sympy_call(algebra, lambda b, e: b**e, base, exponent)
     # SymPy merges (x^60)^60 into x^3600, which would be slow to evaluate once x is known.
     if (isinstance(result, sympy.Pow) and result.exp.is_Number and abs(result.exp) > limits.max_exponent
@@ -215,6 +228,11 @@ def sympy_call(algebra: ScalarAlgebra, build, *args: sympy.Expr) -> sympy.Expr:
     except Exception as error:  # noqa: BLE001
         raise algebra.fail("Your answer could not be computed exactly; try writing it more simply.",
                            None) from error
+
+
+def _root_order(exponent: sympy.Expr) -> int:
+    """The q of an exponent p/q (1 for anything that is not a fraction)."""
+    return exponent.q if exponent.is_Rational else 1
 
 
 def _not_computable(problem: evaluate.NotComputable, quoted: str) -> tuple[str, str | None]:
@@ -261,10 +279,13 @@ def assemble(entries: Sequence[Value], limits: Limits) -> tuple:
 
 
 def check_defined(algebra: ScalarAlgebra, value: object) -> None:
+    """Refuse a finished value that is undefined, has a huge exact number, or cannot be computed."""
     values = value if isinstance(value, tuple) else (value,)
     for entry in values:
         if isinstance(entry, tuple):
             check_defined(algebra, entry)
+        elif isinstance(entry, Held):
+            check_defined(algebra, tuple(entry.leaves()))
         elif entry.has(*_UNDEFINED):
             raise algebra.fail("Your answer is undefined: it divides by zero or takes the log of zero.", None)
         elif any(_digits(r) > algebra.limits.max_power_digits for r in entry.atoms(sympy.Rational)):

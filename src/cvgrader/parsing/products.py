@@ -12,6 +12,7 @@ import sympy
 from . import evaluate
 from .expression import CONSTANTS, FUNCTIONS, NO_SYMBOLS, ScalarAlgebra, check_defined
 from .failure import FormatFailure, Refused
+from .held import Held, held
 from .limits import DEFAULT_LIMITS, Limits
 from .parser import NameKind, Operand, parse
 
@@ -20,7 +21,6 @@ _NO_FUNCTIONS: Mapping[str, MatrixFunction] = MappingProxyType({})
 _MATRIX_BUILTINS = ("inv", "transpose")
 _EXACT_INVERSE_MAX_SIZE = 4  # larger concrete inverses stay unevaluated: their entries can explode
 _CHEAP_NODES = 40  # the largest entry (in expression nodes) an exact product of concrete matrices may have
-_CHEAP_INVERSE_NODES = 8  # the largest entry of a concrete non-rational matrix inverted exactly
 _DIGITS_PER_BIT = math.log10(2)
 
 
@@ -46,7 +46,7 @@ def _explicit(value: object) -> bool:
 
 
 def _holds_explicit(value: object) -> bool:
-    """Whether a matrix expression has a concrete matrix inside it (T(1, 2) R, but not T R)."""
+    """Whether a SymPy matrix expression has a concrete matrix inside it (T(1, 2) R, but not T R)."""
     stack = [value]
     while stack:
         node = stack.pop()
@@ -57,13 +57,13 @@ def _holds_explicit(value: object) -> bool:
 
 
 def _lazy(value: object) -> bool:
-    """A matrix expression that holds a concrete matrix unevaluated.
+    """Whether a matrix value may only be combined by Held nodes.
 
-    SymPy's own operators on such an expression call doit(), which multiplies the concrete
-    matrices out: R(1)^64 eight times over has entries of millions of terms. So these are combined
-    only by building nodes (MatMul, MatAdd, MatPow, Inverse, Transpose), and evaluated numerically.
+    A Held node, or a SymPy expression other than a concrete matrix that holds one (R(45) P): on
+    those, SymPy's operators call doit(), which multiplies adjacent concrete matrices out, and a
+    chain of such merges grows entries without bound.
     """
-    return not _explicit(value) and _holds_explicit(value)
+    return isinstance(value, Held) or not _explicit(value) and _holds_explicit(value)
 
 
 def _nodes(entry: sympy.Basic, limit: int) -> int:
@@ -99,33 +99,36 @@ def _cheap_product(a: sympy.MatrixBase, b: sympy.MatrixBase, limits: Limits) -> 
 
 
 def _cheap_inverse(matrix: sympy.MatrixBase, limits: Limits) -> bool:
+    """Whether an exact inverse is cheap: rational entries with few digits.
+
+    SymPy inverts other matrices by row reduction with simplification at every step, which takes
+    seconds even for one rotation R(61): those stay Inverse(...) and are evaluated numerically.
+    """
     digits = _rational_digits(matrix)
-    if digits is not None:
-        return 2 * matrix.rows * digits <= limits.max_power_digits
-    return matrix.rows <= 3 and all(_nodes(entry, _CHEAP_INVERSE_NODES) <= _CHEAP_INVERSE_NODES for entry in matrix)
+    return digits is not None and 2 * matrix.rows * digits <= limits.max_power_digits
 
 
 def _multiply(a: object, b: object, limits: Limits) -> object:
-    """The product a·b: exact where that stays cheap, otherwise a MatMul node left unevaluated."""
+    """The product a·b of two matrices: exact where that stays cheap, otherwise held."""
     if _explicit(a) and _explicit(b):
-        return a * b if _cheap_product(a, b, limits) else sympy.MatMul(a, b)
+        return a * b if _cheap_product(a, b, limits) else held("mul", a, b)
     if _lazy(a) or _lazy(b):
-        return sympy.MatMul(a, b)
+        return held("mul", a, b)
     return a * b
 
 
 def _explicit_power(matrix: sympy.MatrixBase, n: int, limits: Limits) -> object:
-    """matrix^n (n ≥ 2) by squaring, exact while each product stays cheap, otherwise left as MatPow."""
+    """matrix^n (n ≥ 2) by squaring, exact while each product stays cheap, otherwise held."""
     result, square, k = None, matrix, n
     while k:
         if k & 1:
             if result is not None and not _cheap_product(result, square, limits):
-                return sympy.MatPow(matrix, n)
+                return held("pow", matrix, n)
             result = square if result is None else result * square
         k >>= 1
         if k:
             if not _cheap_product(square, square, limits):
-                return sympy.MatPow(matrix, n)
+                return held("pow", matrix, n)
             square = square * square
     return result
 
@@ -202,11 +205,11 @@ class MatrixAlgebra(ScalarAlgebra):
             raise self.fail(f"Only square matrices have an inverse, but {self.describe(operand)} is not square.",
                             operand.start)
         if not _explicit(value):
-            return sympy.Inverse(value) if _holds_explicit(value) else value.I
+            return held("inverse", value) if _lazy(value) else value.I
         self.check_invertible(operand)
         if rows <= _EXACT_INVERSE_MAX_SIZE and _cheap_inverse(value, self.limits):
             return value.inv()
-        return sympy.Inverse(value)
+        return held("inverse", value)
 
     def check_invertible(self, operand: Operand) -> None:
         """Refuse a concrete matrix that has no inverse: decided exactly, or numerically at two precisions."""
@@ -217,11 +220,9 @@ class MatrixAlgebra(ScalarAlgebra):
                 raise self.fail(no_inverse, operand.start)
             return
         if value.free_symbols:
-            if _cheap_inverse(value, self.limits) and value.det() == 0:
-                raise self.fail(no_inverse, operand.start)
             return  # a matrix singular only for some values of a symbol is tried at random points
         try:
-            evaluate.settle(sympy.Inverse(value))
+            evaluate.settle(held("inverse", value))
         except evaluate.Undefined:
             raise self.fail(no_inverse, operand.start) from None
         except evaluate.NotComputable:
@@ -232,7 +233,7 @@ class MatrixAlgebra(ScalarAlgebra):
         value = operand.value
         if not _is_matrix(value):
             return super().negate(operand)
-        return sympy.MatMul(-1, value) if _lazy(value) else -value
+        return held("scale", sympy.Integer(-1), value) if _lazy(value) else -value
 
     def binary(self, op: str, left: Operand, right: Operand, op_offset: int) -> object:
         a, b = left.value, right.value
@@ -247,7 +248,7 @@ class MatrixAlgebra(ScalarAlgebra):
                 raise self.fail(f"You cannot add or subtract {self.describe(left)} and {self.describe(right)}: "
                                 "their shapes differ.", op_offset)
             if _lazy(a) or _lazy(b):
-                return sympy.MatAdd(a, b if op == "+" else sympy.MatMul(-1, b))
+                return held("add", a, b if op == "+" else held("scale", sympy.Integer(-1), b))
             return a + b if op == "+" else a - b
         if op == "/":
             if _is_matrix(b):
@@ -255,12 +256,15 @@ class MatrixAlgebra(ScalarAlgebra):
                                 f"Multiply by its inverse: inv({self.quote(right)}) or {self.quote(right)}^-1.")
             if self.is_zero(b, right):
                 raise self.fail("You divided by zero.", op_offset)
-            return sympy.MatMul(1 / b, a) if _lazy(a) else a / b
+            return held("scale", 1 / b, a) if _lazy(a) else a / b
         if _is_matrix(a) and _is_matrix(b) and a.shape[1] != b.shape[0]:
             raise self.fail(
                 f"You multiplied {self.describe(left)} by {self.describe(right)}; these shapes do not fit, "
                 "because the first needs as many columns as the second has rows.", op_offset,
                 "Check the order of the factors.")
+        if not _is_matrix(a) or not _is_matrix(b):
+            number, matrix = (a, b) if _is_matrix(b) else (b, a)
+            return held("scale", number, matrix) if _lazy(matrix) else a * b
         return _multiply(a, b, self.limits)
 
     def power(self, base: Operand, exponent: Operand) -> object:
@@ -287,13 +291,14 @@ class MatrixAlgebra(ScalarAlgebra):
             return sympy.Identity(rows)
         if _explicit(value):
             return _explicit_power(value, int(abs(power)), self.limits)
-        # Symbolic entries could grow exponentially, and SymPy would multiply a held product out.
-        return sympy.MatPow(value, abs(power))
+        if _lazy(value):
+            return held("pow", value, int(abs(power)))
+        return sympy.MatPow(value, abs(power))  # symbolic entries could grow exponentially
 
     def transpose(self, operand: Operand) -> object:
         if not _is_matrix(operand.value):
             return super().transpose(operand)
-        return sympy.Transpose(operand.value) if _lazy(operand.value) else operand.value.T
+        return held("transpose", operand.value) if _lazy(operand.value) else operand.value.T
 
     def degrees(self, operand: Operand) -> object:
         if _is_matrix(operand.value):
