@@ -9,7 +9,7 @@ from .answers import ANSWER_TYPES, Context
 from .answers.base import Undecided, invalid
 from .engine import Solution, part_of, solve
 from .model import Exercise, Reveal
-from .parsing import FormatFailure
+from .parsing import FormatFailure, describe_raw
 from .results import GradedSubmission, ItemResult, PartResult, Status, Verdict
 
 MISSING_FEEDBACK = "You gave no answer."
@@ -65,7 +65,7 @@ def grade_exercise(exercise: Exercise, raw: Any, solution: Solution) -> ItemResu
     specs = exercise.answer_specs()
     points_each = exercise.points / len(specs) if specs else exercise.points
     if exercise.has_parts and raw is not None and not isinstance(raw, Mapping):
-        failure = FormatFailure(f"This question has parts ({', '.join(specs)}); answer each by name.", str(raw)[:200],
+        failure = FormatFailure(f"This question has parts ({', '.join(specs)}); answer each by name.", describe_raw(raw),
                                 None, "Write e.g. {" + ", ".join(f"{name}: ..." for name in specs) + "}.")
         return _item(exercise, tuple(PartResult(name, spec, raw, None, None, invalid(failure), 0.0, points_each)
                                      for name, spec in specs.items()))

@@ -5,7 +5,7 @@ from __future__ import annotations
 import re
 from typing import Any
 
-from ..parsing import FormatFailure
+from ..parsing import FormatFailure, describe_raw
 from ..results import Shown, Status, Verdict
 from .base import RIGHT, AnswerType, Context, Match, answer_type
 
@@ -23,13 +23,13 @@ class ChoiceAnswer(AnswerType):
         if isinstance(raw, str):
             picked = [piece for piece in re.split(r"[\s,;]+", raw.strip()) if piece]
         elif isinstance(raw, list) and all(isinstance(item, (str, int)) and not isinstance(item, bool) for item in raw):
-            picked = [str(item) for item in raw]
+            picked = [item if isinstance(item, str) else describe_raw(item) for item in raw]
         else:
-            return FormatFailure("Write the id of an option as text.", str(raw), None, self._example(context))
+            return FormatFailure("Write the id of an option as text.", describe_raw(raw), None, self._example(context))
         if not picked:
-            return FormatFailure("You chose no option.", str(raw), None, self._example(context))
+            return FormatFailure("You chose no option.", describe_raw(raw), None, self._example(context))
         if len(picked) > MAX_CHOICES:
-            return FormatFailure(f"You listed {len(picked)} options; there are only {len(spec.options)}.", str(raw), None)
+            return FormatFailure(f"You listed {len(picked)} options; there are only {len(spec.options)}.", describe_raw(raw), None)
         chosen = set()
         text = raw if isinstance(raw, str) else ", ".join(picked)
         for piece in picked:

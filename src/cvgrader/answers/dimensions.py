@@ -5,7 +5,7 @@ from __future__ import annotations
 import re
 from typing import Any
 
-from ..parsing import FormatFailure
+from ..parsing import FormatFailure, describe_raw
 from ..values import Dimensions
 from .base import AnswerType, Context, Diagnosis, Match, answer_type
 
@@ -23,9 +23,9 @@ class DimensionsAnswer(AnswerType):
         elif isinstance(raw, str) and len(raw) <= 40 and (match := _DIMENSIONS.match(raw)):
             rows, cols = int(match.group(1)), int(match.group(2))
         else:
-            return FormatFailure("You did not write dimensions as rows x columns.", str(raw)[:200], None, self.example)
+            return FormatFailure("You did not write dimensions as rows x columns.", describe_raw(raw), None, self.example)
         if not (0 < rows <= 1000 and 0 < cols <= 1000):
-            return FormatFailure("Dimensions are whole numbers from 1 to 1000.", str(raw), None, self.example)
+            return FormatFailure("Dimensions are whole numbers from 1 to 1000.", describe_raw(raw), None, self.example)
         return Dimensions(rows, cols)
 
     def match(self, answer: Any, target: Any, context: Context) -> Match:

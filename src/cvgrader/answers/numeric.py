@@ -9,7 +9,7 @@ import mpmath
 import sympy
 
 from ..model import Tolerance
-from ..parsing import FormatFailure, evaluate, parse_value
+from ..parsing import FormatFailure, describe_raw, evaluate, parse_value
 from ..results import EntryVerdict
 from . import tolerance as tol
 from .base import GENERIC, Context
@@ -24,7 +24,7 @@ def read_shaped(raw: Any, context: Context, shape: str, wanted: str, example: st
     value = read_value(raw, context)
     if isinstance(value, FormatFailure) or shape_of(value) == shape:
         return value
-    return FormatFailure(f"You wrote a {shape_of(value)}, but {wanted} is expected.", str(raw)[:200], None, example)
+    return FormatFailure(f"You wrote a {shape_of(value)}, but {wanted} is expected.", describe_raw(raw), None, example)
 
 
 def shape_of(value: Any) -> str:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from ..parsing import FormatFailure
+from ..parsing import FormatFailure, describe_raw
 from ..results import Shown, Status, Verdict
 from .base import AnswerType, Context, Match, answer_type
 
@@ -18,8 +18,8 @@ class TextAnswer(AnswerType):
 
     def read(self, raw: Any, context: Context) -> Any:
         if not isinstance(raw, (str, int, float)) or isinstance(raw, bool):
-            return FormatFailure("Write your explanation as text.", str(raw)[:200], None, self.example)
-        text = str(raw).strip()
+            return FormatFailure("Write your explanation as text.", describe_raw(raw), None, self.example)
+        text = (raw if isinstance(raw, str) else describe_raw(raw)).strip()
         if len(text) > MAX_TEXT:
             return FormatFailure(f"Your explanation has {len(text):,} characters; at most {MAX_TEXT:,} are read.",
                                  text[:200], None)
