@@ -9,7 +9,8 @@ the rest is UTF-8 text (undecodable bytes replaced), split into entries at \\x1f
 The answer is graded with grade_exercise, so reading, comparing and every detector run, and the
 report's forms of it are printed. An exception escaping is a crash; libFuzzer's -timeout makes an
 input slower than that a hang, -rss_limit_mb one that takes too much memory. An empty corpus
-folder is first seeded with the answer key and the hostile-answer table.
+folder is first seeded with the answer key and the hostile-answer table; a file given instead of
+a folder is replayed (python fuzz/fuzz_answers.py crash-...).
 """
 
 from __future__ import annotations
@@ -110,7 +111,8 @@ def seed(corpus: Path) -> None:
 
 
 if __name__ == "__main__":
-    folders = [arg for arg in sys.argv[1:] if not arg.startswith("-")]
+    # A folder is a corpus (seeded when empty); a file is one input to replay, e.g. a crash found.
+    folders = [arg for arg in sys.argv[1:] if not arg.startswith("-") and not Path(arg).is_file()]
     if folders:
         seed(Path(folders[0]))
     atheris.Setup(sys.argv, test_one_input)

@@ -110,6 +110,9 @@ HOSTILE = [
     ("exception inside SymPy", "1a", ["atan(tan(64^64))", 20], None, V),
     ("exception inside SymPy", "1a", ["acos(cos(10^30))", 20], None, V),
     ("exception inside SymPy", "1a", ["asin(sin(exp(20)))", 20], None, V),
+    ("exception inside SymPy", "2e", "0------+(T 0)^-64", None, V),  # found by fuzz/fuzz_answers.py
+    ("exception inside SymPy", "2e", "(T - T)^-1", None, V),
+    ("exception inside SymPy", "2e", "inv(0 R)", None, V),
     # Towers of powers over a symbol (a MemoryError).
     ("tower over a symbol", "4b", "L^64^64", None, V),
     ("tower over a symbol", "4b", "((L^64)^64)^64", None, V),

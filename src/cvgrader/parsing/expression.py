@@ -305,9 +305,10 @@ _PROBE = 0.7548776662466927
 
 
 def check_computable(algebra: ScalarAlgebra, entry: sympy.Expr) -> None:
-    """Refuse a symbolic value that the evaluator could not compute at any point, or only beyond its bounds.
+    """Refuse a symbolic value with a node the evaluator does not know, or beyond its bounds at a probe point.
 
-    A value undefined at the probe (1/(x - 0.75...)) is left to be graded: elsewhere it is defined.
+    A value undefined or imprecise at the probe (1/(x - 0.75...)) is left to be graded: at other
+    points it is defined.
     """
     point = {symbol: _PROBE for symbol in entry.free_symbols}
     try:

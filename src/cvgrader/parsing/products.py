@@ -10,7 +10,7 @@ from types import MappingProxyType
 import sympy
 
 from . import evaluate
-from .expression import CONSTANTS, FUNCTIONS, NO_SYMBOLS, ScalarAlgebra, check_defined
+from .expression import CONSTANTS, FUNCTIONS, NO_SYMBOLS, ScalarAlgebra, check_defined, sympy_call
 from .failure import FormatFailure, Refused
 from .held import Held, held
 from .limits import DEFAULT_LIMITS, Limits
@@ -205,7 +205,12 @@ class MatrixAlgebra(ScalarAlgebra):
             raise self.fail(f"Only square matrices have an inverse, but {self.describe(operand)} is not square.",
                             operand.start)
         if not _explicit(value):
-            return held("inverse", value) if _lazy(value) else value.I
+            if _lazy(value):
+                return held("inverse", value)
+            try:
+                return value.I
+            except Exception:  # noqa: BLE001 - SymPy knows some have no inverse: 0*T, T - T
+                raise self.fail(f"The matrix {self.quote(operand)} has no inverse.", operand.start) from None
         self.check_invertible(operand)
         if rows <= _EXACT_INVERSE_MAX_SIZE and _cheap_inverse(value, self.limits):
             return value.inv()
@@ -233,7 +238,7 @@ class MatrixAlgebra(ScalarAlgebra):
         value = operand.value
         if not _is_matrix(value):
             return super().negate(operand)
-        return held("scale", sympy.Integer(-1), value) if _lazy(value) else -value
+        return held("scale", sympy.Integer(-1), value) if _lazy(value) else sympy_call(self, lambda m: -m, value)
 
     def binary(self, op: str, left: Operand, right: Operand, op_offset: int) -> object:
         a, b = left.value, right.value
@@ -249,14 +254,14 @@ class MatrixAlgebra(ScalarAlgebra):
                                 "their shapes differ.", op_offset)
             if _lazy(a) or _lazy(b):
                 return held("add", a, b if op == "+" else held("scale", sympy.Integer(-1), b))
-            return a + b if op == "+" else a - b
+            return sympy_call(self, (lambda p, q: p + q) if op == "+" else (lambda p, q: p - q), a, b)
         if op == "/":
             if _is_matrix(b):
                 raise self.fail(f"You cannot divide by the matrix {self.quote(right)}.", op_offset,
                                 f"Multiply by its inverse: inv({self.quote(right)}) or {self.quote(right)}^-1.")
             if self.is_zero(b, right):
                 raise self.fail("You divided by zero.", op_offset)
-            return held("scale", 1 / b, a) if _lazy(a) else a / b
+            return held("scale", 1 / b, a) if _lazy(a) else sympy_call(self, lambda p, q: p / q, a, b)
         if _is_matrix(a) and _is_matrix(b) and a.shape[1] != b.shape[0]:
             raise self.fail(
                 f"You multiplied {self.describe(left)} by {self.describe(right)}; these shapes do not fit, "
@@ -264,8 +269,8 @@ class MatrixAlgebra(ScalarAlgebra):
                 "Check the order of the factors.")
         if not _is_matrix(a) or not _is_matrix(b):
             number, matrix = (a, b) if _is_matrix(b) else (b, a)
-            return held("scale", number, matrix) if _lazy(matrix) else a * b
-        return _multiply(a, b, self.limits)
+            return held("scale", number, matrix) if _lazy(matrix) else sympy_call(self, lambda p, q: p * q, a, b)
+        return sympy_call(self, lambda p, q: _multiply(p, q, self.limits), a, b)
 
     def power(self, base: Operand, exponent: Operand) -> object:
         if _is_matrix(exponent.value):
@@ -293,12 +298,15 @@ class MatrixAlgebra(ScalarAlgebra):
             return _explicit_power(value, int(abs(power)), self.limits)
         if _lazy(value):
             return held("pow", value, int(abs(power)))
-        return sympy.MatPow(value, abs(power))  # symbolic entries could grow exponentially
+        # Symbolic entries could grow exponentially: the power stays a power.
+        return sympy_call(self, lambda m: sympy.MatPow(m, abs(power)), value)
 
     def transpose(self, operand: Operand) -> object:
         if not _is_matrix(operand.value):
             return super().transpose(operand)
-        return held("transpose", operand.value) if _lazy(operand.value) else operand.value.T
+        if _lazy(operand.value):
+            return held("transpose", operand.value)
+        return sympy_call(self, lambda m: m.T, operand.value)
 
     def degrees(self, operand: Operand) -> object:
         if _is_matrix(operand.value):
