@@ -11,6 +11,7 @@ import sympy
 from cvgrader.api import load_assignment
 from cvgrader.model import AnswerSettings, Exercise
 from cvgrader.parsing.failure import FormatFailure
+from cvgrader.answers.bounds import UNDECIDED_FEEDBACK
 from cvgrader.results import EntryVerdict, GradedSubmission, ItemResult, PartResult, Shown, Status, Verdict
 
 HOSTILE_NAME = "<script>alert(1)</script>"
