@@ -138,14 +138,14 @@ class Sheet:
 
 def sheet(*, student: str, exercises: Path | None = None, config: Path | None = None, format: str = "md") -> Sheet:
     """A student's personal assignment (their numbers in every prompt) and their answers.yaml template."""
-    from .sheets import answers_template, sheet_html, sheet_markdown  # lazy for start-up: Markdown and MathML
+    from .sheets import answers_template, sheet_document  # lazy for start-up: Markdown and MathML
 
     folder = exercises if exercises is not None else paths.assignment_dir()
     course = load_course(config)
     mine = [v.exercise for v in student_variants(load_assignment(exercises=folder, course=course), student=student,
                                                   course=course)]
-    render = sheet_html if format == "html" else sheet_markdown
-    return Sheet(render(mine, student=student, assignment=folder.name), answers_template(mine, student=student))
+    return Sheet(sheet_document(mine, student=student, assignment=folder.name, fmt=format),
+                 answers_template(mine, student=student))
 
 
 def check_variants(*, exercises: Path | None = None, samples: int = 100, secret: str = "check-variants",
@@ -166,7 +166,8 @@ def check_variants(*, exercises: Path | None = None, samples: int = 100, secret:
 def submit(*, answers: Path, exercises: Path | None = None, outputs: Mapping[str, Path | str] | None = None,
            templates: Path | None = None, config: Path | None = None,
            writers: Registry[Writer] = WRITERS, student: str | None = None,
-           environ: Mapping[str, str] | None = None, extra: Mapping[str, Any] | None = None) -> GradedSubmission:
+           environ: Mapping[str, str] | None = None, extra: Mapping[str, Any] | None = None,
+           force: bool = False) -> GradedSubmission:
     """Grade an answers file against an assignment and write each output asked for.
 
     `outputs` maps a writer's name (html, json, table, junit, gradescope, summary, annotations,
@@ -178,13 +179,13 @@ def submit(*, answers: Path, exercises: Path | None = None, outputs: Mapping[str
     error). Raises AnswersFileError for an unusable answers file or one whose `student:` is not the
     student graded, SpecError for a broken bank, CourseConfigError for a broken course config,
     ExtensionError for a broken extension, OutputError for a destination that would overwrite the
-    answers or go through a symlink.
+    answers or go through a symlink, or an HTML report over a file cvgrader did not write (unless `force`).
     """
     answers_file = read_answers(answers)
     course = load_course(config)
     folder = exercises if exercises is not None else paths.assignment_dir()
     outputs = dict(outputs or {})
-    _check_destinations(outputs, answers, writers)
+    _check_destinations(outputs, answers, writers, force=force)
     who = graded_student(answers_file, student=student, environ=environ, course=course)
     if course.variants and not who:
         raise AnswersFileError(display_path(answers), None, "this course gives every student their own numbers: "
@@ -231,7 +232,33 @@ def write_outputs(graded: GradedSubmission, outputs: Mapping[str, Path | str], o
         writers[name].write_to(graded, destination, options)
 
 
-def _check_destinations(outputs: Mapping[str, Path | str], answers: Path, writers: Registry[Writer]) -> None:
+GENERATOR_MARKS = (b'<meta name="generator" content="cvgrader">', b"<!-- generator: cvgrader -->")
+_MARK_WINDOW = 4096  # bytes at the start of a file where the mark is looked for
+OVERWRITE_CHECKED = ("html",)  # outputs a person names freely (--report), where a typo can hit their own file
+
+
+def made_by_cvgrader(path: Path) -> bool:
+    """Whether `path` starts like a report or sheet cvgrader wrote (the generator mark in its head)."""
+    try:
+        with path.open("rb") as stream:
+            head = stream.read(_MARK_WINDOW)
+    except OSError:
+        return False
+    return any(mark in head for mark in GENERATOR_MARKS)
+
+
+def check_overwrite(path: Path, *, what: str, force: bool = False) -> None:
+    """Refuse to write `what` to `path` through a symbolic link, or over a file cvgrader did not write
+    unless `force`. Raises OutputError saying what to do."""
+    if path.is_symlink():
+        raise OutputError(f"{display_path(path)} is a symbolic link; cvgrader does not write through links")
+    if path.exists() and not force and not made_by_cvgrader(path):
+        raise OutputError(f"{display_path(path)} exists and is not a {what} cvgrader wrote; choose another file, "
+                          "or pass --force to overwrite it")
+
+
+def _check_destinations(outputs: Mapping[str, Path | str], answers: Path, writers: Registry[Writer], *,
+                        force: bool = False) -> None:
     """Refuse, before grading, what could only fail or destroy work afterwards."""
     to_stdout = [name for name, destination in outputs.items() if str(destination) == STDOUT]
     if len(to_stdout) > 1:
@@ -246,6 +273,8 @@ def _check_destinations(outputs: Mapping[str, Path | str], answers: Path, writer
                               "choose another file")
         if path.is_symlink():
             raise OutputError(f"{display_path(path)} is a symbolic link; cvgrader does not write through links")
+        if name in OVERWRITE_CHECKED:
+            check_overwrite(path, what="report", force=force)
 
 
 def assignment_title(name: str) -> str:

@@ -114,10 +114,12 @@ class _Destination(click.ParamType):
               help="Exit 1 when the score is below PCT percent of the points (a CI gate).")
 @click.option("--student", help="Grade as this student id; a different student: in the file is an error.")
 @click.option("--templates", type=_DIR, help="A folder of report templates that override the bundled ones.")
+@click.option("--force", is_flag=True, help="Let --report overwrite a file that is not a report cvgrader wrote.")
 @_CONFIG
 def submit(answers: Path, directory: Path | None, report: Path | str | None, json_path: Path | str | None,
            junit_path: Path | str | None, gradescope_path: Path | str | None, classroom: bool,
-           fail_under: float | None, student: str | None, templates: Path | None, config: Path | None) -> None:
+           fail_under: float | None, student: str | None, templates: Path | None, force: bool,
+           config: Path | None) -> None:
     """Grade ANSWERS (an answers.yaml) and write a feedback report.
 
     \b
@@ -142,7 +144,7 @@ def submit(answers: Path, directory: Path | None, report: Path | str | None, jso
         outputs |= api.platform_outputs(os.environ, classroom=classroom,
                                         stdout_free=not any(str(d) == "-" for d in outputs.values()))
         graded = api.submit(answers=answers, exercises=directory, outputs=outputs, templates=templates, config=config,
-                            student=student, environ=os.environ)
+                            student=student, environ=os.environ, force=force)
     except api.AnswersFileError as error:
         for line in api.platform_failure(error, environ=os.environ, classroom=classroom):
             click.echo(line)
@@ -173,26 +175,45 @@ def submit(answers: Path, directory: Path | None, report: Path | str | None, jso
               help="Where to write the sheet (default: sheet-STUDENT.md or .html; - for standard output).")
 @click.option("--answers", "answers_path", type=click.Path(dir_okay=False, path_type=Path), default=Path("answers.yaml"),
               show_default=True, help="Where to write the answers template.")
-@click.option("--force", is_flag=True, help="Overwrite an existing answers template.")
+@click.option("--force", is_flag=True, help="Overwrite an existing answers template, and a sheet file cvgrader did "
+              "not write.")
 @_CONFIG
 def sheet(student: str, fmt: str, directory: Path | None, output: Path | None, answers_path: Path, force: bool,
           config: Path | None) -> None:
     """Render a student's personal assignment and write their answers.yaml template."""
+    from .sheets import sheet_file_name  # lazy for start-up: it brings Markdown and MathML
+    from .writers.base import atomic_text  # lazy for start-up time, as above
+
+    # The default name is built from the id, which may hold / or ..: it must stay in this folder.
+    output = output or Path(sheet_file_name(student, fmt))
+    if answers_path.is_symlink():
+        _fail(api.OutputError(f"{answers_path} is a symbolic link; cvgrader does not write through links"), 1)
     if answers_path.exists() and not force:
         # A filled-in answers file is a student's work: never overwrite it silently.
         click.echo(f"error: {answers_path} exists; pass --force to overwrite it, or --answers PATH", err=True)
         sys.exit(1)
+    if str(output) != "-":
+        if output.absolute() == answers_path.absolute():
+            _fail(api.OutputError(f"--output and --answers are both {output}; give them different files"), 1)
+        try:
+            api.check_overwrite(output, what="sheet", force=force)
+        except api.OutputError as error:
+            _fail(error, 1)
     try:
         made = api.sheet(student=student, exercises=directory, config=config, format=fmt)
     except (api.SpecError, api.CourseConfigError, api.ExtensionError) as error:
         _fail(error, 1)
-    output = output or Path(f"sheet-{''.join(c if c.isalnum() or c in '-_.' else '_' for c in student)}.{fmt}")
-    if str(output) == "-":
-        click.echo(made.text, nl=False)
-    else:
-        output.write_text(made.text, encoding="utf-8")
-        click.echo(f"Sheet: {output}", err=True)
-    answers_path.write_text(made.answers_template, encoding="utf-8")
+    try:
+        if str(output) == "-":
+            click.echo(made.text, nl=False)
+        else:
+            with atomic_text(output) as stream:
+                stream.write(made.text)
+            click.echo(f"Sheet: {output}", err=True)
+        with atomic_text(answers_path) as stream:
+            stream.write(made.answers_template)
+    except (api.OutputError, OSError) as error:
+        _fail(error, 1)
     click.echo(f"Answers template: {answers_path}", err=True)
 
 

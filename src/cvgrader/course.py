@@ -88,17 +88,23 @@ def load_course(path: Path | None = None) -> Course:
     if not isinstance(enabled, bool):
         raise CourseConfigError(f"{where}: variants.enabled: expected true or false")
     secret = variants.get("secret")
+    # Messages name the setting the config used, and never the secret's value.
+    setting = "variants.secret"
     if "secret_env" in variants:
-        secret = os.environ.get(str(variants["secret_env"]))
-        if enabled and not secret:
-            raise CourseConfigError(f"{where}: variants.secret_env: the environment variable "
-                                    f"{variants['secret_env']} is not set")
-    if enabled and not secret:
+        variable = str(variants["secret_env"])
+        setting = f"variants.secret_env (the environment variable {variable})"
+        secret = os.environ.get(variable)
+        if enabled and secret is None:
+            raise CourseConfigError(f"{where}: variants.secret_env: the environment variable {variable} is not set")
+    if secret is not None:
+        secret = str(secret)
+    if enabled and secret is None:
         raise CourseConfigError(f"{where}: variants are enabled but there is no secret; set variants.secret "
                                 "or variants.secret_env")
-    if secret is not None and len(str(secret)) < MIN_SECRET_LENGTH:
-        raise CourseConfigError(f"{where}: variants.secret: use at least {MIN_SECRET_LENGTH} characters")
-    return Course(enabled, None if secret is None else str(secret), _roster(roster_section, path, where), path,
+    if secret is not None and len(secret) < MIN_SECRET_LENGTH:
+        state = "is empty" if not secret else "is too short"
+        raise CourseConfigError(f"{where}: {setting} {state}; use at least {MIN_SECRET_LENGTH} characters")
+    return Course(enabled, secret, _roster(roster_section, path, where), path,
                   tuple(extensions), _gradescope(data, where), _github(data, where))
 
 

@@ -13,6 +13,29 @@ from .prompts import render_label, render_prompt
 from .registry import Registry
 from .report.mathml import markdown_to_html
 
+# How a later `cvgrade sheet` knows a file is a sheet it may overwrite (see api.made_by_cvgrader).
+MARKDOWN_MARK = "<!-- generator: cvgrader -->"
+HTML_MARK = '<meta name="generator" content="cvgrader">'
+MAX_NAME_CHARACTERS = 100  # of the student id in a default file name; file systems allow 255 bytes
+
+
+def sheet_file_name(student: str, fmt: str) -> str:
+    """The default file name of a student's sheet, sheet-<id>.<fmt>, that stays in the folder it is written to.
+
+    Every character but letters, digits, -, _ and . becomes _ (so no /, \\, NUL or drive letter
+    survives, and behind "sheet-" a dot cannot climb a folder), and a long id is cut.
+    """
+    safe = "".join(c if c.isalnum() or c in "-_." else "_" for c in student[:MAX_NAME_CHARACTERS])
+    return f"sheet-{safe or '_'}.{fmt}"
+
+
+def sheet_document(exercises: Sequence[Exercise], *, student: str, assignment: str, fmt: str) -> str:
+    """The sheet as a file: HTML, or Markdown with the generator mark on its first line."""
+    if fmt == "html":
+        return sheet_html(exercises, student=student, assignment=assignment)
+    return f"{MARKDOWN_MARK}\n{sheet_markdown(exercises, student=student, assignment=assignment)}"
+
+
 def sheet_markdown(exercises: Sequence[Exercise], *, student: str, assignment: str) -> str:
     lines = [f"# {assignment}", "", f"Student: {student}", ""]
     for exercise in exercises:
@@ -30,7 +53,7 @@ def sheet_markdown(exercises: Sequence[Exercise], *, student: str, assignment: s
 
 def sheet_html(exercises: Sequence[Exercise], *, student: str, assignment: str) -> str:
     body = markdown_to_html(sheet_markdown(exercises, student=student, assignment=assignment))
-    return (f'<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8"><title>{escape(assignment)}: '
+    return (f'<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">{HTML_MARK}<title>{escape(assignment)}: '
             f'{escape(student)}</title><style>body{{font-family:system-ui,sans-serif;max-width:48rem;margin:2rem auto;'
             'padding:0 1rem;line-height:1.5}math{font-family:"Latin Modern Math","STIX Two Math",'
             '"DejaVu Math TeX Gyre",math}code{background:#f3f4f6;padding:0 .2em}</style></head>'
