@@ -92,7 +92,6 @@ def markdown_tokens(text: str) -> set[str]:
     return tokens
 
 
-@pytest.mark.slow  # a submit and a class report per payload: a second or more each
 @pytest.mark.parametrize("payload", PAYLOADS)
 def test_a_payload_stays_text_in_every_output(tmp_path: Path, baseline: dict[str, str], payload: str) -> None:
     texts = grade(tmp_path, payload)
