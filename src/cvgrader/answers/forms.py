@@ -16,7 +16,7 @@ import sympy
 from ..formatting import plain
 from ..parsing import DEFAULT_LIMITS, FormatFailure, parse_product
 from ..parsing.failure import Refused
-from ..parsing.lexer import Kind as TokenType
+from ..parsing.lexer import TokenType
 from ..parsing.lexer import tokenize
 from ..registry import Registry
 from ..transforms import ELEMENTARY_ARITY
@@ -66,15 +66,15 @@ def _operations(text: str) -> int | None:
         return None
     count = 0
     for index, token in enumerate(tokens):
-        if token.kind is TokenType.OP and token.text in _OPERATORS:
+        if token.type is TokenType.OP and token.text in _OPERATORS:
             # A leading minus, or one after an opening bracket or comma, is a sign, not an operation.
             before = tokens[index - 1] if index else None
-            if token.text == "-" and (before is None or before.kind is TokenType.OP and before.text in "(,["):
+            if token.text == "-" and (before is None or before.type is TokenType.OP and before.text in "(,["):
                 continue
             count += 1
-        elif token.kind in (TokenType.SQRT, TokenType.SUPERSCRIPT):
+        elif token.type in (TokenType.SQRT, TokenType.SUPERSCRIPT):
             count += 1
-        elif token.kind is TokenType.NAME and index + 1 < len(tokens) and tokens[index + 1].text == "(":
+        elif token.type is TokenType.NAME and index + 1 < len(tokens) and tokens[index + 1].text == "(":
             count += 1
     return count
 

@@ -15,7 +15,7 @@ from .evaluate import MAX_TRIG_ARGUMENT
 from .failure import FormatFailure, Refused
 from .held import Held
 from .limits import DEFAULT_LIMITS, Limits
-from .parser import NameKind, Operand, parse
+from .parser import NameRole, Operand, parse
 
 Value: TypeAlias = sympy.Expr | tuple
 """A scalar Expr, a vector (tuple of Expr) or a matrix (tuple of equally long row tuples of Expr)."""
@@ -56,10 +56,10 @@ class ScalarAlgebra:
     def quote(self, operand: Operand) -> str:
         return self.text[operand.start : operand.end].strip()
 
-    def kind(self, name: str) -> NameKind | None:
+    def role(self, name: str) -> NameRole | None:
         if name in self.symbols or name in CONSTANTS:
-            return NameKind.VALUE
-        return NameKind.FUNCTION if name in FUNCTIONS else None
+            return NameRole.VALUE
+        return NameRole.FUNCTION if name in FUNCTIONS else None
 
     def known_names(self) -> list[str]:
         return sorted(self.symbols)

@@ -15,7 +15,7 @@ from ..values import Factor, Product
 from .expression import NO_SYMBOLS, ScalarAlgebra, check_defined
 from .failure import FormatFailure, Refused
 from .limits import DEFAULT_LIMITS, Limits
-from .parser import NameKind, Operand, parse
+from .parser import NameRole, Operand, parse
 from .products import degrees_argument
 
 _EXAMPLE = "Write a product of transforms such as R(45) T(1, 2), or T(-1, -2)^-1."
@@ -31,10 +31,10 @@ class FactorAlgebra(ScalarAlgebra):
         super().__init__(text, symbols, limits)
         self.arity = arity
 
-    def kind(self, name: str) -> NameKind | None:
+    def role(self, name: str) -> NameRole | None:
         if name in self.arity:
-            return NameKind.BOTH  # R alone is the rotation as a letter, R(45) a concrete one
-        return super().kind(name)
+            return NameRole.BOTH  # R alone is the rotation as a letter, R(45) a concrete one
+        return super().role(name)
 
     def known_names(self) -> list[str]:
         return sorted({*self.arity, *self.symbols})

@@ -11,7 +11,7 @@ from .failure import FormatFailure, Refused
 from .limits import Limits
 
 
-class Kind(Enum):
+class TokenType(Enum):
     NUMBER = "number"
     NAME = "name"
     OP = "operator"  # text is normalised to one of + - * / ^ ( ) [ ] ,
@@ -24,7 +24,7 @@ class Kind(Enum):
 
 @dataclass(frozen=True, slots=True)
 class Token:
-    kind: Kind
+    type: TokenType
     text: str  # normalised spelling (operators) or the source text (numbers, names)
     start: int
     end: int
@@ -84,17 +84,17 @@ def tokenize(text: str, limits: Limits) -> list[Token]:
             end = pos + 1
             while end < len(text) and _is_name_part(text[end]):
                 end += 1
-            token = Token(Kind.NAME, text[pos:end], pos, end)
+            token = Token(TokenType.NAME, text[pos:end], pos, end)
         elif text.startswith("**", pos):
-            token = Token(Kind.OP, "^", pos, pos + 2)
+            token = Token(TokenType.OP, "^", pos, pos + 2)
         elif ch in _OPERATORS:
-            token = Token(Kind.OP, _OPERATORS[ch], pos, pos + 1)
+            token = Token(TokenType.OP, _OPERATORS[ch], pos, pos + 1)
         elif ch == "√":
-            token = Token(Kind.SQRT, ch, pos, pos + 1)
+            token = Token(TokenType.SQRT, ch, pos, pos + 1)
         elif ch in _DEGREE_SIGNS:
-            token = Token(Kind.DEGREE, ch, pos, pos + 1)
+            token = Token(TokenType.DEGREE, ch, pos, pos + 1)
         elif ch in _TRANSPOSE_SIGNS:
-            token = Token(Kind.TRANSPOSE, ch, pos, pos + 1)
+            token = Token(TokenType.TRANSPOSE, ch, pos, pos + 1)
         elif ch in _SUPERSCRIPT_DIGITS or ch in _SUPERSCRIPT_SIGNS:
             token = _superscript(text, pos, limits)
         else:
@@ -104,7 +104,7 @@ def tokenize(text: str, limits: Limits) -> list[Token]:
                 text, pos, _CHARACTER_HINTS.get(ch)))
         tokens.append(token)
         pos = token.end
-    tokens.append(Token(Kind.END, "", len(text), len(text)))
+    tokens.append(Token(TokenType.END, "", len(text), len(text)))
     return tokens
 
 
@@ -154,7 +154,7 @@ def _number(text: str, start: int, limits: Limits) -> Token:
         numerator *= 10**exponent
     else:
         denominator *= 10**-exponent
-    return Token(Kind.NUMBER, text[start:end], start, end, sympy.Rational(numerator, denominator))
+    return Token(TokenType.NUMBER, text[start:end], start, end, sympy.Rational(numerator, denominator))
 
 
 def _superscript(text: str, start: int, limits: Limits) -> Token:
@@ -169,4 +169,4 @@ def _superscript(text: str, start: int, limits: Limits) -> Token:
     if not digits:
         raise Refused(FormatFailure(
             "You wrote a superscript sign without a number after it.", text, start, "Write x⁻¹ or x^-1."))
-    return Token(Kind.SUPERSCRIPT, text[start:end], start, end, int(sign + digits))
+    return Token(TokenType.SUPERSCRIPT, text[start:end], start, end, int(sign + digits))

@@ -9,7 +9,7 @@ from typing import Protocol
 import sympy
 
 from .failure import FormatFailure, Refused
-from .lexer import Kind, Token, tokenize
+from .lexer import TokenType, Token, tokenize
 from .limits import Limits
 
 # Binding powers: higher binds tighter. Unary minus sits below power so that -2^2 == -4.
@@ -18,7 +18,7 @@ DEGREE_WORDS = frozenset({"deg", "degree", "degrees"})
 _MAX_SPLIT_LENGTH = 64  # longer unknown names are not worth trying to split into known ones
 
 
-class NameKind(Enum):
+class NameRole(Enum):
     VALUE = "value"  # a symbol, constant or matrix
     FUNCTION = "function"  # must be followed by an argument
     BOTH = "both"  # a function when '(' follows, otherwise a value (e.g. T and T(1, 2))
@@ -38,7 +38,7 @@ class Algebra(Protocol):
 
     transpose_by_caret: bool  # whether X^T means transpose rather than X to the power T
 
-    def kind(self, name: str) -> NameKind | None: ...
+    def role(self, name: str) -> NameRole | None: ...
     def unknown_name(self, name: str, start: int) -> FormatFailure: ...
     def number(self, value: sympy.Rational) -> object: ...
     def name(self, name: str) -> object: ...
@@ -86,15 +86,15 @@ class _Parser:
         return self.text[token.start : token.end]
 
     def is_op(self, token: Token, *ops: str) -> bool:
-        return token.kind is Kind.OP and token.text in ops
+        return token.type is TokenType.OP and token.text in ops
 
     def is_degree_word(self, token: Token) -> bool:
-        return token.kind is Kind.NAME and token.text in DEGREE_WORDS and self.algebra.kind(token.text) is None
+        return token.type is TokenType.NAME and token.text in DEGREE_WORDS and self.algebra.role(token.text) is None
 
     def starts_operand(self, token: Token) -> bool:
-        if token.kind is Kind.NAME:
+        if token.type is TokenType.NAME:
             return not self.is_degree_word(token)
-        return token.kind in (Kind.NUMBER, Kind.SQRT) or self.is_op(token, "(", "[")
+        return token.type in (TokenType.NUMBER, TokenType.SQRT) or self.is_op(token, "(", "[")
 
     def enter(self, token: Token) -> None:
         self.depth += 1
@@ -108,14 +108,14 @@ class _Parser:
 
     # -- grammar -------------------------------------------------------------------------
     def parse_answer(self) -> Operand:
-        if self.peek.kind is Kind.END:
+        if self.peek.type is TokenType.END:
             raise self.fail("You left this answer empty.", 0)
         items = [self.expression(0)]
         while self.is_op(self.peek, ","):
             self.advance()
             self.check_room(items)
             items.append(self.expression(0))
-        if self.peek.kind is not Kind.END:
+        if self.peek.type is not TokenType.END:
             token = self.peek
             opener = "(" if token.text == ")" else "["
             raise self.fail(f"You wrote '{token.text}' without a matching '{opener}'.", token.start)
@@ -138,7 +138,7 @@ class _Parser:
                 bp = _MUL
             elif self.is_op(token, "^"):
                 bp = _POW
-            elif token.kind in (Kind.DEGREE, Kind.SUPERSCRIPT, Kind.TRANSPOSE) or self.is_degree_word(token):
+            elif token.type in (TokenType.DEGREE, TokenType.SUPERSCRIPT, TokenType.TRANSPOSE) or self.is_degree_word(token):
                 bp = _POSTFIX
             elif self.starts_operand(token):
                 bp = _MUL  # juxtaposition: 2pi, (1+2)(3+4), k_u k_v
@@ -152,10 +152,10 @@ class _Parser:
         algebra = self.algebra
         if bp == _POSTFIX:
             self.advance()
-            if token.kind is Kind.SUPERSCRIPT:
+            if token.type is TokenType.SUPERSCRIPT:
                 exponent = Operand(algebra.number(sympy.Integer(token.value)), token.start, token.end)
                 value = algebra.power(left, exponent)
-            elif token.kind is Kind.TRANSPOSE:
+            elif token.type is TokenType.TRANSPOSE:
                 value = algebra.transpose(left)
             else:
                 value = algebra.degrees(left)
@@ -163,19 +163,19 @@ class _Parser:
         if bp == _POW:
             self.advance()
             after = self.peek
-            if algebra.transpose_by_caret and after.kind is Kind.NAME and after.text == "T":
+            if algebra.transpose_by_caret and after.type is TokenType.NAME and after.text == "T":
                 self.advance()
                 return Operand(algebra.transpose(left), left.start, after.end)
             self.enter(token)
             exponent = self.expression(_POW - 1)  # one below its own power: right-associative
             self.leave()
             return Operand(algebra.power(left, exponent), left.start, exponent.end)
-        if token.kind is Kind.OP and token.text in "+-*/":
+        if token.type is TokenType.OP and token.text in "+-*/":
             self.advance()
             right = self.expression(bp)
             return Operand(algebra.binary(token.text, left, right, token.start), left.start, right.end)
         previous = self.tokens[self.pos - 1]
-        if token.kind is Kind.NUMBER and previous.kind is Kind.NUMBER:
+        if token.type is TokenType.NUMBER and previous.type is TokenType.NUMBER:
             raise self.fail(
                 f"You wrote two numbers side by side ({self.source(previous)} {self.source(token)}).",
                 token.start,
@@ -185,11 +185,11 @@ class _Parser:
 
     def prefix(self) -> Operand:
         token = self.advance()
-        if token.kind is Kind.NUMBER:
+        if token.type is TokenType.NUMBER:
             return Operand(self.algebra.number(token.value), token.start, token.end)
-        if token.kind is Kind.NAME:
+        if token.type is TokenType.NAME:
             return self.name(token)
-        if token.kind is Kind.SQRT:
+        if token.type is TokenType.SQRT:
             return self.call("sqrt", token)
         if self.is_op(token, "(", "["):
             items, close = self.bracketed(token)
@@ -201,14 +201,14 @@ class _Parser:
             self.leave()
             value = self.algebra.negate(operand) if token.text == "-" else operand.value
             return Operand(value, token.start, operand.end)
-        if token.kind is Kind.END:
+        if token.type is TokenType.END:
             before = self.source(self.tokens[self.pos - 2])
             raise self.fail(f"Your answer ends too early: something is missing after '{before}'.", token.start)
         raise self.fail(f"You wrote '{self.source(token)}' where a number or name was expected.", token.start)
 
     def name(self, token: Token) -> Operand:
-        kind = self.algebra.kind(token.text)
-        if kind is None:
+        role = self.algebra.role(token.text)
+        if role is None:
             if token.text in DEGREE_WORDS:
                 raise self.fail(f"You wrote '{token.text}' without an angle before it.", token.start, "45°")
             pieces = self.split(token)
@@ -218,7 +218,7 @@ class _Parser:
             self.tokens[self.pos - 1 : self.pos] = pieces
             self.pos -= 1
             return self.prefix()
-        if kind is NameKind.FUNCTION or kind is NameKind.BOTH and self.is_op(self.peek, "("):
+        if role is NameRole.FUNCTION or role is NameRole.BOTH and self.is_op(self.peek, "("):
             return self.call(token.text, token)
         return Operand(self.algebra.name(token.text), token.start, token.end)
 
@@ -242,15 +242,15 @@ class _Parser:
                 rest = pieces_from(j, False)
                 if rest is not None and j - i <= self.limits.max_digits:
                     value = sympy.Integer(int(word[i:j]))
-                    found = [Token(Kind.NUMBER, word[i:j], token.start + i, token.start + j, value), *rest]
+                    found = [Token(TokenType.NUMBER, word[i:j], token.start + i, token.start + j, value), *rest]
             for j in range(len(word), i, -1):  # longest known name first
                 if found is not None:
                     break
-                kind = self.algebra.kind(word[i:j])
-                if kind is not None:
-                    rest = pieces_from(j, kind is NameKind.FUNCTION)
+                role = self.algebra.role(word[i:j])
+                if role is not None:
+                    rest = pieces_from(j, role is NameRole.FUNCTION)
                     if rest is not None:
-                        found = [Token(Kind.NAME, word[i:j], token.start + i, token.start + j), *rest]
+                        found = [Token(TokenType.NAME, word[i:j], token.start + i, token.start + j), *rest]
             memo[i, after_function] = found
             return found
 
@@ -263,8 +263,8 @@ class _Parser:
         spelling = self.source(token)
         self.enter(token)
         power = None
-        if self.algebra.kind(name) is NameKind.FUNCTION and (
-            self.is_op(self.peek, "^") or self.peek.kind is Kind.SUPERSCRIPT
+        if self.algebra.role(name) is NameRole.FUNCTION and (
+            self.is_op(self.peek, "^") or self.peek.type is TokenType.SUPERSCRIPT
         ):
             power = self.function_power(spelling)
         if self.is_op(self.peek, "("):
@@ -289,7 +289,7 @@ class _Parser:
     def function_power(self, spelling: str) -> Operand:
         """Read the 2 of sin^2(x) or sin²(x), which means sin(x)^2."""
         token = self.advance()
-        if token.kind is Kind.SUPERSCRIPT:
+        if token.type is TokenType.SUPERSCRIPT:
             exponent = Operand(self.algebra.number(sympy.Integer(token.value)), token.start, token.end)
             negative = token.value < 0
         else:
@@ -315,13 +315,13 @@ class _Parser:
         items = [self.expression(0)]
         while self.is_op(self.peek, ","):
             self.advance()
-            if self.is_op(self.peek, ")", "]") or self.peek.kind is Kind.END:
+            if self.is_op(self.peek, ")", "]") or self.peek.type is TokenType.END:
                 raise self.fail("You wrote a comma with no entry after it.", self.peek.start, "[1, 2, 3]")
             self.check_room(items)
             items.append(self.expression(0))
         close = self.advance()
         if not self.is_op(close, closer):
-            if close.kind is Kind.END:
+            if close.type is TokenType.END:
                 raise self.fail(f"You opened '{opener.text}' but never closed it.", opener.start,
                                 f"Close every bracket, e.g. {opener.text}1 + 2{closer}*3.")
             raise self.fail(f"You opened '{opener.text}' but closed it with '{close.text}'.", close.start,

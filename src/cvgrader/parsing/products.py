@@ -14,7 +14,7 @@ from .expression import CONSTANTS, FUNCTIONS, NO_SYMBOLS, ScalarAlgebra, check_d
 from .failure import FormatFailure, Refused
 from .held import Held, held
 from .limits import DEFAULT_LIMITS, Limits
-from .parser import NameKind, Operand, parse
+from .parser import NameRole, Operand, parse
 
 MatrixFunction = Callable[..., sympy.ImmutableMatrix]
 _NO_FUNCTIONS: Mapping[str, MatrixFunction] = MappingProxyType({})
@@ -150,14 +150,14 @@ class MatrixAlgebra(ScalarAlgebra):
         self.matrices = matrices
         self.functions = functions
 
-    def kind(self, name: str) -> NameKind | None:
+    def role(self, name: str) -> NameRole | None:
         if name in self.matrices:
-            return NameKind.BOTH if name in self.functions else NameKind.VALUE
+            return NameRole.BOTH if name in self.functions else NameRole.VALUE
         if name in self.functions:
-            return NameKind.FUNCTION
+            return NameRole.FUNCTION
         if name in self.symbols or name in CONSTANTS:
-            return NameKind.VALUE
-        return NameKind.FUNCTION if name in _MATRIX_BUILTINS or name in FUNCTIONS else None
+            return NameRole.VALUE
+        return NameRole.FUNCTION if name in _MATRIX_BUILTINS or name in FUNCTIONS else None
 
     def known_names(self) -> list[str]:
         return sorted({*self.matrices, *self.functions, *self.symbols})
