@@ -36,8 +36,8 @@ def numeric(value: sympy.Expr):
         return None
     try:
         return evaluate.settle(value)
-    except evaluate.Unsupported:
-        return _trusted_evalf(value)
+    except (evaluate.Unsupported, evaluate.Imprecise):
+        return _trusted_evalf(value)  # a key is trusted with SymPy's adaptive precision
     except evaluate.NotComputable:
         return None
 
@@ -71,6 +71,8 @@ def close(answer: sympy.Expr, expected: sympy.Expr, tolerance: Tolerance) -> boo
     if answer == expected:
         return True
     a, e = answer_number(answer), numeric(expected)
+    if e is None and not expected.free_symbols:
+        raise Undecided("the expected value could not be computed")
     if a is None or e is None:
         return False
     return within(a, e, tolerance)
@@ -141,7 +143,7 @@ def _random_point(symbols: list[sympy.Symbol], generator: random.Random) -> dict
 def _expected_at(expected: sympy.Expr, point: dict[sympy.Symbol, float]):
     try:
         value = evaluate.settle(expected, point)
-    except evaluate.Unsupported:
+    except (evaluate.Unsupported, evaluate.Imprecise):
         value = _trusted_evalf(expected, {symbol: sympy.Float(v, evaluate.HIGH_DPS) for symbol, v in point.items()})
     except evaluate.NotComputable:
         return None
