@@ -6,8 +6,6 @@ Assignment 1 bank.
 
 from __future__ import annotations
 
-import time
-
 import pytest
 
 from cvgrader.api import load_assignment
@@ -185,11 +183,9 @@ def test_unreadable_answer_has_a_caret_and_an_example():
 
 
 @pytest.mark.parametrize("raw", ["9" * 100_000, "(" * 10_000 + "1" + ")" * 10_000, "10^10^10^10", "1e999999999"])
-def test_hostile_answers_are_refused_in_milliseconds(raw):
-    start = time.perf_counter()
-    result = grade("1a", raw)
-    assert result.status is Status.INVALID
-    assert time.perf_counter() - start < 0.5
+def test_hostile_answers_are_refused(raw):
+    # How fast: bench/bench_hostile_answers.py, by hand; a test never reads a clock.
+    assert grade("1a", raw).status is Status.INVALID
 
 
 def test_deeply_nested_yaml_list_is_refused():
