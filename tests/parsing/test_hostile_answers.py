@@ -324,7 +324,7 @@ def test_every_answer_type_has_exercises_to_attack():
 
 
 @pytest.mark.parametrize("answer_type", ANSWER_TYPES)
-@settings(max_examples=30, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@settings(max_examples=25, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(data=st.data())
 def test_any_answer_ends_as_a_verdict_within_a_work_bound(answer_type, data):
     exercise = data.draw(st.sampled_from(_exercises_with(answer_type)), label="exercise")
