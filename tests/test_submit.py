@@ -80,7 +80,7 @@ def test_terminal_table_as_printed(tmp_path):
 
 
 @pytest.mark.parametrize(("content", "message"), [
-    (b"answers: [1, 2\n", ":2: not valid YAML"),
+    (b"answers: [1, 2\n", ":1: not valid YAML: the '[' opened on this line is never closed"),
     (b"- 1\n- 2\n", ":1: expected a mapping with an 'answers:' key"),
     (b"answers:\n  1a: [30, 20]\n  1a: [1, 2]\n", ":3: duplicate key '1a' (YAML would silently keep only the last)"),
     (b"student: x\nanswer:\n  1a: [30, 20]\n", ":2: unknown top-level key 'answer'"),

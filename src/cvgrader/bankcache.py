@@ -18,7 +18,7 @@ from . import __version__
 from .cachedir import cache_dir
 from .engine import Solution, remember, solve
 from .kinds import KINDS
-from .model import Exercise, Kind
+from .model import REQUIRED, Exercise, Kind
 from .variants import Template, cached_template, remember_template
 
 
@@ -29,14 +29,20 @@ _PACKAGE = Path(__file__).resolve().parent
 
 
 class _BankPickler(pickle.Pickler):
-    # Solvers and checks are code: a pickled exercise refers to its kind by registered name.
+    # Solvers and checks are code: a pickled exercise refers to a registered kind by name. A formula
+    # spec's own Kind is data (its solver a plain object) and is kept whole; the marker of a
+    # required parameter must stay the one marker.
     def persistent_id(self, obj: object) -> tuple[str, str] | None:
-        return ("kind", obj.name) if isinstance(obj, Kind) else None
+        if obj is REQUIRED:
+            return ("required", "")
+        return ("kind", obj.name) if isinstance(obj, Kind) and KINDS.get(obj.name) is obj else None
 
 
 class _BankUnpickler(pickle.Unpickler):
-    def persistent_load(self, pid: tuple[str, str]) -> Kind:
+    def persistent_load(self, pid: tuple[str, str]) -> object:
         kind, name = pid
+        if kind == "required":
+            return REQUIRED
         if kind != "kind" or name not in KINDS:
             raise pickle.UnpicklingError(f"unknown kind {name!r}")
         return KINDS[name]

@@ -108,7 +108,10 @@ def evaluate_formula(exercise: Exercise, formula: Any) -> Any:
     """Evaluate an answer-shaped formula over the kind's names, e.g. [-f*X/Z, -f*Y/Z] for 1a.
 
     Used by mistakes and by variant constraints; raises exact.ValueProblem naming the usable names.
+    A kind with a formula language of its own (the formula kind) evaluates its formulas itself.
     """
+    if exercise.kind.evaluate is not None:
+        return exercise.kind.evaluate(exercise.params, formula)
     names = exercise.kind.formula_names(exercise.params)
     template, placeholders = _compiled_formula(exercise, formula, names)
     substitution = {placeholders[name]: value for name, value in names.items()}

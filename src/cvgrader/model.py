@@ -72,6 +72,9 @@ class Kind:
     # Whether the solver gives the right answer for symbolic parameters, so a spec can be solved
     # once for all variants; False where it branches on values (identify_transform reads zeros).
     symbolic: bool = True
+    # The kind's own formula language for mistakes, overrides and constraints: (params, formula as
+    # written) -> value. None: answer-shaped formulas over formula_names, read like a student's answer.
+    evaluate: Callable[[Params, Any], Any] | None = None
 
     def __hash__(self) -> int:
         return hash(self.name)  # registered names are unique; the fields hold unhashable mappings

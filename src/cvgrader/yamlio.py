@@ -44,9 +44,7 @@ def load_text(text: str) -> Located:
     try:
         node = yaml.compose(text, Loader=_Loader)
     except yaml.MarkedYAMLError as error:
-        mark = error.problem_mark or error.context_mark
-        line = mark.line + 1 if mark is not None else None
-        raise YamlError(f"not valid YAML: {error.problem or error}", line) from None
+        raise syntax_error(error) from None
     except yaml.YAMLError as error:
         raise YamlError(f"not valid YAML: {error}") from None
     located = Located(None)
@@ -54,6 +52,39 @@ def load_text(text: str) -> Located:
         return located
     located.data = _convert(node, (), located.lines, [MAX_NODES])
     return located
+
+
+# What YAML says when a bracket or quote is left open, and when a colon in plain text starts a mapping.
+_OPENERS = {"flow sequence": "[", "flow mapping": "{", "quoted scalar": "quote"}
+_COLON_HINT = ("This usually means a colon followed by a space inside unquoted text (e.g. in feedback): put the "
+               "text in quotes, or write it as a block with | or >- on the line above it.")
+
+
+def syntax_error(error: yaml.MarkedYAMLError) -> YamlError:
+    """A YAML syntax error at the line where the fault is, with a sentence on its usual cause.
+
+    YAML notices an unclosed bracket or quote only where the document goes on without it, often
+    the next line; the fault is where it was opened, which YAML reports as the error's context.
+    """
+    problem = str(error.problem or error)
+    context = error.context or ""
+    opened = next((what for what in _OPENERS if context.endswith(what)), None)
+    # Within its own line a bracket may be malformed rather than open; only a later line means it ran on.
+    later = error.problem_mark is not None and error.context_mark is not None \
+        and error.problem_mark.line > error.context_mark.line
+    if opened is not None and later:
+        line = error.context_mark.line + 1
+        if opened == "quoted scalar":
+            return YamlError(f"not valid YAML: a quote opened on this line is never closed ({problem}); add the "
+                             "closing quote", line)
+        bracket = _OPENERS[opened]
+        closer = "]" if bracket == "[" else "}"
+        return YamlError(f"not valid YAML: the '{bracket}' opened on this line is never closed ({problem}); add "
+                         f"'{closer}', or put the text in quotes if the bracket belongs to it", line)
+    mark = error.problem_mark or error.context_mark
+    line = mark.line + 1 if mark is not None else None
+    hint = f" {_COLON_HINT}" if "mapping values are not allowed" in problem else ""
+    return YamlError(f"not valid YAML: {problem}.{hint}" if hint else f"not valid YAML: {problem}", line)
 
 
 def load_file(path: Path, *, max_bytes: int | None = None) -> Located:

@@ -1,6 +1,6 @@
 """The registry of exercise kinds; importing this package registers every built-in kind."""
 
-from . import (calibration, camera, colour, conceptual, decomposition, homogeneous, perspective,  # noqa: F401
+from . import (calibration, camera, colour, conceptual, decomposition, formula, homogeneous, perspective,  # noqa: F401
                photometry, projection, transform2d, transform3d, vectors)  # noqa: F401
 from .base import KINDS, Kind, Param, ParamType
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Collection, Mapping
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -11,14 +11,17 @@ import sympy
 
 from ..answers import ANSWER_TYPES, AnswerType
 from ..answers.base import GENERIC
+from ..kinds.formula import FORMULA
 from ..model import AnswerSettings, ChoiceOption, Exercise, Kind, Mistake, Reveal, Tolerance, ToleranceMode, VariantRules
 from ..parameters import convert_params
 from ..prompts import placeholders
 from ..registry import Registry
+from .declared import check_printed, finished_kind, provisional_kind, refuse_formula_keys
+from .messages import did_you_mean
 from .problems import Collector
 
 # Keys every answer (or part) may carry, whatever its type; the rest belong to the type.
-COMMON_SETTINGS = ("type", "label", "tolerance")
+COMMON_SETTINGS = ("type", "label", "tolerance", "formula")
 
 _GREEK = {"alpha": "α", "beta": "β", "gamma": "γ", "theta": "θ", "phi": "φ", "lambda": "λ", "sigma": "σ",
           "omega": "ω", "delta": "δ", "mu": "μ"}
@@ -37,40 +40,73 @@ def symbol_spellings(raw: Mapping[str, list[str]]) -> dict[str, sympy.Symbol]:
     return spellings
 
 
+def kept_mistakes(data: Mapping[str, Any], skip: Collection[tuple] = ()) -> list[int]:
+    """The indices of the spec's mistakes that are built: those the schema found no fault in."""
+    raw = data.get("mistakes")
+    if not isinstance(raw, list) or ("mistakes",) in skip:
+        return []
+    return [index for index, mistake in enumerate(raw) if ("mistakes", index) not in skip and isinstance(mistake, dict)]
+
+
 def build_exercise(data: dict[str, Any], path: Path, kind: Kind, problems: Collector,
-                   answer_types: Registry[AnswerType] = ANSWER_TYPES) -> Exercise | None:
-    """The Exercise that schema-valid `data` describes, or None with every problem added to `problems`."""
-    if str(data["id"]) != path.stem:
+                   answer_types: Registry[AnswerType] = ANSWER_TYPES, *, skip: Collection[tuple] = ()) -> Exercise | None:
+    """The Exercise `data` describes, with every problem found added to `problems`; None when it cannot be made.
+
+    `skip` names the sections the schema found wrong (("params",), ("mistakes", 2), ...): they are
+    left out, not reported twice. An exercise is returned even when other sections have problems, so
+    the loader can go on to solve and check the sound ones: one pass finds every problem of a file.
+    """
+    if ("id",) not in skip and str(data.get("id")) != path.stem:
         problems.add(("id",), f"{data['id']!r} does not match the file name {path.name!r}; name the file {data['id']}.yaml")
-    symbols = symbol_spellings(data.get("symbols", {}))
+    symbols = symbol_spellings(data.get("symbols", {})) if ("symbols",) not in skip else {}
+    formula = kind.name == FORMULA
+    if formula:
+        kind = provisional_kind(data, symbols, problems, answer_types, skip)
+    else:
+        refuse_formula_keys(data, kind, problems)
     raw_params = data.get("params", {})
-    params = convert_params(kind, raw_params, symbols, lambda name, message: problems.add(("params", name), message))
-    tolerance = _tolerance(data.get("tolerance")) if "tolerance" in data else Tolerance()
-    single, parts = _answers(data["answer"], kind, problems, answer_types)
-    mistakes = tuple(_mistake(raw, index, kind, parts, problems) for index, raw in enumerate(data.get("mistakes", [])))
+    params = None
+    if ("params",) not in skip and (not formula or check_printed(kind, data, raw_params, problems)):
+        params = convert_params(kind, raw_params, symbols, lambda name, message: problems.add(("params", name), message))
+    tolerance = _tolerance(data.get("tolerance")) if "tolerance" in data and ("tolerance",) not in skip else Tolerance()
+    answer_ok = ("answer",) not in skip and isinstance(data.get("answer"), dict)
+    single, parts = _answers(data["answer"], kind, problems, answer_types) if answer_ok else (None, {})
+    rules = _variant_rules(data.get("variants"), kind, problems) if ("variants",) not in skip else None
+    mistakes = tuple(_mistake(data["mistakes"][index], index, kind, parts, rules, problems)
+                     for index in kept_mistakes(data, skip))
     seen_names: set[str] = set()
-    for index, mistake in enumerate(mistakes):
+    for index, mistake in zip(kept_mistakes(data, skip), mistakes):
         if mistake.name in seen_names:
             problems.add(("mistakes", index, "name"), f"mistake name {mistake.name!r} is used twice; names must be unique")
         seen_names.add(mistake.name)
-    texts = [(("prompt",), data["prompt"])] + [(("answer", "parts", part, "label"), settings.label)
-                                               for part, settings in parts.items() if settings.label]
+    texts = [(("prompt",), data.get("prompt") if ("prompt",) not in skip else None)]
+    texts += [(("answer", "parts", part, "label"), settings.label) for part, settings in parts.items() if settings.label]
     for where, text in texts:
-        for name in placeholders(text):
+        for name in placeholders(text) if isinstance(text, str) else ():
             if kind.param(name) is None:
-                problems.add(where, f"{{{{{name}}}}} names no parameter of the {kind.name} kind")
-    detectors = data.get("detectors", {})
-    _check_detectors(detectors, single, parts, answer_types, problems)
-    rules = _variant_rules(data.get("variants"), kind, problems)
-    if params is None or problems.problems:
+                known = [param.name for param in kind.params]
+                problems.add(where, f"{{{{{name}}}}} names no parameter of the {kind.name} kind{did_you_mean(name, known)}")
+    detectors = data.get("detectors", {}) if ("detectors",) not in skip else {}
+    if answer_ok:
+        _check_detectors(detectors, single, parts, answer_types, problems)
+    if formula and params is not None and answer_ok and not problems.under(("answer",)):
+        finished = finished_kind(kind, params, problems, answer_types)
+        kind, params = (finished, params) if finished is not None else (kind, None)
+    if params is None or not answer_ok or (single is None and not parts):
         return None
     return Exercise(
-        id=str(data["id"]), title=data["title"], prompt=data["prompt"], topic=data["topic"],
-        points=float(data["points"]), kind=kind, params=params, raw_params=raw_params, symbols=symbols,
-        answer=single, parts=parts, tolerance=tolerance, reveal=Reveal(data.get("reveal", "answer")),
+        id=str(data.get("id", path.stem)), title=str(data.get("title", "")), prompt=str(data.get("prompt", "")),
+        topic=str(data.get("topic", "")), points=_points(data, skip), kind=kind, params=params,
+        raw_params=raw_params, symbols=symbols, answer=single, parts=parts, tolerance=tolerance,
+        reveal=Reveal(data.get("reveal", "answer")) if ("reveal",) not in skip else Reveal.ANSWER,
         mistakes=mistakes, source=path, variants=rules,
         detectors={name: (setting.get("credit"), setting.get("feedback")) for name, setting in detectors.items()},
     )
+
+
+def _points(data: Mapping[str, Any], skip: Collection[tuple]) -> float:
+    # A spec whose points the schema refused is still built, to find its other problems; it never loads.
+    return float(data["points"]) if ("points",) not in skip and "points" in data else 1.0
 
 
 def _check_detectors(detectors: Mapping[str, Any], single: AnswerSettings | None, parts: Mapping[str, AnswerSettings],
@@ -91,7 +127,9 @@ def _variant_rules(raw: Mapping[str, Any] | None, kind: Kind, problems: Collecto
     draw = raw.get("draw", {})
     for name, distribution in draw.items():
         if kind.param(name) is None:
-            problems.add(("variants", "draw", name), f"the {kind.name} kind has no parameter {name!r}")
+            known = [param.name for param in kind.params]
+            problems.add(("variants", "draw", name), f"the {kind.name} kind has no parameter {name!r}"
+                         f"{did_you_mean(name, known)}")
             continue
         primary = [key for key in PRIMARY_DRAW_KEYS if key in distribution]
         if len(primary) != 1:
@@ -180,16 +218,27 @@ def _answer_settings(raw: dict[str, Any], where: tuple, kind: Kind, computed: st
 
 
 def _mistake(raw: dict[str, Any], index: int, kind: Kind, parts: Mapping[str, AnswerSettings],
-             problems: Collector) -> Mistake:
+             rules: VariantRules | None, problems: Collector) -> Mistake:
     where = ("mistakes", index)
     part = raw.get("part")
     if parts and part is None:
         problems.add((*where, "part"), f"missing; this exercise has parts ({', '.join(parts)}): say which one this mistake is about")
     elif part is not None and part not in parts:
-        problems.add((*where, "part"), f"no part named {part!r}" + (f"; parts: {', '.join(parts)}" if parts else ""))
+        problems.add((*where, "part"), f"no part named {part!r}" + (f"; parts: {', '.join(parts)}" if parts else "")
+                     + did_you_mean(part, parts))
     if "params" in raw:
+        known = [param.name for param in kind.params]
         for name in raw["params"]:
             if kind.param(name) is None:
-                problems.add((*where, "params", name), f"the {kind.name} kind has no parameter {name!r}")
+                problems.add((*where, "params", name), f"the {kind.name} kind has no parameter {name!r}"
+                             f"{did_you_mean(name, known)}")
+    if "answer" in raw and rules is not None and rules.varies and not raw.get("printed_only"):
+        problems.add((*where, "answer"), "a literal answer fits only the printed numbers, but this exercise draws "
+                     "each student's own, so it would stop matching: write it as a formula (formula:) or as changed "
+                     "parameters (params:) so it follows every student's numbers, or add printed_only: true if it "
+                     "is meant for the printed numbers only")
+    if raw.get("printed_only") and "answer" not in raw:
+        problems.add((*where, "printed_only"), "only a literal answer (answer:) can be meant for the printed numbers "
+                     "only; a formula or params mistake follows every student's numbers")
     return Mistake(name=raw["name"], feedback=raw["feedback"], credit=float(raw.get("credit", 0)), part=part,
                    params=raw.get("params"), formula=raw.get("formula"), answer=raw.get("answer"))

@@ -2,15 +2,17 @@
 
 from __future__ import annotations
 
+import copy
+import dataclasses
 import re
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-from .. import exact
+from .. import exact, formatting
 from ..answers import ANSWER_TYPES, AnswerType, Context
-from ..answers.base import ShapeError
-from ..engine import Solution, solve
+from ..answers.base import ShapeError, read_and_match
+from ..engine import Solution, solve, solve_with
 from ..kinds import KINDS
 from ..model import Exercise, Kind, LiteralAnswer, VariantRules
 from ..parsing import FormatFailure
@@ -18,10 +20,15 @@ from ..paths import display_path
 from ..registry import Registry
 from ..variants import VariantError, satisfies, variant
 from ..yamlio import YamlError, load_file
-from .build import build_exercise
+from .build import build_exercise, kept_mistakes
 from .messages import schema_messages
 from .problems import Collector, Problem, SpecError
 from .schema import exercise_schema
+
+
+# Problems in these sections leave nothing sound to solve; problems elsewhere (a mistake, the
+# variants, a detector) do not stop the other checks.
+_BLOCKING = (("kind",), ("params",), ("declare",), ("where",), ("answer",), ("symbols",))
 
 
 def load_exercise(path: Path, kinds: Registry[Kind] = KINDS,
@@ -29,9 +36,11 @@ def load_exercise(path: Path, kinds: Registry[Kind] = KINDS,
     """Load and validate one spec file.
 
     Returns the exercise, solved once (the engine remembers its solution). Raises SpecError
-    listing every problem of the file: YAML, schema, building, solving, a key or mistake of the
-    wrong shape for its answer type, constraints the printed numbers break, a variant that
-    cannot be drawn.
+    listing every problem of the file, found in one pass: YAML, schema, building, solving, a key
+    or mistake of the wrong shape for its answer type, a mistake that gives the right answer,
+    constraints the printed numbers break, a variant that cannot be drawn. Only a section whose
+    problems leave nothing to check further (an unknown kind, parameters that cannot be read) keeps
+    the checks that depend on it from running.
     """
     file = display_path(path)
     try:
@@ -44,37 +53,103 @@ def load_exercise(path: Path, kinds: Registry[Kind] = KINDS,
         problems.add((), "an exercise file must be a mapping of keys such as id, title, kind")
         raise SpecError(problems.problems)
     kind_name = data.get("kind") if isinstance(data.get("kind"), str) and data.get("kind") in kinds else None
-    validator = _validator(kinds, answer_types, kind_name)
-    for error in sorted(validator.iter_errors(data), key=lambda error: list(map(str, error.absolute_path))):
-        for where, message in schema_messages(error, kinds, data):
-            problems.add(where, message)
-    if problems.problems:
+    data, skip = _schema_check(data, kinds, answer_types, kind_name, problems)
+    if kind_name is None:
         raise SpecError(_by_line(problems.problems))
-    exercise = build_exercise(data, path, kinds[data["kind"]], problems, answer_types)
+    exercise = build_exercise(data, path, kinds[kind_name], problems, answer_types, skip=skip)
+    if exercise is not None and not any(problems.under(section) for section in _BLOCKING):
+        _check_solved(exercise, kept_mistakes(data, skip), problems, answer_types)
     if problems.problems or exercise is None:
-        raise SpecError(_by_line(problems.problems))
-    # A spec that cannot be solved, or whose values cannot be compared, is invalid: better here
-    # than in front of a class.
-    try:
-        solution = solve(exercise)
-    except exact.ValueProblem as problem:
-        problems.add(("mistakes",), str(problem))
-    except (ValueError, ArithmeticError, TypeError) as error:
-        problems.add(("params",), f"the {exercise.kind.name} solver cannot solve these parameters: {error}")
-    else:
-        check_values(exercise, solution, problems, answer_types)
-    if not problems.problems and exercise.variants is not None:
-        _check_printed_numbers(exercise, exercise.variants, problems)
-    if not problems.problems and exercise.variants is not None and exercise.variants.varies:
-        _sample_variant(exercise, problems)
-    if problems.problems:
         raise SpecError(_by_line(problems.problems))
     return exercise
 
 
+def _schema_check(data: dict[str, Any], kinds: Registry[Kind], answer_types: Registry[AnswerType],
+                  kind_name: str | None, problems: Collector) -> tuple[dict[str, Any], set[tuple]]:
+    """Report every schema error; return the data without the unknown keys it names, and the sections
+    whose values it refused (for the builder to leave out rather than report again)."""
+    validator = _validator(kinds, answer_types, kind_name)
+    skip: set[tuple] = set()
+    unknown: list[tuple] = []
+    for error in sorted(validator.iter_errors(data), key=lambda error: list(map(str, error.absolute_path))):
+        for where, message in schema_messages(error, kinds, data):
+            problems.add(where, message)
+        path = tuple(error.absolute_path)
+        if error.validator == "additionalProperties":
+            unknown += [(*path, name) for name in error.instance if name not in error.schema.get("properties", {})]
+        elif error.validator == "required":
+            skip |= {_section((*path, name)) for name in error.validator_value}
+        else:
+            skip.add(_section(path))
+    if unknown:
+        data = copy.deepcopy(data)
+        for *parent, name in unknown:
+            container = data
+            for step in parent:
+                container = container[step]
+            container.pop(name, None)
+    return data, skip
+
+
+def _section(path: tuple) -> tuple:
+    """The part of a spec a fault at `path` makes unusable: one mistake, or a whole top-level key."""
+    if len(path) >= 2 and path[0] == "mistakes" and isinstance(path[1], int):
+        return path[:2]
+    return path[:1]
+
+
+def _check_solved(exercise: Exercise, indices: list[int], problems: Collector,
+                  answer_types: Registry[AnswerType]) -> None:
+    """Solve the exercise, and check every value an answer is compared with, every mistake against the
+    right answer, and the variants; each mistake that cannot be computed is reported and set aside."""
+    try:
+        solution = solve(exercise)
+        sound = exercise
+    except (exact.ValueProblem, ValueError, ArithmeticError, TypeError):
+        sound, solution = _sound_part(exercise, indices, problems)
+        if solution is None:
+            return
+        indices = [index for index, mistake in zip(indices, exercise.mistakes) if mistake in sound.mistakes]
+    check_values(sound, solution, problems, answer_types, indices=indices)
+    _check_distinct(sound, solution, indices, problems, answer_types)
+    rules = sound.variants
+    if rules is not None and not problems.under(("variants",)):
+        _check_printed_numbers(sound, rules, problems)
+        if rules.varies and not problems.under(("variants",)):
+            _sample_variant(sound, problems)
+
+
+def _sound_part(exercise: Exercise, indices: list[int],
+                problems: Collector) -> tuple[Exercise, Solution | None]:
+    """The exercise without the mistakes that cannot be computed (each reported), and its solution;
+    no solution when the answer itself cannot be."""
+    try:
+        solve_with(dataclasses.replace(exercise, mistakes=()))
+    except exact.ValueProblem as problem:
+        problems.add(getattr(problem, "where", None) or ("params",), str(problem))
+        return exercise, None
+    except (ValueError, ArithmeticError, TypeError) as error:
+        problems.add(("params",), f"the {exercise.kind.name} solver cannot solve these parameters: {error}")
+        return exercise, None
+    kept = []
+    for index, mistake in zip(indices, exercise.mistakes):
+        try:
+            solve_with(dataclasses.replace(exercise, mistakes=(mistake,)))
+        except (exact.ValueProblem, ValueError, ArithmeticError, TypeError) as error:
+            source = "formula" if mistake.formula is not None else "params"
+            problems.add(("mistakes", index, source), str(error))
+        else:
+            kept.append(mistake)
+    sound = dataclasses.replace(exercise, mistakes=tuple(kept))
+    return sound, solve_with(sound)
+
+
 def check_values(exercise: Exercise, solution: Solution, problems: Collector,
-                 answer_types: Registry[AnswerType] = ANSWER_TYPES) -> None:
-    """Every key and mistake value in its answer type's shape, so grading never meets one it cannot compare."""
+                 answer_types: Registry[AnswerType] = ANSWER_TYPES, *, indices: list[int] | None = None) -> None:
+    """Every key and mistake value in its answer type's shape, so grading never meets one it cannot compare.
+
+    `indices` gives each mistake's place in the spec file, where the builder left some out.
+    """
     settings_by_part = exercise.answer_settings()
     for part, settings in settings_by_part.items():
         where = ("answer",) if part is None else ("answer", "parts", part)
@@ -83,7 +158,7 @@ def check_values(exercise: Exercise, solution: Solution, problems: Collector,
             answer_types[settings.type].conform(solution.part(part), context)
         except ShapeError as error:
             problems.add(where, f"the {exercise.kind.name} kind's answer does not fit a {settings.type} answer: {error}")
-    for index, mistake in enumerate(exercise.mistakes):
+    for index, mistake in zip(indices if indices is not None else range(len(exercise.mistakes)), exercise.mistakes):
         settings = settings_by_part.get(mistake.part)
         if settings is None:
             continue  # the builder reported the unknown part
@@ -103,14 +178,37 @@ def check_values(exercise: Exercise, solution: Solution, problems: Collector,
                          f"compared with: {error}")
 
 
+def _check_distinct(exercise: Exercise, solution: Solution, indices: list[int], problems: Collector,
+                    answer_types: Registry[AnswerType]) -> None:
+    """A mistake whose value is the right answer for the printed numbers could never be told from it."""
+    settings_by_part = exercise.answer_settings()
+    for index, mistake in zip(indices, exercise.mistakes):
+        settings = settings_by_part.get(mistake.part)
+        if settings is None or problems.under(("mistakes", index)):
+            continue
+        expected = solution.part(mistake.part)
+        context = Context.for_part(exercise, mistake.part, expected)
+        try:
+            reading = read_and_match(answer_types[settings.type], solution.mistakes[mistake.name], expected, context)
+        except ShapeError:
+            continue  # check_values reported it
+        if reading.equal:
+            shown = formatting.plain(reading.value)
+            problems.add(("mistakes", index), f"gives the right answer for the printed numbers ({shown}), so no "
+                         "answer could ever be told to have made this mistake: change its formula or params so it "
+                         "differs from the right answer, or remove it")
+
+
 def _check_printed_numbers(exercise: Exercise, rules: VariantRules, problems: Collector) -> None:
-    try:
-        ok = satisfies(exercise, rules)
-    except (exact.ValueProblem, VariantError, KeyError, TypeError, ValueError) as error:
-        problems.add(("variants", "constraints"), f"cannot be evaluated: {error}")
-        return
-    if not ok:
-        problems.add(("variants", "constraints"), "the printed parameters do not meet these constraints")
+    for index, constraint in enumerate(rules.constraints):
+        where = ("variants", "constraints", index)
+        try:
+            ok = satisfies(exercise, VariantRules(constraints=(constraint,)))
+        except (exact.ValueProblem, VariantError, KeyError, TypeError, ValueError) as error:
+            problems.add(where, f"cannot be evaluated: {error}")
+            continue
+        if not ok:
+            problems.add(where, "the printed parameters do not meet this constraint")
 
 
 def _sample_variant(exercise: Exercise, problems: Collector) -> None:

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+import difflib
+from collections.abc import Collection, Iterable
 from typing import Any
 
 from .. import exact
@@ -12,6 +13,12 @@ from ..registry import Registry
 
 _TYPE_NAMES = {"number": "a number", "string": "text", "array": "a list", "object": "a mapping",
                "integer": "a whole number", "boolean": "true or false", "null": "nothing"}
+
+
+def did_you_mean(word: str, candidates: Collection[str]) -> str:
+    """The suggestion "; did you mean 'x'?" of the candidate nearest `word`, or "" when none is near."""
+    near = difflib.get_close_matches(str(word), sorted(map(str, candidates)), n=1, cutoff=0.6)
+    return f"; did you mean {near[0]!r}?" if near else ""
 
 
 def schema_messages(error: Any, kinds: Registry[Kind], data: dict[str, Any]) -> Iterable[tuple[tuple[str | int, ...], str]]:
@@ -34,12 +41,14 @@ def schema_messages(error: Any, kinds: Registry[Kind], data: dict[str, Any]) -> 
         for name in instance:
             if name not in error.schema.get("properties", {}):
                 hint = f"expected one of: {', '.join(allowed)}" if allowed else "this kind takes no parameters"
-                yield (*path, name), f"unknown key; {hint}"
+                yield (*path, name), f"unknown key{did_you_mean(name, allowed)}; {hint}"
     elif check == "enum":
         if path == ("kind",):
-            yield path, f"unknown exercise kind {instance!r}; known kinds: {', '.join(kinds)}"
+            yield path, (f"unknown exercise kind {instance!r}; known kinds: {', '.join(kinds)}"
+                         f"{did_you_mean(instance, list(kinds))}")
         else:
-            yield path, f"expected one of: {', '.join(map(str, expected))}; got {instance!r}"
+            yield path, (f"expected one of: {', '.join(map(str, expected))}; got {instance!r}"
+                         f"{did_you_mean(instance, [str(value) for value in expected])}")
     elif check in ("minItems", "maxItems"):
         yield path, f"expected {'at least' if check == 'minItems' else 'at most'} {expected} entries, got {len(instance)}"
     elif check in ("minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum"):

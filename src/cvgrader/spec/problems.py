@@ -34,7 +34,15 @@ class Collector:
 
     def __init__(self, file: str, located: Located):
         self.file, self.located, self.problems = file, located, []
+        self.paths: list[tuple[str | int, ...]] = []
 
     def add(self, path: tuple[str | int, ...], message: str) -> None:
         dotted = ".".join(str(step) for step in path)
-        self.problems.append(Problem(self.file, self.located.line_of(path), dotted, message))
+        problem = Problem(self.file, self.located.line_of(path), dotted, message)
+        if problem not in self.problems:  # two checks may meet the same fault; say it once
+            self.problems.append(problem)
+            self.paths.append(tuple(path))
+
+    def under(self, prefix: tuple[str | int, ...]) -> bool:
+        """Whether any problem lies at `prefix` or inside it."""
+        return any(path[: len(prefix)] == prefix for path in self.paths)

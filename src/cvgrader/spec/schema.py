@@ -8,6 +8,7 @@ from typing import Any
 from ..answers import ANSWER_TYPES, AnswerType
 from ..answers.base import GENERIC
 from ..kinds import KINDS
+from ..kinds.formula import FORMULA
 from ..model import Kind, Param, ParamType, Reveal, ToleranceMode
 from ..registry import Registry
 
@@ -43,7 +44,19 @@ def _param_schema(param: Param) -> dict[str, Any]:
     return schema
 
 
+def _formula_rule() -> dict[str, Any]:
+    # A formula spec declares its own parameters; the builder checks each against its declaration.
+    value = {"type": ["number", "string", "array"], "description": "the printed value of a declared parameter"}
+    params = {"type": "object", "additionalProperties": value, "propertyNames": _IDENTIFIER}
+    return {
+        "if": {"properties": {"kind": {"const": FORMULA}}, "required": ["kind"]},
+        "then": {"properties": {"params": params}, "required": ["declare", "params"]},
+    }
+
+
 def _kind_rule(kind: Kind) -> dict[str, Any]:
+    if kind.name == FORMULA:
+        return _formula_rule()
     params = {
         "type": "object",
         "properties": {param.name: _param_schema(param) for param in kind.params},
@@ -100,6 +113,8 @@ def _answer_schema(answer_types: Registry[AnswerType], with_parts: bool) -> dict
         "type": {"enum": list(answer_types), "description": "the answer type: how answers are read and compared"},
         "label": {"type": "string", "description": "what this part asks for, shown beside it"},
         "tolerance": {"$ref": "#/$defs/tolerance"},
+        "formula": {"type": ["string", "number", "array"],
+                    "description": "kind formula: what computes this answer, over the declared parameters and steps"},
     }
     for _, answer_type in answer_types.items():
         for key, fragment in answer_type.settings_schema.items():
@@ -135,6 +150,8 @@ def exercise_schema(kinds: Registry[Kind] = KINDS, answer_types: Registry[Answer
             "params": {"type": "object", "minProperties": 1},
             "formula": {"description": "an answer-shaped value of expressions over the kind's parameters"},
             "answer": {"description": "a literal wrong answer, written as a student would"},
+            "printed_only": {"type": "boolean",
+                             "description": "a literal answer meant for the printed numbers only (variants differ)"},
         },
         "required": ["name", "feedback"],
         "additionalProperties": False,
@@ -153,6 +170,21 @@ def exercise_schema(kinds: Registry[Kind] = KINDS, answer_types: Registry[Answer
             "points": {"type": "number", "exclusiveMinimum": 0},
             "kind": {"enum": list(kinds), "description": "which solver computes the answer"},
             "params": {"type": "object"},
+            "declare": {
+                "type": "object",
+                "description": "kind formula: each parameter's type: number, angle (degrees), vector N or matrix MxN, "
+                               "or {type: ..., doc: ...}",
+                "additionalProperties": {"type": ["string", "object"]},
+                "propertyNames": _IDENTIFIER,
+                "minProperties": 1,
+            },
+            "where": {
+                "type": "object",
+                "description": "kind formula: named intermediate results, each a formula over the parameters and "
+                               "the steps before it",
+                "additionalProperties": {"type": "string", "minLength": 1},
+                "propertyNames": _IDENTIFIER,
+            },
             "symbols": {
                 "description": "free symbols, each with the other spellings a student may use",
                 "type": "object",

@@ -1,0 +1,258 @@
+"""The `formula` kind: answers computed from a spec's own formulas over the parameters it declares."""
+
+from __future__ import annotations
+
+import re
+from collections import OrderedDict
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import sympy
+
+from .. import exact
+from ..parsing import FormatFailure
+from ..parsing.formulas import RESERVED_NAMES, FormulaValue, evaluate, is_matrix
+from .base import Kind, Param, Params, ParamType, kind
+
+FORMULA = "formula"
+DECLARATION = re.compile(r"^\s*(number|angle|vector\s*(\d+)|matrix\s*(\d+)\s*[x×]\s*(\d+))\s*$")
+DECLARATION_EXAMPLES = "number, angle, vector 3 or matrix 3x4"
+_CACHE_SIZE = 64
+
+Where = tuple[str | int, ...]
+
+
+class FormulaProblem(exact.ValueProblem):
+    """A formula that cannot be evaluated, with the spec path of the formula that failed."""
+
+    def __init__(self, message: str, where: Where, names: frozenset[str] = frozenset()):
+        super().__init__(message)
+        self.where = where
+        self.names = names  # what the failing formula read, to point at a parameter
+
+
+def declared_param(name: str, raw: Any) -> Param | str:
+    """The parameter a `declare:` entry describes (`vector 3`, or {type: vector 3, doc: ...}), or what is wrong."""
+    text, doc = (raw.get("type"), raw.get("doc")) if isinstance(raw, Mapping) else (raw, None)
+    found = DECLARATION.match(text) if isinstance(text, str) else None
+    if found is None:
+        return f"expected a type such as {DECLARATION_EXAMPLES}, got {exact.describe(text)}"
+    word = found.group(1).split()[0].rstrip("0123456789")
+    if word == "vector":
+        length = int(found.group(2))
+        if not 1 <= length <= 64:
+            return "a vector has 1 to 64 entries"
+        return Param(name, ParamType.VECTOR, doc or f"a vector of {length} entries", length=length)
+    if word == "matrix":
+        shape = (int(found.group(3)), int(found.group(4)))
+        if not (1 <= shape[0] and 1 <= shape[1] and shape[0] * shape[1] <= 64):
+            return "a matrix has 1 to 64 entries"
+        return Param(name, ParamType.MATRIX, doc or f"a {shape[0]}×{shape[1]} matrix", shape=shape)
+    if word == "angle":
+        return Param(name, ParamType.NUMBER, doc or "an angle in degrees", unit="degrees")
+    return Param(name, ParamType.NUMBER, doc or "a number")
+
+
+def reserved(name: str) -> bool:
+    """Whether a name belongs to the formula language itself (a function or constant), so no parameter may take it."""
+    return name in RESERVED_NAMES
+
+
+@dataclass(frozen=True, slots=True)
+class Program:
+    """What a formula spec writes: its parameters, its `where:` steps and its answers' formulas, in order."""
+
+    params: tuple[Param, ...]
+    steps: tuple[tuple[str, str], ...]  # (name, formula)
+    answers: tuple[tuple[str | None, str], ...]  # (part, formula); part None for a single answer
+    symbols: tuple[tuple[str, sympy.Symbol], ...] = ()  # every spelling of the spec's free symbols
+
+
+def answer_path(part: str | None) -> Where:
+    return ("answer", "formula") if part is None else ("answer", "parts", part, "formula")
+
+
+class FormulaSolver:
+    """Runs a Program for given parameters; the Kind's solve, check and evaluate.
+
+    A plain object (not closures) so a loaded formula exercise can be kept in the bank cache.
+    """
+
+    def __init__(self, program: Program):
+        self.program = program
+        self._recent: OrderedDict[tuple, dict[str, FormulaValue] | FormulaProblem] = OrderedDict()
+
+    def __getstate__(self) -> dict[str, Any]:
+        return {"program": self.program}
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        self.__init__(state["program"])
+
+    # -- the Kind's three entry points -----------------------------------------------------
+    def solve(self, params: Params) -> Any:
+        """The answer (or part name -> answer) for these parameters. Raises FormulaProblem."""
+        names = self.run(params)
+        if len(self.program.answers) == 1 and self.program.answers[0][0] is None:
+            return answer_shaped(names[_answer_key(None)])
+        return {part: answer_shaped(names[_answer_key(part)]) for part, _ in self.program.answers}
+
+    def check(self, params: Params) -> list[tuple[str, str]]:
+        """Problems these parameters give the formulas (a division by zero, a singular matrix), each
+        pinned to a parameter the failing formula reads."""
+        try:
+            self.run(params)
+        except FormulaProblem as problem:
+            declared = [param.name for param in self.program.params]
+            blamed = next((name for name in declared if name in problem.names), declared[0] if declared else "")
+            return [(blamed, f"{'.'.join(map(str, problem.where))}: {problem}")]
+        return []
+
+    def evaluate(self, params: Params, raw: Any) -> Any:
+        """A mistake's formula or a constraint, over the parameters and the steps: a formula (text), a
+        number, or a list (of lists) of them. Raises exact.ValueProblem."""
+        names = {name: value for name, value in self.run(params, answers=False).items()}
+        return answer_shaped(self.formula(raw, names, ()))
+
+    # -- evaluation ------------------------------------------------------------------------
+    def run(self, params: Params, *, answers: bool = True) -> dict[str, FormulaValue]:
+        """Every parameter, step and (with `answers`) answer, by name. Raises FormulaProblem."""
+        key = (answers, *((param.name, params.get(param.name)) for param in self.program.params))
+        found = self._recent.get(key)
+        if found is None:
+            try:
+                found = self._run(params, answers)
+            except FormulaProblem as problem:
+                found = problem
+            self._recent[key] = found
+            if len(self._recent) > _CACHE_SIZE:
+                self._recent.popitem(last=False)
+        if isinstance(found, FormulaProblem):
+            raise found
+        return found
+
+    def _run(self, params: Params, answers: bool) -> dict[str, FormulaValue]:
+        names: dict[str, FormulaValue] = {param.name: formula_value(params[param.name]) for param in self.program.params}
+        for name, text in self.program.steps:
+            names[name] = self.formula(text, names, ("where", name))
+        if answers:
+            for part, text in self.program.answers:
+                names[_answer_key(part)] = self.formula(text, names, answer_path(part))
+        return names
+
+    def formula(self, raw: Any, names: Mapping[str, FormulaValue], where: Where) -> FormulaValue:
+        if isinstance(raw, bool) or raw is None:
+            raise FormulaProblem(f"expected a formula, got {exact.describe(raw)}", where)
+        if isinstance(raw, (int, float)):
+            return exact.scalar(raw, {})
+        if isinstance(raw, list):
+            return self._listed(raw, names, where)
+        if not isinstance(raw, str):
+            raise FormulaProblem(f"expected a formula, got {exact.describe(raw)}", where)
+        visible = {name: value for name, value in names.items() if not name.startswith("\0")}
+        result = evaluate(raw, visible, symbols=dict(self.program.symbols))
+        if isinstance(result, FormatFailure):
+            column = f" (at character {result.offset + 1})" if result.offset is not None else ""
+            raise FormulaProblem(f"cannot evaluate {raw!r}{column}: {result.message}", where,
+                                 frozenset(name for name in visible if name in raw))
+        return result.value
+
+    def _listed(self, raw: list, names: Mapping[str, FormulaValue], where: Where) -> FormulaValue:
+        if not raw:
+            raise FormulaProblem("expected a formula, got an empty list", where)
+        if all(isinstance(row, list) for row in raw):
+            rows = [[self._entry(entry, names, where) for entry in row] for row in raw]
+            if len({len(row) for row in rows}) != 1:
+                raise FormulaProblem("the rows of this matrix have different lengths", where)
+            return sympy.ImmutableMatrix(rows)
+        return sympy.ImmutableMatrix([[self._entry(entry, names, where)] for entry in raw])
+
+    def _entry(self, raw: Any, names: Mapping[str, FormulaValue], where: Where) -> sympy.Expr:
+        value = self.formula(raw, names, where)
+        if is_matrix(value):
+            raise FormulaProblem(f"each entry of a list must be a number, but {raw!r} is a "
+                                 f"{value.rows}×{value.cols} matrix", where)
+        return value
+
+    def probe(self, params: Params) -> tuple[dict[str | None, Any], bool]:
+        """Each answer (by part; None for a single answer) for the printed parameters, and whether the
+        formulas solve or invert large systems, which only concrete numbers make cheap. Raises FormulaProblem."""
+        names = {param.name: formula_value(params[param.name]) for param in self.program.params}
+        symbols = dict(self.program.symbols)
+        heavy = False
+        for key, text, where in [*((name, text, ("where", name)) for name, text in self.program.steps),
+                                 *((_answer_key(part), text, answer_path(part)) for part, text in self.program.answers)]:
+            visible = {name: value for name, value in names.items() if not name.startswith("\0")}
+            result = evaluate(text, visible, symbols=symbols) if isinstance(text, str) else None
+            if not isinstance(result, FormatFailure) and result is not None:
+                names[key], heavy = result.value, heavy or result.heavy
+            else:
+                names[key] = self.formula(text, names, where)  # raises, saying where and why
+        return {part: answer_shaped(names[_answer_key(part)]) for part, _ in self.program.answers}, heavy
+
+
+def _answer_key(part: str | None) -> str:
+    # Steps are instructors' names; the answers live beside them under names no formula can spell.
+    return f"\0answer:{part}"
+
+
+def formula_value(value: Any) -> FormulaValue:
+    """A parameter as the formula language holds it: a vector (tuple) becomes one column."""
+    if isinstance(value, tuple):
+        return sympy.ImmutableMatrix([[entry] for entry in value])
+    if isinstance(value, sympy.MatrixBase):
+        return sympy.ImmutableMatrix(value)
+    return exact.scalar(value, {}) if isinstance(value, (int, float)) else value
+
+
+def answer_shaped(value: FormulaValue) -> Any:
+    """A formula's value as an answer: a column becomes a vector (tuple), a number stays, a matrix stays."""
+    if is_matrix(value):
+        if value.cols == 1:
+            return tuple(_tidy(entry) for entry in value)
+        return sympy.ImmutableMatrix(value.applyfunc(_tidy))
+    return _tidy(value)
+
+
+def _tidy(entry: sympy.Expr) -> sympy.Expr:
+    # The form a key shows (sqrt(2)/2, not 1/sqrt(2)); drawn symbols are left alone, as they are
+    # substituted before anyone sees them.
+    return sympy.radsimp(entry) if not entry.free_symbols else entry
+
+
+def shape_of(value: Any) -> str:
+    """What an answer-shaped value is, in the words of Kind.answer: number, vector or matrix."""
+    if isinstance(value, tuple):
+        return "vector"
+    return "matrix" if is_matrix(value) else "number"
+
+
+def describe_shape(value: Any) -> str:
+    if isinstance(value, tuple):
+        return f"a vector of {len(value)} entries"
+    if is_matrix(value):
+        return f"a {value.rows}×{value.cols} matrix"
+    return "a single number"
+
+
+def program_kind(program: Program, answer: str | Mapping[str, str], symbolic: bool = True) -> Kind:
+    """The Kind of one formula spec: its declared parameters, its answer's shape, its solver."""
+    solver = FormulaSolver(program)
+    return Kind(name=FORMULA, summary=FORMULA_KIND.summary, params=program.params, answer=answer, solve=solver.solve,
+                check=solver.check, evaluate=solver.evaluate, symbolic=symbolic)
+
+
+def solver_of(formula_kind: Kind) -> FormulaSolver | None:
+    """The FormulaSolver behind a formula spec's Kind, or None for any other kind."""
+    owner = getattr(formula_kind.solve, "__self__", None)
+    return owner if isinstance(owner, FormulaSolver) else None
+
+
+@kind(params=(), answer={})
+def formula(params: Params) -> Any:
+    """The answer, computed from the spec's own formulas over the parameters it declares (declare:, where:)."""
+    # The registered kind only names the family; each spec is solved by its own Kind (program_kind).
+    raise ValueError("a formula exercise is solved by the Kind its spec declares")
+
+
+FORMULA_KIND: Kind = formula
