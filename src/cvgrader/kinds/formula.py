@@ -19,6 +19,7 @@ FORMULA = "formula"
 DECLARATION = re.compile(r"^\s*(number|angle|vector\s*(\d+)|matrix\s*(\d+)\s*[x×]\s*(\d+))\s*$")
 DECLARATION_EXAMPLES = "number, angle, vector 3 or matrix 3x4"
 _CACHE_SIZE = 64
+_COMPILED_SIZE = 512
 
 Where = tuple[str | int, ...]
 
@@ -82,6 +83,8 @@ class FormulaSolver:
     def __init__(self, program: Program):
         self.program = program
         self._recent: OrderedDict[tuple, dict[str, FormulaValue] | FormulaProblem] = OrderedDict()
+        self._compiled: dict[tuple, tuple[FormulaValue, dict[str, Any]] | None] = {}
+        self._first: dict[str, FormulaValue] = {}  # each name's first value: what stays is built in
 
     def __getstate__(self) -> dict[str, Any]:
         return {"program": self.program}
@@ -98,8 +101,12 @@ class FormulaSolver:
         return {part: answer_shaped(names[_answer_key(part)]) for part, _ in self.program.answers}
 
     def check(self, params: Params) -> list[tuple[str, str]]:
-        """Problems these parameters give the formulas (a division by zero, a singular matrix), each
-        pinned to a parameter the failing formula reads."""
+        """Problems these parameters give the formulas (a shape other than declared, a division by zero,
+        a singular matrix), each pinned to a parameter the failing formula reads."""
+        for param in self.program.params:
+            problem = shape_problem(param, params.get(param.name))
+            if problem is not None:
+                return [(param.name, problem)]
         try:
             self.run(params)
         except FormulaProblem as problem:
@@ -109,19 +116,20 @@ class FormulaSolver:
         return []
 
     def evaluate(self, params: Params, raw: Any) -> Any:
-        """A mistake's formula or a constraint, over the parameters and the steps: a formula (text), a
-        number, or a list (of lists) of them. Raises exact.ValueProblem."""
-        names = {name: value for name, value in self.run(params, answers=False).items()}
-        return answer_shaped(self.formula(raw, names, ()))
+        """A mistake's formula or a constraint, over the parameters, the steps and nothing else: a formula
+        (text), a number, or a list (of lists) of them. Raises exact.ValueProblem."""
+        # Compared, never shown: no tidying owed.
+        return answer_shaped(self.formula(raw, self.run(params), ()), tidy=False)
 
     # -- evaluation ------------------------------------------------------------------------
-    def run(self, params: Params, *, answers: bool = True) -> dict[str, FormulaValue]:
-        """Every parameter, step and (with `answers`) answer, by name. Raises FormulaProblem."""
-        key = (answers, *((param.name, params.get(param.name)) for param in self.program.params))
+    def run(self, params: Params) -> dict[str, FormulaValue]:
+        """Every parameter, step and answer, by name (answers under names no formula can spell).
+        Raises FormulaProblem."""
+        key = tuple((param.name, params.get(param.name)) for param in self.program.params)
         found = self._recent.get(key)
         if found is None:
             try:
-                found = self._run(params, answers)
+                found = self._run(params)
             except FormulaProblem as problem:
                 found = problem
             self._recent[key] = found
@@ -131,13 +139,12 @@ class FormulaSolver:
             raise found
         return found
 
-    def _run(self, params: Params, answers: bool) -> dict[str, FormulaValue]:
+    def _run(self, params: Params) -> dict[str, FormulaValue]:
         names: dict[str, FormulaValue] = {param.name: formula_value(params[param.name]) for param in self.program.params}
         for name, text in self.program.steps:
             names[name] = self.formula(text, names, ("where", name))
-        if answers:
-            for part, text in self.program.answers:
-                names[_answer_key(part)] = self.formula(text, names, answer_path(part))
+        for part, text in self.program.answers:
+            names[_answer_key(part)] = self.formula(text, names, answer_path(part))
         return names
 
     def formula(self, raw: Any, names: Mapping[str, FormulaValue], where: Where) -> FormulaValue:
@@ -150,12 +157,56 @@ class FormulaSolver:
         if not isinstance(raw, str):
             raise FormulaProblem(f"expected a formula, got {exact.describe(raw)}", where)
         visible = {name: value for name, value in names.items() if not name.startswith("\0")}
+        substituted = self._substituted(raw, visible)
+        if substituted is not None:
+            return substituted
         result = evaluate(raw, visible, symbols=dict(self.program.symbols))
         if isinstance(result, FormatFailure):
             column = f" (at character {result.offset + 1})" if result.offset is not None else ""
             raise FormulaProblem(f"cannot evaluate {raw!r}{column}: {result.message}", where,
                                  frozenset(name for name in visible if name in raw))
         return result.value
+
+    # Variants evaluate the same formulas (steps, constraints) for every draw of every student: each is
+    # read once, with symbols for the values that changed since the first numbers it saw (the drawn
+    # ones, and the steps made from them) and the rest built in, then evaluated by substitution. What
+    # substitution cannot do exactly as a fresh reading would is read afresh: heavy solves, formulas
+    # that fail with symbols, numbers with pi in them (an angle written pi/4 is read as radians), a
+    # result undefined for these numbers (whose message the fresh reading gives).
+    def _substituted(self, text: str, visible: Mapping[str, FormulaValue]) -> FormulaValue | None:
+        for name, value in visible.items():
+            self._first.setdefault(name, value)
+        changed = frozenset(name for name, value in visible.items() if value != self._first[name])
+        shapes = tuple((name, value.shape if is_matrix(value) else None) for name, value in visible.items())
+        key = (text, shapes, changed)
+        if key not in self._compiled:
+            if len(self._compiled) >= _COMPILED_SIZE:
+                self._compiled.pop(next(iter(self._compiled)))
+            self._compiled[key] = self._compile(text, visible, changed)
+        compiled = self._compiled[key]
+        if compiled is None:
+            return None
+        template, stand_ins = compiled
+        substitution: dict[sympy.Symbol, sympy.Expr] = {}
+        for name, stand_in in stand_ins.items():
+            value = visible[name]
+            entries = list(value) if is_matrix(value) else [value]
+            if not all(entry.is_number and not entry.has(sympy.pi) for entry in entries):
+                return None
+            substitution.update(zip(list(stand_in) if is_matrix(stand_in) else [stand_in], entries))
+        result = template.xreplace(substitution) if substitution else template
+        entries = list(result) if is_matrix(result) else [result]
+        if any(entry.has(*_UNDEFINED) for entry in entries):
+            return None
+        return result
+
+    def _compile(self, text: str, visible: Mapping[str, FormulaValue],
+                 changed: frozenset[str]) -> tuple[FormulaValue, dict[str, Any]] | None:
+        stand_ins = {name: _stand_in(name, value) for name, value in visible.items() if name in changed}
+        result = evaluate(text, {**visible, **stand_ins}, symbols=dict(self.program.symbols))
+        if isinstance(result, FormatFailure) or result.heavy:
+            return None
+        return result.value, {name: stand_ins[name] for name in result.names if name in stand_ins}
 
     def _listed(self, raw: list, names: Mapping[str, FormulaValue], where: Where) -> FormulaValue:
         if not raw:
@@ -174,9 +225,10 @@ class FormulaSolver:
                                  f"{value.rows}×{value.cols} matrix", where)
         return value
 
-    def probe(self, params: Params) -> tuple[dict[str | None, Any], bool]:
+    def probe(self, params: Params, others: tuple[Any, ...] = ()) -> tuple[dict[str | None, Any], bool]:
         """Each answer (by part; None for a single answer) for the printed parameters, and whether the
-        formulas solve or invert large systems, which only concrete numbers make cheap. Raises FormulaProblem."""
+        formulas (and `others`, the mistakes' formulas) solve or invert large systems, which only
+        concrete numbers make cheap. Raises FormulaProblem for a step or answer that fails."""
         names = {param.name: formula_value(params[param.name]) for param in self.program.params}
         symbols = dict(self.program.symbols)
         heavy = False
@@ -188,7 +240,33 @@ class FormulaSolver:
                 names[key], heavy = result.value, heavy or result.heavy
             else:
                 names[key] = self.formula(text, names, where)  # raises, saying where and why
+        visible = {name: value for name, value in names.items() if not name.startswith("\0")}
+        for text in others:
+            result = evaluate(text, visible, symbols=symbols) if isinstance(text, str) else None
+            heavy = heavy or (result is not None and not isinstance(result, FormatFailure) and result.heavy)
         return {part: answer_shaped(names[_answer_key(part)]) for part, _ in self.program.answers}, heavy
+
+
+_UNDEFINED = (sympy.zoo, sympy.nan, sympy.oo, -sympy.oo)
+
+
+def _stand_in(name: str, value: FormulaValue) -> FormulaValue:
+    """Symbols in the shape of a value, so a formula can be read once for all numbers of that shape."""
+    if is_matrix(value):
+        return sympy.ImmutableMatrix(value.rows, value.cols,
+                                     [sympy.Symbol(f"formula_{name}_{i}") for i in range(value.rows * value.cols)])
+    return sympy.Symbol(f"formula_{name}")
+
+
+def shape_problem(param: Param, value: Any) -> str | None:
+    """What is wrong with a converted parameter's shape for its declaration, or None."""
+    if param.type is ParamType.VECTOR and param.length is not None and len(value) != param.length:
+        return f"declared a vector of {param.length} entries, got {len(value)}"
+    if param.type is ParamType.MATRIX and param.shape is not None and tuple(value.shape) != param.shape:
+        return f"declared a {param.shape[0]}×{param.shape[1]} matrix, got {value.rows}×{value.cols}"
+    if param.type is ParamType.NUMBER and (isinstance(value, (tuple, sympy.MatrixBase))):
+        return "declared a number, got a list"
+    return None
 
 
 def _answer_key(part: str | None) -> str:
@@ -205,13 +283,15 @@ def formula_value(value: Any) -> FormulaValue:
     return exact.scalar(value, {}) if isinstance(value, (int, float)) else value
 
 
-def answer_shaped(value: FormulaValue) -> Any:
-    """A formula's value as an answer: a column becomes a vector (tuple), a number stays, a matrix stays."""
+def answer_shaped(value: FormulaValue, *, tidy: bool = True) -> Any:
+    """A formula's value as an answer: a column becomes a vector (tuple), a number stays, a matrix stays;
+    with `tidy`, in the form a key shows."""
+    keep: Any = _tidy if tidy else (lambda entry: entry)
     if is_matrix(value):
         if value.cols == 1:
-            return tuple(_tidy(entry) for entry in value)
-        return sympy.ImmutableMatrix(value.applyfunc(_tidy))
-    return _tidy(value)
+            return tuple(keep(entry) for entry in value)
+        return sympy.ImmutableMatrix(value.applyfunc(keep))
+    return keep(value)
 
 
 def _tidy(entry: sympy.Expr) -> sympy.Expr:

@@ -22,7 +22,7 @@ from .products import MatrixAlgebra, degrees_argument
 FORMULA_LIMITS = Limits(max_length=4000, max_depth=32, max_nodes=2000, max_elements=64)
 MAX_ENTRIES = 256  # entries of any matrix a formula builds (hcat and vcat can outgrow a literal)
 MAX_SOLVE_SIZE = 12  # rows or columns of a matrix inverted, solved or reduced exactly
-MAX_SYMBOLIC_SIZE = 4  # larger exact inverses and solves are worth doing only for concrete numbers
+MAX_SYMBOLIC_SIZE = 3  # larger exact inverses and solves are worth doing only for concrete numbers
 MAX_MATRIX_POWER = 16
 
 FormulaValue = sympy.Expr | sympy.ImmutableMatrix
@@ -112,7 +112,7 @@ class Evaluated:
 
     value: FormulaValue  # a scalar, or a matrix (a vector is one column)
     names: frozenset[str]  # the parameters and steps it read
-    heavy: bool  # it solved or inverted a large system: for concrete numbers only, never symbols
+    heavy: bool  # it solved or inverted a system larger than 3×3: for concrete numbers only, never symbols
 
 
 def is_matrix(value: object) -> bool:
@@ -250,11 +250,16 @@ class FormulaAlgebra(MatrixAlgebra):
         return value
 
     def sized(self, value: sympy.ImmutableMatrix, operand: Operand, function: str) -> None:
+        """Refuse work that grows out of bounds before doing it: an exact inverse or solve is cheap for
+        numbers and for small matrices of symbols, and explodes for large matrices of symbols."""
         if max(value.shape) > MAX_SOLVE_SIZE:
             raise self.fail(f"{function}() works on matrices of at most {MAX_SOLVE_SIZE} rows and columns.",
                             operand.start)
-        if max(value.shape) > MAX_SYMBOLIC_SIZE:
-            self.heavy = True
+        heavy = max(value.shape) > MAX_SYMBOLIC_SIZE
+        if heavy and value.free_symbols:
+            raise self.fail(f"{function}() of a matrix of symbols larger than {MAX_SYMBOLIC_SIZE}×{MAX_SYMBOLIC_SIZE} "
+                            "would grow without bound; it needs numbers.", operand.start)
+        self.heavy = self.heavy or heavy
 
     def index(self, operand: Operand, bound: int, what: str) -> int:
         value = operand.value
@@ -291,7 +296,7 @@ class FormulaAlgebra(MatrixAlgebra):
         if w.is_zero:
             raise self.fail(f"dehom({self.quote(args[0])}) divides by its last entry, which is 0: the point is "
                             "at infinity.", args[0].start)
-        return sympy.ImmutableMatrix([sympy.cancel(entry / w) for entry in value[:-1]])
+        return sympy.ImmutableMatrix([entry / w for entry in value[:-1]])
 
     def _entry(self, args: list[Operand], start: int) -> object:
         value = self.matrix(args[0], "entry")
@@ -343,7 +348,7 @@ class FormulaAlgebra(MatrixAlgebra):
     def _solve(self, args: list[Operand], start: int) -> object:
         a = self.square(args[0], "solve")
         b = self.matrix(args[1], "solve")
-        self.heavy = True  # symbolic solutions of a system grow too fast to be worth a template
+        self.sized(a.row_join(b) if b.rows == a.rows else a, args[0], "solve")
         if b.rows != a.rows:
             raise self.fail(f"solve(A, b) needs b with as many rows as A: {a.rows}, not {b.rows}.", args[1].start)
         if a.det().is_zero:
@@ -354,7 +359,6 @@ class FormulaAlgebra(MatrixAlgebra):
     def _null(self, args: list[Operand], start: int) -> object:
         a = self.matrix(args[0], "null")
         self.sized(a, args[0], "null")
-        self.heavy = True
         basis = a.nullspace()
         if len(basis) != 1:
             raise self.fail(f"null() needs a null space of one direction, but that of {self.quote(args[0])} has "

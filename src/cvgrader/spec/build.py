@@ -40,12 +40,14 @@ def symbol_spellings(raw: Mapping[str, list[str]]) -> dict[str, sympy.Symbol]:
     return spellings
 
 
-def kept_mistakes(data: Mapping[str, Any], skip: Collection[tuple] = ()) -> list[int]:
-    """The indices of the spec's mistakes that are built: those the schema found no fault in."""
+def kept_mistakes(data: Mapping[str, Any], skip: Collection[tuple] = (), problems: Collector | None = None) -> list[int]:
+    """The indices of the spec's mistakes that are built: those the schema found no fault in, and (given
+    the problems found so far) those without a problem of their own, which the exercise leaves out."""
     raw = data.get("mistakes")
     if not isinstance(raw, list) or ("mistakes",) in skip:
         return []
-    return [index for index, mistake in enumerate(raw) if ("mistakes", index) not in skip and isinstance(mistake, dict)]
+    return [index for index, mistake in enumerate(raw) if ("mistakes", index) not in skip and isinstance(mistake, dict)
+            and (problems is None or not problems.under(("mistakes", index)))]
 
 
 def build_exercise(data: dict[str, Any], path: Path, kind: Kind, problems: Collector,
@@ -90,10 +92,14 @@ def build_exercise(data: dict[str, Any], path: Path, kind: Kind, problems: Colle
     if answer_ok:
         _check_detectors(detectors, single, parts, answer_types, problems)
     if formula and params is not None and answer_ok and not problems.under(("answer",)):
-        finished = finished_kind(kind, params, problems, answer_types)
+        finished = finished_kind(kind, params, problems, answer_types,
+                                 tuple(mistake.formula for mistake in mistakes if mistake.formula is not None))
         kind, params = (finished, params) if finished is not None else (kind, None)
     if params is None or not answer_ok or (single is None and not parts):
         return None
+    # A mistake with a fault of its own is left out, so the sound ones can still be solved and checked.
+    mistakes = tuple(mistake for index, mistake in zip(kept_mistakes(data, skip), mistakes)
+                     if index in kept_mistakes(data, skip, problems))
     return Exercise(
         id=str(data.get("id", path.stem)), title=str(data.get("title", "")), prompt=str(data.get("prompt", "")),
         topic=str(data.get("topic", "")), points=_points(data, skip), kind=kind, params=params,

@@ -17,7 +17,7 @@ import sympy
 
 from ..answers import AnswerType
 from ..kinds.formula import (FormulaProblem, Program, declared_param, describe_shape, program_kind, reserved, shape_of,
-                             solver_of)
+                             shape_problem, solver_of)
 from ..model import Kind, Param, ParamType
 from ..registry import Registry
 from .messages import did_you_mean
@@ -125,19 +125,13 @@ def check_printed(kind: Kind, data: Mapping[str, Any], raw_params: Mapping[str, 
     return ok
 
 
-def shape_problem(param: Param, value: Any) -> str | None:
-    """What is wrong with a converted parameter's shape for its declaration, or None."""
-    if param.type is ParamType.VECTOR and param.length is not None and len(value) != param.length:
-        return f"declared a vector of {param.length} entries, got {len(value)}"
-    if param.type is ParamType.MATRIX and param.shape is not None and tuple(value.shape) != param.shape:
-        return f"declared a {param.shape[0]}×{param.shape[1]} matrix, got {value.rows}×{value.cols}"
-    return None
-
-
 def finished_kind(provisional: Kind, params: Mapping[str, Any], problems: Collector,
-                  answer_types: Registry[AnswerType]) -> Kind | None:
+                  answer_types: Registry[AnswerType], mistakes: tuple[Any, ...] = ()) -> Kind | None:
     """The spec's Kind with the answer shapes its formulas yield for the printed `params`; None (with
-    each problem reported where it lies) when a formula cannot be evaluated or its shape cannot be graded."""
+    each problem reported where it lies) when a formula cannot be evaluated or its shape cannot be graded.
+
+    `mistakes` are the mistakes' formulas: a spec is solved once with symbols for all variants only
+    when neither they nor the answers need a large exact solve."""
     solver = solver_of(provisional)
     assert solver is not None
     failed = False
@@ -149,7 +143,7 @@ def finished_kind(provisional: Kind, params: Mapping[str, Any], problems: Collec
     if failed:
         return None
     try:
-        answers, heavy = solver.probe(params)
+        answers, heavy = solver.probe(params, mistakes)
     except FormulaProblem as problem:
         problems.add(problem.where, str(problem))
         return None

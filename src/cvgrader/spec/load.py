@@ -58,7 +58,7 @@ def load_exercise(path: Path, kinds: Registry[Kind] = KINDS,
         raise SpecError(_by_line(problems.problems))
     exercise = build_exercise(data, path, kinds[kind_name], problems, answer_types, skip=skip)
     if exercise is not None and not any(problems.under(section) for section in _BLOCKING):
-        _check_solved(exercise, kept_mistakes(data, skip), problems, answer_types)
+        _check_solved(exercise, kept_mistakes(data, skip, problems), problems, answer_types)
     if problems.problems or exercise is None:
         raise SpecError(_by_line(problems.problems))
     return exercise
@@ -81,6 +81,7 @@ def _schema_check(data: dict[str, Any], kinds: Registry[Kind], answer_types: Reg
             skip |= {_section((*path, name)) for name in error.validator_value}
         else:
             skip.add(_section(path))
+    problems.harmless.update(unknown)
     if unknown:
         data = copy.deepcopy(data)
         for *parent, name in unknown:

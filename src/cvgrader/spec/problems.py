@@ -35,6 +35,8 @@ class Collector:
     def __init__(self, file: str, located: Located):
         self.file, self.located, self.problems = file, located, []
         self.paths: list[tuple[str | int, ...]] = []
+        # Faults that leave their section usable (an unknown key, dropped once reported).
+        self.harmless: set[tuple[str | int, ...]] = set()
 
     def add(self, path: tuple[str | int, ...], message: str) -> None:
         dotted = ".".join(str(step) for step in path)
@@ -44,5 +46,5 @@ class Collector:
             self.paths.append(tuple(path))
 
     def under(self, prefix: tuple[str | int, ...]) -> bool:
-        """Whether any problem lies at `prefix` or inside it."""
-        return any(path[: len(prefix)] == prefix for path in self.paths)
+        """Whether any problem that matters lies at `prefix` or inside it."""
+        return any(path[: len(prefix)] == prefix for path in self.paths if path not in self.harmless)
