@@ -146,8 +146,10 @@ class FormulaAlgebra(MatrixAlgebra):
     def unknown_name(self, name: str, start: int) -> FormatFailure:
         if name in ("e", "E"):
             return super().unknown_name(name, start)
-        near = difflib.get_close_matches(name, [*self.declared, *sorted(FUNCTION_NAMES)], n=1, cutoff=0.6)
-        hint = f" Did you mean '{near[0]}'?" if near else ""
+        # Case is ignored in the comparison (a for A), and kept in the suggestion.
+        spelled = {known.lower(): known for known in sorted([*FUNCTION_NAMES, *self.declared], reverse=True)}
+        near = difflib.get_close_matches(name.lower(), list(spelled), n=1, cutoff=0.6)
+        hint = f" Did you mean '{spelled[near[0]]}'?" if near else ""
         known = ", ".join(self.declared) or "none"
         return FormatFailure(f"You wrote '{name}', which is no parameter, step or function here.{hint} "
                              f"Parameters and steps: {known}.", self.text, start)
@@ -241,12 +243,13 @@ class FormulaAlgebra(MatrixAlgebra):
                             "entries.", operand.start)
         return value
 
-    def square(self, operand: Operand, function: str) -> sympy.ImmutableMatrix:
+    def square(self, operand: Operand, function: str, *, solving: bool = True) -> sympy.ImmutableMatrix:
         value = self.matrix(operand, function)
         if value.rows != value.cols:
             raise self.fail(f"{function}() needs a square matrix, but {self.describe(operand)} is not square.",
                             operand.start)
-        self.sized(value, operand, function)
+        if solving:
+            self.sized(value, operand, function)
         return value
 
     def sized(self, value: sympy.ImmutableMatrix, operand: Operand, function: str) -> None:
@@ -333,7 +336,7 @@ class FormulaAlgebra(MatrixAlgebra):
         return sympy.ImmutableMatrix(sympy.Matrix.vstack(*blocks))
 
     def _linear(self, args: list[Operand], start: int) -> object:
-        value = self.square(args[0], "linear")
+        value = self.square(args[0], "linear", solving=False)
         if value.rows < 2:
             raise self.fail("linear() needs a homogeneous transform, at least 2×2.", args[0].start)
         return value[: value.rows - 1, : value.cols - 1]

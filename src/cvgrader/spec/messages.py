@@ -17,8 +17,10 @@ _TYPE_NAMES = {"number": "a number", "string": "text", "array": "a list", "objec
 
 def did_you_mean(word: str, candidates: Collection[str]) -> str:
     """The suggestion " (did you mean 'x'?)" of the candidate nearest `word`, or "" when none is near."""
-    near = difflib.get_close_matches(str(word), sorted(map(str, candidates)), n=1, cutoff=0.6)
-    return f" (did you mean {near[0]!r}?)" if near else ""
+    # Case is ignored in the comparison (a for A), and kept in the suggestion.
+    spelled = {str(candidate).lower(): str(candidate) for candidate in sorted(map(str, candidates), reverse=True)}
+    near = difflib.get_close_matches(str(word).lower(), list(spelled), n=1, cutoff=0.6)
+    return f" (did you mean {spelled[near[0]]!r}?)" if near and spelled[near[0]] != word else ""
 
 
 def schema_messages(error: Any, kinds: Registry[Kind], data: dict[str, Any]) -> Iterable[tuple[tuple[str | int, ...], str]]:
