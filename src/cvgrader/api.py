@@ -6,7 +6,7 @@ import dataclasses
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from . import bankcache, formatting, paths
 from .answers_file import AnswersFileError, read_answers
@@ -19,14 +19,19 @@ from .model import Exercise
 from .paths import display_path
 from .results import GradedSubmission
 from .soundness import VariantCheck, check_spec
-from .spec import Problem, SpecError, load_exercises, schema_json
+from .spec import Problem, SpecError, load_exercise, load_exercises, schema_json
 from .variants import Variant, for_student
 from .writers import STDOUT, WRITERS, OutputError, OutputOptions, Writer
 from .registry import Registry
+from .skeleton import SkeletonError, write_skeleton
 
-__all__ = ["AnswersFileError", "CourseConfigError", "ExtensionError", "KeyEntry", "OutputError", "Sheet", "SpecError",
-           "ValidationResult", "VariantCheck", "check_variants", "exercise_sets", "key", "load_assignment", "schema",
-           "sheet", "student_variants", "submit", "validate", "write_outputs"]
+if TYPE_CHECKING:
+    from .preview import SpecPreview
+
+__all__ = ["AnswersFileError", "CourseConfigError", "ExtensionError", "KeyEntry", "NewSpec", "OutputError", "Sheet",
+           "SkeletonError", "SpecError", "ValidationResult", "VariantCheck", "check_variants", "exercise_sets", "key",
+           "load_assignment", "new_spec", "preview", "preview_pages", "schema", "sheet", "student_variants", "submit",
+           "validate", "write_outputs"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -230,3 +235,52 @@ def student_variants(exercises: list[Exercise], *, student: str | None, course: 
 def schema() -> str:
     """The JSON Schema of exercise spec files, as JSON text."""
     return schema_json()
+
+
+@dataclass(frozen=True, slots=True)
+class NewSpec:
+    path: Path  # the skeleton written
+    problems: list[Problem]  # what validating it found: none for the built-in kinds
+
+
+def new_spec(*, exercise_id: str, kind: str = "formula", folder: Path = Path("."), force: bool = False,
+             config: Path | None = None) -> NewSpec:
+    """Write the skeleton of a new spec, FOLDER/ID.yaml, with every field its kind needs, and validate it.
+
+    Raises SkeletonError for an id or kind that cannot be, FileExistsError for an existing file
+    (without `force`), CourseConfigError or ExtensionError for a broken course config.
+    """
+    load_extensions(load_course(config))  # a course's own kinds can have skeletons too
+    path = write_skeleton(exercise_id, kind, folder, force=force)
+    try:
+        load_exercise(path)
+    except SpecError as error:
+        return NewSpec(path, list(error.problems))
+    return NewSpec(path, [])
+
+
+def preview(*, specs: list[Path], student: str | None = None, config: Path | None = None) -> list[SpecPreview]:
+    """Each spec (a folder: each spec in it) as the preview page shows it: the prompt as `student` (or
+    every student) sees it, the key, each mistake's value and feedback, the generic detectors that
+    apply, three sample variants. A spec that does not load comes back with its problems.
+
+    Raises CourseConfigError or ExtensionError for a broken course config.
+    """
+    from .preview import preview_spec  # lazy for start-up: Jinja2 and MathML
+
+    course = load_course(config)
+    load_extensions(course)
+    secret = course.secret if course.variants else None
+    files = [file for spec in specs for file in (sorted(spec.glob("*.yaml")) if spec.is_dir() else [spec])]
+    return [preview_spec(file, student=student, secret=secret) for file in files]
+
+
+def preview_pages(previews: list[SpecPreview], output: Path | str) -> dict[str, str]:
+    """The pages to write: one page with every spec at `output` (a file, or "-"), or, when `output` is a
+    folder, one page per spec in it (ID.html). Returns destination -> HTML."""
+    from .preview import render_preview  # lazy for start-up: Jinja2 and MathML
+
+    if str(output) != STDOUT and Path(output).is_dir():
+        return {str(Path(output) / f"{item.exercise.id if item.exercise else Path(item.file).stem}.html"):
+                render_preview([item]) for item in previews}
+    return {str(output): render_preview(previews)}

@@ -11,6 +11,7 @@ import click
 from . import api, formatting
 from .results import Status
 from .writers import WRITERS, OutputOptions
+from .writers.base import atomic_text
 
 _DIR = click.Path(exists=True, file_okay=False, path_type=Path)
 _CONFIG = click.option("--config", type=click.Path(exists=True, dir_okay=False, path_type=Path),
@@ -189,3 +190,55 @@ def check_variants(directory: Path | None, samples: int, config: Path | None) ->
 def schema() -> None:
     """Print the JSON Schema of exercise spec files, for editors to validate and complete them."""
     click.echo(api.schema(), nl=False)
+
+
+@main.command()
+@click.argument("exercise_id", metavar="ID")
+@click.option("--kind", default="formula", show_default=True,
+              help="The exercise kind (cvgrade schema lists them); formula writes the answer as formulas.")
+@click.option("--set", "folder", type=click.Path(file_okay=False, path_type=Path), default=Path("."),
+              show_default=True, help="The exercise set's folder to write ID.yaml into (made if missing).")
+@click.option("--force", is_flag=True, help="Overwrite an existing ID.yaml.")
+@_CONFIG
+def new(exercise_id: str, kind: str, folder: Path, force: bool, config: Path | None) -> None:
+    """Write the skeleton of a new exercise spec, every field its kind needs, commented."""
+    try:
+        made = api.new_spec(exercise_id=exercise_id, kind=kind, folder=folder, force=force, config=config)
+    except (api.SkeletonError, FileExistsError, api.CourseConfigError, api.ExtensionError) as error:
+        _fail(error, 1)
+    for problem in made.problems:
+        click.echo(str(problem), err=True)
+    click.echo(f"Wrote {made.path}; see it as a student will with: cvgrade preview {made.path}")
+    if made.problems:
+        sys.exit(1)
+
+
+@main.command()
+@click.argument("specs", nargs=-1, required=True, type=click.Path(exists=True, path_type=Path))
+@click.option("--student", help="Show the prompt and key as this student gets them (their own numbers, with "
+              "a course config that turns variants on).")
+@click.option("--output", type=click.Path(allow_dash=True, path_type=Path), default=Path("preview.html"),
+              show_default=True, help="The page to write (- for standard output), or an existing folder for "
+              "one page per spec.")
+@_CONFIG
+def preview(specs: tuple[Path, ...], student: str | None, output: Path, config: Path | None) -> None:
+    """Write a page showing each SPEC (a file or a folder of them) as its author needs to see it: the prompt
+    a student sees, the key, every mistake's value and feedback, the generic detectors, three sample
+    variants. Exit 1 when a spec does not load (the page shows why)."""
+    try:
+        previews = api.preview(specs=list(specs), student=student, config=config)
+    except (api.CourseConfigError, api.ExtensionError) as error:
+        _fail(error, 1)
+    for destination, page in api.preview_pages(previews, output).items():
+        if destination == "-":
+            click.echo(page, nl=False)
+        else:
+            with atomic_text(Path(destination)) as stream:
+                stream.write(page)
+            click.echo(f"Preview: {destination}", err=True)
+    broken = [item for item in previews if not item.ok]
+    for item in broken:
+        for problem in item.problems:
+            click.echo(str(problem), err=True)
+    if broken:
+        sys.exit(1)

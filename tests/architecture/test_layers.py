@@ -16,8 +16,8 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("model", ("model", "parameters", "results", "classresults", "formatting", "prompts")),
     ("kinds and engine", ("kinds", "engine", "variants")),
     ("answer types", ("answers",)),
-    ("specs and grading", ("spec", "bankcache", "grading", "copies", "soundness", "answers_file")),
-    ("outputs", ("writers", "report", "sheets")),
+    ("specs and grading", ("spec", "bankcache", "grading", "copies", "soundness", "answers_file", "skeleton")),
+    ("outputs", ("writers", "report", "sheets", "preview")),
     ("api", ("api", "extensions")),
     ("cli", ("cli", "__main__")),
 )
