@@ -1,4 +1,8 @@
-"""A headless Chromium for the authoring tests' pages, until the suite's own session fixture lands in tests/conftest.py."""
+"""A headless Chromium for the authoring tests' pages, until the suite's own session fixture lands in tests/conftest.py.
+
+Module-scoped, not session-scoped: Playwright's sync API runs one instance at a time, and the report
+tests start their own. Once tests/conftest.py offers a session `chromium`, delete this fixture.
+"""
 
 from __future__ import annotations
 
@@ -13,7 +17,7 @@ CHROMIUM = Path("/usr/bin/chromium")
 ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking"]
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def chromium() -> Iterator[Any]:
     """A Playwright Browser running Debian's Chromium; skips without one (fails where CI requires it)."""
     required = bool(os.environ.get("CVGRADER_REQUIRE_BROWSER"))

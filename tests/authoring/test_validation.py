@@ -158,3 +158,40 @@ def test_a_schema_fault_in_one_mistake_does_not_hide_another_mistake(tmp_path):
                    "  - {name: m2, formula: [\"nope\", 0], feedback: f}\n")
     problems = problems_of(write(tmp_path, spec))
     assert [problem.split(": ")[1] for problem in problems] == ["mistakes.0.credit", "mistakes.1.formula"]
+
+
+def test_a_broken_answer_does_not_make_its_mistakes_look_broken(tmp_path):
+    spec = """\
+    id: 1d
+    title: t
+    topic: t
+    points: 1
+    kind: to_homogeneous
+    prompt: p
+    params: {point: [1, 1]}
+    answer:
+      parts:
+        homogeneous: {type: homogenous}
+        another: {type: homogeneous}
+    mistakes:
+      - {name: m, part: another, formula: [1, 1, 0], feedback: f}
+    """
+    [problem] = problems_of(write(tmp_path, spec, "1d.yaml"))
+    assert "answer.parts.homogeneous.type: expected one of:" in problem and "(did you mean 'homogeneous'?)" in problem
+
+
+def test_a_formula_spec_without_declare_is_told_what_to_declare(tmp_path):
+    spec = """\
+    id: nodecl
+    title: t
+    topic: t
+    points: 1
+    kind: formula
+    prompt: p
+    params: {p: [1, 2]}
+    answer: {type: vector, formula: p}
+    """
+    problems = problems_of(write(tmp_path, spec, "nodecl.yaml"))
+    assert problems == [f"{tmp_path / 'nodecl.yaml'}:1: declare: missing; a formula exercise declares each parameter "
+                        "with its type, e.g. declare: {d: vector 3, K: matrix 3x3}",
+                        f"{tmp_path / 'nodecl.yaml'}:7: params.p: not declared; add it under declare: with its type"]

@@ -18,6 +18,7 @@ from .base import Kind, Param, Params, ParamType, kind
 FORMULA = "formula"
 DECLARATION = re.compile(r"^\s*(number|angle|vector\s*(\d+)|matrix\s*(\d+)\s*[x×]\s*(\d+))\s*$")
 DECLARATION_EXAMPLES = "number, angle, vector 3 or matrix 3x4"
+_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 _CACHE_SIZE = 64
 _COMPILED_SIZE = 512
 
@@ -164,7 +165,7 @@ class FormulaSolver:
         if isinstance(result, FormatFailure):
             column = f" (at character {result.offset + 1})" if result.offset is not None else ""
             raise FormulaProblem(f"cannot evaluate {raw!r}{column}: {result.message}", where,
-                                 frozenset(name for name in visible if name in raw))
+                                 frozenset(_NAME.findall(raw)) & set(visible))
         return result.value
 
     # Variants evaluate the same formulas (steps, constraints) for every draw of every student: each is

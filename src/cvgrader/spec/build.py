@@ -68,13 +68,13 @@ def build_exercise(data: dict[str, Any], path: Path, kind: Kind, problems: Colle
         refuse_formula_keys(data, kind, problems)
     raw_params = data.get("params", {})
     params = None
-    if ("params",) not in skip and (not formula or check_printed(kind, data, raw_params, problems)):
+    if ("params",) not in skip and (not formula or check_printed(kind, raw_params, problems)):
         params = convert_params(kind, raw_params, symbols, lambda name, message: problems.add(("params", name), message))
     tolerance = _tolerance(data.get("tolerance")) if "tolerance" in data and ("tolerance",) not in skip else Tolerance()
     answer_ok = ("answer",) not in skip and isinstance(data.get("answer"), dict)
     single, parts = _answers(data["answer"], kind, problems, answer_types) if answer_ok else (None, {})
     rules = _variant_rules(data.get("variants"), kind, problems) if ("variants",) not in skip else None
-    mistakes = tuple(_mistake(data["mistakes"][index], index, kind, parts, rules, problems)
+    mistakes = tuple(_mistake(data["mistakes"][index], index, kind, parts if answer_ok else None, rules, problems)
                      for index in kept_mistakes(data, skip))
     seen_names: set[str] = set()
     for index, mistake in zip(kept_mistakes(data, skip), mistakes):
@@ -94,7 +94,10 @@ def build_exercise(data: dict[str, Any], path: Path, kind: Kind, problems: Colle
     if formula and params is not None and answer_ok and not problems.under(("answer",)):
         finished = finished_kind(kind, params, problems, answer_types,
                                  tuple(mistake.formula for mistake in mistakes if mistake.formula is not None))
-        kind, params = (finished, params) if finished is not None else (kind, None)
+        if finished is None:
+            params = None  # the formulas fail for the printed numbers: nothing to solve
+        else:
+            kind = finished
     if params is None or not answer_ok or (single is None and not parts):
         return None
     # A mistake with a fault of its own is left out, so the sound ones can still be solved and checked.
@@ -223,11 +226,15 @@ def _answer_settings(raw: dict[str, Any], where: tuple, kind: Kind, computed: st
     return settings
 
 
-def _mistake(raw: dict[str, Any], index: int, kind: Kind, parts: Mapping[str, AnswerSettings],
+def _mistake(raw: dict[str, Any], index: int, kind: Kind, parts: Mapping[str, AnswerSettings] | None,
              rules: VariantRules | None, problems: Collector) -> Mistake:
+    """One mistake, checked against the kind and the answer's parts (None: the answer is broken, so its
+    parts are unknown and not checked)."""
     where = ("mistakes", index)
     part = raw.get("part")
-    if parts and part is None:
+    if parts is None:
+        pass
+    elif parts and part is None:
         problems.add((*where, "part"), f"missing; this exercise has parts ({', '.join(parts)}): say which one this mistake is about")
     elif part is not None and part not in parts:
         problems.add((*where, "part"), f"no part named {part!r}" + (f"; parts: {', '.join(parts)}" if parts else "")

@@ -18,12 +18,12 @@ import sympy
 from ..answers import AnswerType
 from ..kinds.formula import (FormulaProblem, Program, declared_param, describe_shape, program_kind, reserved, shape_of,
                              shape_problem, solver_of)
-from ..model import Kind, Param, ParamType
+from ..model import Kind, Param
 from ..registry import Registry
 from .messages import did_you_mean
 from .problems import Collector
 
-# The shapes a formula yields, and the answer types of Kind.answer that grade each.
+# A single number is graded as a number, or as an expression where the spec's type says so.
 _SCALAR_SHAPES = ("number", "expression")
 
 
@@ -31,10 +31,7 @@ def declared_params(data: Mapping[str, Any], problems: Collector, skip: Collecti
     """The parameters under declare:, each checked: a type the language knows, a name it does not reserve."""
     raw = data.get("declare")
     if ("declare",) in skip or not isinstance(raw, Mapping):
-        if raw is None:
-            problems.add(("declare",), "missing; a formula exercise declares each parameter with its type, e.g. "
-                         "declare: {d: vector 3, K: matrix 3x3}")
-        return ()
+        return ()  # the schema said what is wrong with it
     params = []
     for name, declaration in raw.items():
         found = declared_param(str(name), declaration)
@@ -109,8 +106,8 @@ def _no_check(params: Mapping[str, Any]) -> list[tuple[str, str]]:
     return []
 
 
-def check_printed(kind: Kind, data: Mapping[str, Any], raw_params: Mapping[str, Any], problems: Collector) -> bool:
-    """Every declared parameter printed, of its declared length or shape, and nothing undeclared; True when so."""
+def check_printed(kind: Kind, raw_params: Mapping[str, Any], problems: Collector) -> bool:
+    """Every declared parameter printed, and nothing undeclared; True when so (shapes are checked once read)."""
     ok = True
     declared = {param.name: param for param in kind.params}
     for name in raw_params:

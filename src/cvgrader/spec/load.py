@@ -78,7 +78,8 @@ def _schema_check(data: dict[str, Any], kinds: Registry[Kind], answer_types: Reg
         if error.validator == "additionalProperties":
             unknown += [(*path, name) for name in error.instance if name not in error.schema.get("properties", {})]
         elif error.validator == "required":
-            skip |= {_section((*path, name)) for name in error.validator_value}
+            present = error.instance if isinstance(error.instance, dict) else {}
+            skip |= {_section((*path, name)) for name in error.validator_value if name not in present}
         else:
             skip.add(_section(path))
     problems.harmless.update(unknown)

@@ -73,6 +73,8 @@ def schema_messages(error: Any, kinds: Registry[Kind], data: dict[str, Any]) -> 
 
 
 def _required_hint(path: tuple, name: str, kind: Kind | None) -> str:
+    if path == () and name == "declare":
+        return "a formula exercise declares each parameter with its type, e.g. declare: {d: vector 3, K: matrix 3x3}"
     if kind is not None and path == ("params",) and (param := kind.param(name)) is not None:
         return f"the {kind.name} kind needs it: {param.doc}"
     if kind is not None and path == () and name == "params":
