@@ -131,6 +131,9 @@ def test_large_solves_are_left_to_numbers_and_flagged_heavy():
     assert isinstance(failure, FormatFailure) and "it needs numbers" in failure.message
     small = evaluate("inv(linear(X))", symbols)  # 3×3 of symbols: cheap enough to solve once for all variants
     assert not isinstance(small, FormatFailure) and not small.heavy
+    # Elimination with symbols assumes nonzero pivots: solve and null take numbers only.
+    assert "needs numbers, not symbols" in evaluate("solve(linear(X), [1, 2, 3])", symbols).message
+    assert evaluate("solve([[2, 0], [0, 4]], [2, 2])", VALUES).heavy
 
 
 def test_a_formula_reports_the_names_it_read():

@@ -85,7 +85,8 @@ class FormulaSolver:
         self.program = program
         self._recent: OrderedDict[tuple, dict[str, FormulaValue] | FormulaProblem] = OrderedDict()
         self._compiled: dict[tuple, tuple[FormulaValue, dict[str, Any]] | None] = {}
-        self._first: dict[str, FormulaValue] = {}  # each name's first value: what stays is built in
+        self._first: dict[str, FormulaValue] = {}  # each name's first value: what never changes is built in
+        self._varying: set[str] = set()  # the names seen with another value than their first
 
     def __getstate__(self) -> dict[str, Any]:
         return {"program": self.program}
@@ -169,15 +170,16 @@ class FormulaSolver:
         return result.value
 
     # Variants evaluate the same formulas (steps, constraints) for every draw of every student: each is
-    # read once, with symbols for the values that changed since the first numbers it saw (the drawn
-    # ones, and the steps made from them) and the rest built in, then evaluated by substitution. What
+    # read once, with symbols for the values seen to change (the drawn ones, and the steps made from
+    # them) and the rest built in, then evaluated by substitution. What
     # substitution cannot do exactly as a fresh reading would is read afresh: heavy solves, formulas
     # that fail with symbols, numbers with pi in them (an angle written pi/4 is read as radians), a
     # result undefined for these numbers (whose message the fresh reading gives).
     def _substituted(self, text: str, visible: Mapping[str, FormulaValue]) -> FormulaValue | None:
         for name, value in visible.items():
-            self._first.setdefault(name, value)
-        changed = frozenset(name for name, value in visible.items() if value != self._first[name])
+            if name not in self._varying and self._first.setdefault(name, value) != value:
+                self._varying.add(name)  # once it has changed it stays a symbol: one reading serves all draws
+        changed = frozenset(self._varying.intersection(visible))
         shapes = tuple((name, value.shape if is_matrix(value) else None) for name, value in visible.items())
         key = (text, shapes, changed)
         if key not in self._compiled:

@@ -112,7 +112,7 @@ class Evaluated:
 
     value: FormulaValue  # a scalar, or a matrix (a vector is one column)
     names: frozenset[str]  # the parameters and steps it read
-    heavy: bool  # it solved or inverted a system larger than 3×3: for concrete numbers only, never symbols
+    heavy: bool  # it used solve or null, or inverted a matrix larger than 3×3: for numbers only, never symbols
 
 
 def is_matrix(value: object) -> bool:
@@ -252,13 +252,17 @@ class FormulaAlgebra(MatrixAlgebra):
             self.sized(value, operand, function)
         return value
 
-    def sized(self, value: sympy.ImmutableMatrix, operand: Operand, function: str) -> None:
-        """Refuse work that grows out of bounds before doing it: an exact inverse or solve is cheap for
-        numbers and for small matrices of symbols, and explodes for large matrices of symbols."""
+    def sized(self, value: sympy.ImmutableMatrix, operand: Operand, function: str, *, by_rank: bool = False) -> None:
+        """Refuse work that grows out of bounds before doing it: an exact inverse is cheap for numbers and
+        for small matrices of symbols, and explodes for large matrices of symbols. A solve or null space
+        (`by_rank`) is for numbers only: with symbols, elimination takes every pivot to be nonzero, so
+        the answer it gives would be wrong for the numbers that make one zero."""
         if max(value.shape) > MAX_SOLVE_SIZE:
             raise self.fail(f"{function}() works on matrices of at most {MAX_SOLVE_SIZE} rows and columns.",
                             operand.start)
-        heavy = max(value.shape) > MAX_SYMBOLIC_SIZE
+        if by_rank and value.free_symbols:
+            raise self.fail(f"{function}() needs numbers, not symbols.", operand.start)
+        heavy = by_rank or max(value.shape) > MAX_SYMBOLIC_SIZE
         if heavy and value.free_symbols:
             raise self.fail(f"{function}() of a matrix of symbols larger than {MAX_SYMBOLIC_SIZE}×{MAX_SYMBOLIC_SIZE} "
                             "would grow without bound; it needs numbers.", operand.start)
@@ -349,9 +353,9 @@ class FormulaAlgebra(MatrixAlgebra):
         return sympy.ImmutableMatrix(rows, cols, list(value))
 
     def _solve(self, args: list[Operand], start: int) -> object:
-        a = self.square(args[0], "solve")
+        a = self.square(args[0], "solve", solving=False)  # sized below, with b
         b = self.matrix(args[1], "solve")
-        self.sized(a.row_join(b) if b.rows == a.rows else a, args[0], "solve")
+        self.sized(a.row_join(b) if b.rows == a.rows else a, args[0], "solve", by_rank=True)
         if b.rows != a.rows:
             raise self.fail(f"solve(A, b) needs b with as many rows as A: {a.rows}, not {b.rows}.", args[1].start)
         if a.det().is_zero:
@@ -361,7 +365,7 @@ class FormulaAlgebra(MatrixAlgebra):
 
     def _null(self, args: list[Operand], start: int) -> object:
         a = self.matrix(args[0], "null")
-        self.sized(a, args[0], "null")
+        self.sized(a, args[0], "null", by_rank=True)
         basis = a.nullspace()
         if len(basis) != 1:
             raise self.fail(f"null() needs a null space of one direction, but that of {self.quote(args[0])} has "
