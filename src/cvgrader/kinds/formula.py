@@ -72,6 +72,7 @@ class Program:
 
 
 def answer_path(part: str | None) -> Where:
+    """The spec path of an answer's formula: answer.formula, or answer.parts.PART.formula."""
     return ("answer", "formula") if part is None else ("answer", "parts", part, "formula")
 
 
@@ -311,6 +312,7 @@ def shape_of(value: Any) -> str:
 
 
 def describe_shape(value: Any) -> str:
+    """An answer-shaped value's shape in words, for messages: a vector of 3 entries, a 3×3 matrix."""
     if isinstance(value, tuple):
         return f"a vector of {len(value)} entries"
     if is_matrix(value):

@@ -116,6 +116,7 @@ class Evaluated:
 
 
 def is_matrix(value: object) -> bool:
+    """Whether a formula's value is a matrix (a vector is a one-column matrix) rather than a number."""
     return isinstance(value, sympy.MatrixBase)
 
 

@@ -14,7 +14,7 @@ from ..answers import ANSWER_TYPES, AnswerType, Context
 from ..answers.base import ShapeError, read_and_match
 from ..engine import Solution, solve, solve_with
 from ..kinds import KINDS
-from ..model import Exercise, Kind, LiteralAnswer, VariantRules
+from ..model import Exercise, Kind, LiteralAnswer, Mistake, VariantRules
 from ..parsing import FormatFailure
 from ..paths import display_path
 from ..registry import Registry
@@ -108,10 +108,9 @@ def _check_solved(exercise: Exercise, indices: list[int], problems: Collector,
         solution = solve(exercise)
         sound = exercise
     except (exact.ValueProblem, ValueError, ArithmeticError, TypeError):
-        sound, solution = _sound_part(exercise, indices, problems)
+        sound, solution, indices = _sound_part(exercise, indices, problems)
         if solution is None:
             return
-        indices = [index for index, mistake in zip(indices, exercise.mistakes) if mistake in sound.mistakes]
     check_values(sound, solution, problems, answer_types, indices=indices)
     _check_distinct(sound, solution, indices, problems, answer_types)
     rules = sound.variants
@@ -122,18 +121,18 @@ def _check_solved(exercise: Exercise, indices: list[int], problems: Collector,
 
 
 def _sound_part(exercise: Exercise, indices: list[int],
-                problems: Collector) -> tuple[Exercise, Solution | None]:
-    """The exercise without the mistakes that cannot be computed (each reported), and its solution;
-    no solution when the answer itself cannot be."""
+                problems: Collector) -> tuple[Exercise, Solution | None, list[int]]:
+    """The exercise without the mistakes that cannot be computed (each reported), its solution, and the
+    spec indices of the mistakes it keeps; no solution when the answer itself cannot be computed."""
     try:
         solve_with(dataclasses.replace(exercise, mistakes=()))
     except exact.ValueProblem as problem:
         problems.add(getattr(problem, "where", None) or ("params",), str(problem))
-        return exercise, None
+        return exercise, None, []
     except (ValueError, ArithmeticError, TypeError) as error:
         problems.add(("params",), f"the {exercise.kind.name} solver cannot solve these parameters: {error}")
-        return exercise, None
-    kept = []
+        return exercise, None, []
+    kept: list[tuple[int, Mistake]] = []
     for index, mistake in zip(indices, exercise.mistakes):
         try:
             solve_with(dataclasses.replace(exercise, mistakes=(mistake,)))
@@ -141,9 +140,9 @@ def _sound_part(exercise: Exercise, indices: list[int],
             source = "formula" if mistake.formula is not None else "params"
             problems.add(("mistakes", index, source), str(error))
         else:
-            kept.append(mistake)
-    sound = dataclasses.replace(exercise, mistakes=tuple(kept))
-    return sound, solve_with(sound)
+            kept.append((index, mistake))
+    sound = dataclasses.replace(exercise, mistakes=tuple(mistake for _, mistake in kept))
+    return sound, solve_with(sound), [index for index, _ in kept]
 
 
 def check_values(exercise: Exercise, solution: Solution, problems: Collector,
