@@ -6,11 +6,15 @@ Items are isolated: an unexpected exception while grading one exercise makes tha
 
 from __future__ import annotations
 
+import dataclasses
+import difflib
+import time
 from collections.abc import Mapping, Sequence
 from typing import Any
 
 from .answers import ANSWER_TYPES, AnswerType, Context
 from .answers.base import invalid, read_and_match
+from .answers.forms import FORMS
 from .engine import Solution, part_of, solve
 from .model import Exercise, LiteralAnswer, Reveal
 from .parsing import FormatFailure
@@ -24,19 +28,31 @@ ERROR_FEEDBACK = ("cvgrader could not grade this answer because of a fault of it
 
 def grade_submission(exercises: Sequence[Exercise], answers: Mapping[str, Any], *, student: str | None,
                      assignment: str, solutions: Mapping[str, Solution] | None = None,
-                     answer_types: Registry[AnswerType] = ANSWER_TYPES) -> GradedSubmission:
+                     answer_types: Registry[AnswerType] = ANSWER_TYPES,
+                     timings: dict[str, float] | None = None) -> GradedSubmission:
     """Grade every exercise (each a student's variant, or the spec as printed) against its solution.
 
     Returns the graded submission; ids in `answers` that no exercise has become warnings, and
     `solutions` default to solving each exercise. Never raises for a student's answer: an item
-    that fails inside cvgrader gets status `error`.
+    that fails inside cvgrader gets status `error`. `timings`, when given, receives each
+    exercise's grading time in seconds (for reports such as JUnit's; no verdict reads it).
     """
     known = {exercise.id for exercise in exercises}
     unknown = sorted(str(key) for key in answers if str(key) not in known)
-    warnings = (f"These answers are for exercises this assignment does not have: {', '.join(unknown)}",) if unknown else ()
-    items = tuple(grade_isolated(exercise, answers.get(exercise.id), (solutions or {}).get(exercise.id), answer_types)
-                  for exercise in exercises)
-    return GradedSubmission(student, assignment, items, warnings)
+    warnings = [f"These answers are for exercises this assignment does not have: {', '.join(unknown)}"] if unknown else []
+    for exercise in exercises:
+        raw = answers.get(exercise.id)
+        if exercise.has_parts and isinstance(raw, Mapping):
+            stray = sorted(str(key) for key in raw if str(key) not in exercise.parts)
+            if stray:
+                warnings.append(f"{exercise.id}: {unknown_parts_sentence(stray, list(exercise.parts))}")
+    items = []
+    for exercise in exercises:
+        start = time.perf_counter()  # for JUnit's `time` only: no verdict reads it
+        items.append(grade_isolated(exercise, answers.get(exercise.id), (solutions or {}).get(exercise.id), answer_types))
+        if timings is not None:
+            timings[exercise.id] = time.perf_counter() - start
+    return GradedSubmission(student, assignment, tuple(items), tuple(warnings))
 
 
 def grade_isolated(exercise: Exercise, raw: Any, solution: Solution | None,
@@ -72,10 +88,24 @@ def grade_exercise(exercise: Exercise, raw: Any, solution: Solution,
                                      for name, part_settings in settings.items()))
     read_answers: dict[str, Any] = {}
     parts = []
+    unknown = sorted(str(key) for key in raw if str(key) not in settings) if exercise.has_parts and raw else []
     for name in settings:
         part_raw = raw if name is None else (raw or {}).get(name)
-        parts.append(_grade_part(exercise, name, part_raw, solution, points_each, read_answers, answer_types))
+        part = _grade_part(exercise, name, part_raw, solution, points_each, read_answers, answer_types)
+        if part.verdict.status is Status.MISSING and unknown:
+            part = dataclasses.replace(part, verdict=dataclasses.replace(
+                part.verdict, feedback=f"{MISSING_FEEDBACK} {unknown_parts_sentence(unknown, list(settings))}"))
+        parts.append(part)
     return _item(exercise, tuple(parts))
+
+
+def unknown_parts_sentence(unknown: list[str], parts: list[str | None]) -> str:
+    """What to tell a student whose answer names parts the question does not have (a misspelling, mostly)."""
+    names = [name for name in parts if name is not None]
+    guesses = [f"'{name}' (did you mean '{close[0]}'?)" if (close := difflib.get_close_matches(name, names, 1, 0.6))
+               else f"'{name}'" for name in unknown]
+    return (f"Your answer has {'a part' if len(unknown) == 1 else 'parts'} {', '.join(guesses)} that this question "
+            f"does not have; its parts are: {', '.join(names)}.")
 
 
 def _grade_part(exercise: Exercise, name: str | None, raw: Any, solution: Solution, points: float,
@@ -100,10 +130,22 @@ def _grade_part(exercise: Exercise, name: str | None, raw: Any, solution: Soluti
     if name is not None:
         read_answers[name] = reading.value
     verdict = answer_type.grade(reading.value, context, reading.match)
+    if verdict.status is Status.CORRECT:
+        verdict = _in_form(verdict, raw, reading.value, context)
     if exercise.reveal is Reveal.VERDICT:
         verdict = Verdict(verdict.status, verdict.credit, "", None, verdict.entries)
     return PartResult(name, settings, raw, answer_type.show(reading.value, context), shown_expected, verdict,
                       verdict.credit * points, points)
+
+
+def _in_form(verdict: Verdict, raw: Any, value: Any, context: Context) -> Verdict:
+    """A right value written in a form the question does not ask for earns the form's credit only."""
+    for name in context.settings.form:
+        form = FORMS[name]
+        if not form.holds(raw, value, context):
+            status = Status.PARTIAL if form.credit > 0 else Status.INCORRECT
+            return Verdict(status, form.credit, form.feedback(), f"form_{name}", verdict.entries)
+    return verdict
 
 
 def _resolve(exercise: Exercise, part: str | None, replaced: dict[str, Any]) -> Any:

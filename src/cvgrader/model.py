@@ -72,6 +72,10 @@ class Kind:
     # Whether the solver gives the right answer for symbolic parameters, so a spec can be solved
     # once for all variants; False where it branches on values (identify_transform reads zeros).
     symbolic: bool = True
+    # The answer parts (None: the single answer) that are homogeneous quantities, the same at any
+    # nonzero scale: homogeneous transforms, camera and DLT matrices, homogeneous image vectors.
+    # Only for these does "a multiple of the expected one" (the up_to_scale detector) say something true.
+    homogeneous: frozenset[str | None] = frozenset()
     # The kind's own formula language for mistakes, overrides and constraints: (params, formula as
     # written) -> value. None: answer-shaped formulas over formula_names, read like a student's answer.
     evaluate: Callable[[Params, Any], Any] | None = None
@@ -151,6 +155,7 @@ class AnswerSettings:
     tolerance: Tolerance | None = None  # overrides the exercise's tolerance for this part
     # Settings of an answer type a course registered, as its own schema fragment declares them.
     extra: Mapping[str, Any] = field(default_factory=dict)
+    form: tuple[str, ...] = ()  # forms a right answer must be written in (answers.forms), e.g. elementary_factors
     # The key written in the spec itself (a choice's right options, a model answer), where no kind
     # computes one; set by the spec loader from the answer type.
     key: Any = None
@@ -212,11 +217,12 @@ class Exercise:
     variants: VariantRules | None = None  # None: every student gets the printed numbers
     # A spec's own feedback and credit for generic detectors: name -> (credit or None, feedback or None).
     detectors: Mapping[str, tuple[float | None, str | None]] = field(default_factory=dict)
+    detectors_off: frozenset[str] = frozenset()  # generic detectors the spec switches off
 
     @property
     def has_parts(self) -> bool:
         return self.answer is None
 
     def answer_settings(self) -> dict[str | None, AnswerSettings]:
-        """Part name -> spec, with the single answer of a one-part exercise under None."""
+        """Part name -> its settings, with the single answer of a one-part exercise under None."""
         return dict(self.parts) if self.answer is None else {None: self.answer}

@@ -6,14 +6,14 @@ Assignment 1 bank.
 
 from __future__ import annotations
 
-import time
-
 import pytest
 
 from cvgrader.api import load_assignment
 from cvgrader.engine import solve
 from cvgrader.grading import grade_exercise
 from cvgrader.results import Status
+
+from budget import call_budget, linear_bound
 
 BANK = {exercise.id: exercise for exercise in load_assignment()}
 SOLUTIONS = {exercise_id: solve(exercise) for exercise_id, exercise in BANK.items()}
@@ -102,7 +102,11 @@ ROWS = [
     ("2i", "T(-1,-2)*R(-45°)", C, None, "degree sign"),
     ("2i", "R(45)^-1 T(1, 2)^-1", P, "reversed_order", "inverses in the original order"),
     ("2i", "T(1, 2)^-1 R(45)^-1", C, None, "inverses in reversed order are right"),
-    ("2i", "inv(R(45) T(1, 2))", C, None, "the inverse itself"),
+    ("2i", "inv(R(45) T(1, 2))", I, "form_elementary_factors", "restating the question is not an answer"),
+    ("2i", "(R(45) T(1, 2))^-1", I, "form_elementary_factors", "restating it with a power"),
+    ("2i", "(R(45°) T(1, 2))⁻¹", I, "form_elementary_factors", "restating it in Unicode"),
+    ("2i", "T(-1, -2) R(-45)", C, None, "the product written out"),
+    ("2i", "T(1, 2)^-1 * R(45)^-1", C, None, "elementary inverses are elementary factors"),
     ("2i", "R(-45) T(-1, -2)", P, "reversed_order", "the spec sets this detector's credit and feedback"),
     ("2i", "T(1, 2) R(45)", I, None, "not inverted"),
     ("3b", "R^T (P - T)", C, None, "as in the lecture"),
@@ -150,8 +154,8 @@ ROWS = [
 def test_answer_table(exercise_id, raw, status, diagnosis, note):
     result = grade(exercise_id, raw)
     assert result.status is status, [(part.name, part.verdict) for part in result.parts]
-    if diagnosis is not None:
-        assert diagnosis in {part.verdict.diagnosis for part in result.parts}
+    found = {part.verdict.diagnosis for part in result.parts} - {None}
+    assert found == ({diagnosis} if diagnosis is not None else set()), note
     if status is Status.CORRECT:
         assert result.score == result.max_score
     elif status in (Status.INCORRECT, Status.INVALID, Status.MISSING):
@@ -184,12 +188,21 @@ def test_unreadable_answer_has_a_caret_and_an_example():
     assert result.parts[0].verdict.feedback  # says what to write
 
 
-@pytest.mark.parametrize("raw", ["9" * 100_000, "(" * 10_000 + "1" + ")" * 10_000, "10^10^10^10", "1e999999999"])
-def test_hostile_answers_are_refused_in_milliseconds(raw):
-    start = time.perf_counter()
-    result = grade("1a", raw)
+HOSTILE_ANSWERS = [
+    ("9" * 100_000, "characters long"),
+    ("(" * 10_000 + "1" + ")" * 10_000, "characters long"),
+    ("10^10^10^10", "too large"),
+    ("1e999999999", "power of ten"),
+]
+
+
+@pytest.mark.parametrize(("raw", "refusal"), HOSTILE_ANSWERS, ids=lambda value: repr(value)[:20])
+def test_hostile_answers_are_refused_within_a_work_bound(raw, refusal):
+    with call_budget(linear_bound(raw)) as calls:
+        result = grade("1a", raw)
+    assert calls.count <= calls.limit
     assert result.status is Status.INVALID
-    assert time.perf_counter() - start < 0.5
+    assert refusal in result.parts[0].verdict.failure.message
 
 
 def test_deeply_nested_yaml_list_is_refused():
@@ -209,3 +222,33 @@ def test_free_text_is_recorded_for_manual_review():
     assert [part.verdict.status for part in result.parts] == [M, C]
     assert result.status is M and result.score == 1.0  # the choice part's point; the text awaits a person
     assert result.parts[0].expected is not None and "inverted" in result.parts[0].expected.text
+
+
+# What YAML does to an answer must not change it: (exercise, raw as YAML gives it, status, words in the feedback)
+YAML_READINGS = [
+    ("l12-12", {"equations": 10, "unknowns": 11, "minimum_points": 6, "enough": False, "why": "underdetermined"},
+     None, "unquoted no is YAML false: read back as the option no"),
+    ("2k", [1, 17, 2, 93], "comma as a decimal point", "1,17, 2,93 in a flow list is four entries"),
+    ("1d", {"homogenous": [1, 1, 1], "another": [2, 2, 2]}, "did you mean 'homogeneous'", "a misspelled part"),
+    ("1d", {"homogeneous": [1, 1, 1], "another": [2, 2, 2], "extra": 1}, None, "a stray part beside right ones"),
+]
+
+
+@pytest.mark.parametrize("exercise_id, raw, words, note", YAML_READINGS, ids=[row[3] for row in YAML_READINGS])
+def test_yaml_readings_are_the_answer_meant_or_a_message(exercise_id, raw, words, note):
+    from cvgrader.grading import grade_submission
+
+    if exercise_id.startswith("l12"):
+        from pathlib import Path
+
+        bank = {e.id: e for e in load_assignment(exercises=Path(__file__).resolve().parents[2] / "exercises" / "lecture-12")}
+    else:
+        bank = BANK
+    graded = grade_submission([bank[exercise_id]], {exercise_id: raw}, student=None, assignment="t")
+    item = graded.items[0]
+    text = " ".join([item.feedback, *(part.verdict.feedback for part in item.parts), *graded.warnings])
+    if words is None:
+        enough = [part for part in item.parts if part.name == "enough"]
+        assert all(part.verdict.status is Status.CORRECT for part in enough or item.parts[:2]), note
+    else:
+        assert words in text, (note, text)

@@ -12,13 +12,14 @@ PACKAGE = Path(__file__).resolve().parents[2] / "src" / "cvgrader"
 # Bottom to top. A module may import its own layer and the ones below it, never one above.
 LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("values", ("__init__", "registry", "paths", "yamlio", "values", "transforms", "exact", "cachedir", "course",
-                "parsing")),
+                "parsing", "roster")),
     ("model", ("model", "parameters", "results", "classresults", "formatting", "prompts")),
     ("kinds and engine", ("kinds", "engine", "variants")),
     ("answer types", ("answers",)),
-    ("specs and grading", ("spec", "bankcache", "grading", "copies", "soundness", "answers_file", "skeleton")),
-    ("outputs", ("writers", "report", "sheets", "preview")),
-    ("api", ("api", "extensions")),
+    ("specs and grading", ("spec", "bankcache", "grading", "copies", "soundness", "answers_file", "identity",
+                           "answers_schema", "skeleton")),
+    ("outputs", ("writers", "report", "sheets", "classwriters", "preview")),
+    ("api", ("api", "extensions", "checks", "gradescope")),
     ("cli", ("cli", "__main__")),
 )
 LAYER_OF = {top: index for index, (_, tops) in enumerate(LAYERS) for top in tops}

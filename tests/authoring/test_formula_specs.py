@@ -206,7 +206,7 @@ def test_a_draw_of_the_wrong_length_is_refused_when_the_spec_loads(tmp_path):
     spec = VANISHING.replace("d: {entries: [{range: [-3, 3]}, {range: [-3, 3]}, {range: [1, 4]}]}",
                              "d: {each: {range: [1, 3]}, length: 2}")
     [problem] = problems_of(write(tmp_path, spec))
-    assert "variants: cannot draw a variant" in problem and "declared a vector of 3 entries, got 2" in problem
+    assert ":30: variants.draw.d: draws a vector of 2 entries, but d is a vector of 3 entries" in problem
 
 
 def test_an_angle_is_in_degrees_and_feeds_the_degrees_detector(tmp_path):
@@ -225,3 +225,16 @@ def test_an_angle_is_in_degrees_and_feeds_the_degrees_detector(tmp_path):
     assert solve(exercise).expected == (sympy.sqrt(3), 1)
     wrong = [float(2 * sympy.cos(30)), float(2 * sympy.sin(30))]  # 30 read as radians
     assert grade_exercise(exercise, wrong, solve(exercise)).diagnosis == "degrees_as_radians"
+
+
+def test_a_formula_kind_is_cached_as_a_recipe_and_junk_makes_none(tmp_path):
+    from cvgrader.kinds.formula import kind_from_recipe, recipe
+
+    exercise = load_exercise(write(tmp_path, VANISHING))
+    made = kind_from_recipe(recipe(exercise.kind))
+    assert made == exercise.kind and made.params == exercise.kind.params
+    assert made.solve(exercise.params) == (720, -160)
+    assert recipe(api.load_assignment()[0].kind) is None  # a registered kind is cached by its name
+    for junk in [("x",), (("K", "matrix", "doc", None, (3, 3), None),) * 6, None, "formula"]:
+        with pytest.raises(ValueError):
+            kind_from_recipe(junk)

@@ -8,12 +8,13 @@ from pathlib import Path
 
 import pytest
 import yaml
+from browser import look_at
 from click.testing import CliRunner
 
 from cvgrader import api
 from cvgrader.cli import main
 from cvgrader.kinds import KINDS
-from cvgrader.preview import SAMPLES, preview_spec, render_preview
+from cvgrader.preview import SAMPLES, preview_spec
 from cvgrader.skeleton import SkeletonError, skeleton
 from cvgrader.spec import load_exercise
 
@@ -108,15 +109,16 @@ def test_a_broken_spec_is_previewed_with_its_problems_and_the_command_exits_1(tm
     assert "2d.yaml:20: mistakes.0.credit: expected a number <= 1, got 1.5" in result.output
 
 
-def test_the_preview_page_renders_in_chromium(tmp_path, look):
+def test_the_preview_page_renders_in_chromium(tmp_path, chromium):
     page = tmp_path / "preview.html"
     shutil.copyfile(PLANTED, tmp_path / "2d.yaml")
     result = CliRunner().invoke(main, ["preview", str(EXTRAS), str(tmp_path / "2d.yaml"), "--output", str(page)])
     assert result.exit_code == 1  # the planted spec
-    seen = look(page)
+    seen = look_at(chromium, page, tmp_path / "preview.png")
     assert seen["errors"] == []
     assert seen["requests"] == [seen["url"]], "the page must load nothing but itself"
-    assert seen["articles"] == len(list(EXTRAS.glob("*.yaml"))) + 1
+    assert seen["title"] == f"Preview of {len(list(EXTRAS.glob('*.yaml'))) + 1} specs"
+    assert seen["text"].count("As a student sees it") == len(list(EXTRAS.glob("*.yaml")))
     assert len(seen["boxes"]) > 100 and all(width > 0 and height > 0 for width, height in seen["boxes"])
     text = seen["text"]
     for expected in ("pe-06 A homography from four correspondences", "As a student sees it", "Sample variants",

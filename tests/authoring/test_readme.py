@@ -32,7 +32,7 @@ def steps() -> list[tuple[str, str | None]]:
 
 def test_every_block_of_the_section_is_a_step():
     blocks = section().count("```") // 2
-    assert blocks == sum(block is not None for _, block in steps()) >= 7
+    assert blocks == sum(block is not None for _, block in steps()) >= 8
 
 
 def test_the_walkthrough_runs_as_written(tmp_path, monkeypatch):
@@ -66,7 +66,7 @@ def test_the_walkthrough_runs_as_written(tmp_path, monkeypatch):
                 assert line in output, (line, output)
         else:
             pytest.fail(f"unknown walkthrough step {step!r}")
-    assert ran == ["new", "preview", "validate", "validate", "check-variants"]
+    assert ran == ["new", "preview", "validate", "validate", "check"]
     page = (tmp_path / "preview.html").read_text(encoding="utf-8")
     assert "projected_the_base_point" in page and "Sample variants" in page
 

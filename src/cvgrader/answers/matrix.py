@@ -8,8 +8,10 @@ import sympy
 
 from ..parsing import FormatFailure
 from ..results import EntryVerdict, Shown
-from .base import GENERIC, AnswerType, Context, Match, ShapeError, answer_type, entries_feedback
-from .numeric import common_detectors, flat, read_shaped, same, scale_between
+from ..model import AnswerSettings
+from .base import GENERIC, AnswerType, Context, Match, ShapeError, answer_type
+from .hints import entries_feedback
+from .numeric import MATRIX_SCHEMA, common_detectors, flat, read_shaped, same, scale_between
 
 
 def _rows(value: Any) -> list[tuple]:
@@ -35,6 +37,9 @@ class MatrixAnswer(AnswerType):
             raise ShapeError(f"expected a matrix (a list of rows), got {type(value).__name__}")
         return sympy.ImmutableMatrix(value)
 
+    def answer_schema(self, settings: AnswerSettings) -> dict[str, Any]:
+        return MATRIX_SCHEMA
+
     def read(self, raw: Any, context: Context) -> Any:
         value = read_shaped(raw, context, "matrix", "a matrix", self.example)
         return value if isinstance(value, FormatFailure) else sympy.ImmutableMatrix([list(row) for row in value])
@@ -54,7 +59,7 @@ class MatrixAnswer(AnswerType):
         if answer.shape != expected.shape:
             return (f"Your matrix is {answer.rows}x{answer.cols}; a {expected.rows}x{expected.cols} matrix "
                     "is expected.")
-        return entries_feedback(match.entries)
+        return entries_feedback(match.entries, flat(answer), flat(expected), context.tolerance)
 
     def detectors(self, answer: Any, context: Context):
         expected = sympy.ImmutableMatrix(context.expected)

@@ -4,8 +4,11 @@ from __future__ import annotations
 
 from typing import Any
 
-from .base import GENERIC, AnswerType, Context, Match, answer_type, entries_feedback
-from .numeric import common_detectors, conform_vector, entrywise, read_shaped, same, scale_between
+from ..model import AnswerSettings
+from .base import GENERIC, AnswerType, Context, Match, answer_type
+from .hints import entries_feedback
+from .numeric import (VECTOR_SCHEMA, common_detectors, conform_vector, entrywise, read_shaped, same,
+                      scale_between)
 
 
 @answer_type
@@ -21,6 +24,9 @@ class VectorAnswer(AnswerType):
     def conform(self, value: Any, context: Context) -> Any:
         return conform_vector(value)
 
+    def answer_schema(self, settings: AnswerSettings) -> dict[str, Any]:
+        return VECTOR_SCHEMA
+
     def read(self, raw: Any, context: Context) -> Any:
         return read_shaped(raw, context, "vector", "a vector", _example(context))
 
@@ -34,8 +40,10 @@ class VectorAnswer(AnswerType):
 
     def mismatch_feedback(self, answer: Any, match: Match, context: Context) -> str:
         if len(answer) != len(context.expected):
-            return f"Your vector has {len(answer)} entries; {len(context.expected)} are expected."
-        return entries_feedback(match.entries)
+            hint = (" Did you use a comma as a decimal point? Write decimals with a point, e.g. 2.93."
+                    if len(answer) == 2 * len(context.expected) else "")
+            return f"Your vector has {len(answer)} entries; {len(context.expected)} are expected.{hint}"
+        return entries_feedback(match.entries, answer, context.expected, context.tolerance)
 
     def detectors(self, answer: Any, context: Context):
         expected = context.expected

@@ -159,6 +159,7 @@ def calibrate(world: sympy.ImmutableMatrix, image: sympy.ImmutableMatrix,
 
 
 def check_correspondences(params: Params) -> list[tuple[str, str]]:
+    """Problems with a calibration's world and image points, as (parameter, message)."""
     world, image = params["world"], params["image"]
     if world.cols != 3:
         return [("world", f"each world point needs 3 coordinates (X, Y, Z), got {world.cols}")]
@@ -199,6 +200,7 @@ _IMAGE = Param("image", ParamType.MATRIX, "their image points, one [x, y] per ro
     answer="matrix",
     check=check_correspondences,
     namespace=_matrix_names,
+    homogeneous=frozenset({None}),
 )
 def dlt_calibration(params: Params) -> sympy.ImmutableMatrix:
     """The least-squares camera matrix [[a11 .. a14], [a21 .. a24], [a41 .. a44]] from n >= 6 correspondences."""
@@ -209,6 +211,7 @@ def dlt_calibration(params: Params) -> sympy.ImmutableMatrix:
     params=(Param("world", ParamType.VECTOR, "the world point (X, Y, Z)", length=3),
             Param("image", ParamType.VECTOR, "its image point (x, y)", length=2)),
     answer={"homogeneous": "matrix", "a44_fixed": "matrix"},
+    homogeneous=frozenset({"homogeneous", "a44_fixed"}),
 )
 def dlt_equations(params: Params) -> dict[str, sympy.ImmutableMatrix]:
     """The 2x12 rows one correspondence adds to C p = 0, and the 2x11 rows and right side with a44 = 1."""

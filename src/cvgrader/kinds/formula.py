@@ -77,10 +77,8 @@ def answer_path(part: str | None) -> Where:
 
 
 class FormulaSolver:
-    """Runs a Program for given parameters; the Kind's solve, check and evaluate.
-
-    A plain object (not closures) so a loaded formula exercise can be kept in the bank cache.
-    """
+    """Runs a Program for given parameters: the Kind's solve, check and evaluate. Two solvers of one
+    Program are equal; what each remembers of recent parameters is its own."""
 
     def __init__(self, program: Program):
         self.program = program
@@ -89,11 +87,11 @@ class FormulaSolver:
         self._first: dict[str, FormulaValue] = {}  # each name's first value: what never changes is built in
         self._varying: set[str] = set()  # the names seen with another value than their first
 
-    def __getstate__(self) -> dict[str, Any]:
-        return {"program": self.program}
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, FormulaSolver) and other.program == self.program
 
-    def __setstate__(self, state: dict[str, Any]) -> None:
-        self.__init__(state["program"])
+    def __hash__(self) -> int:
+        return hash(tuple(param.name for param in self.program.params))
 
     # -- the Kind's three entry points -----------------------------------------------------
     def solve(self, params: Params) -> Any:
@@ -320,17 +318,74 @@ def describe_shape(value: Any) -> str:
     return "a single number"
 
 
+@dataclass(frozen=True, slots=True)
+class _Entry:
+    """One of a FormulaSolver's entry points as a Kind's field: compared by solver and method, so two
+    Kinds of one Program are equal (the bank cache checks that what it reads back equals what it wrote)."""
+
+    solver: FormulaSolver
+    method: str
+
+    def __call__(self, *args: Any) -> Any:
+        return getattr(self.solver, self.method)(*args)
+
+
 def program_kind(program: Program, answer: str | Mapping[str, str], symbolic: bool = True) -> Kind:
     """The Kind of one formula spec: its declared parameters, its answer's shape, its solver."""
     solver = FormulaSolver(program)
-    return Kind(name=FORMULA, summary=FORMULA_KIND.summary, params=program.params, answer=answer, solve=solver.solve,
-                check=solver.check, evaluate=solver.evaluate, symbolic=symbolic)
+    return Kind(name=FORMULA, summary=FORMULA_KIND.summary, params=program.params, answer=answer,
+                solve=_Entry(solver, "solve"), check=_Entry(solver, "check"), evaluate=_Entry(solver, "evaluate"),
+                symbolic=symbolic)
 
 
 def solver_of(formula_kind: Kind) -> FormulaSolver | None:
     """The FormulaSolver behind a formula spec's Kind, or None for any other kind."""
-    owner = getattr(formula_kind.solve, "__self__", None)
-    return owner if isinstance(owner, FormulaSolver) else None
+    return formula_kind.solve.solver if isinstance(formula_kind.solve, _Entry) else None
+
+
+def recipe(formula_kind: Kind) -> tuple | None:
+    """A formula spec's Kind as plain data (text, numbers, tuples), which the bank cache keeps in place of
+    code; None for any other kind. kind_from_recipe makes the Kind again."""
+    solver = solver_of(formula_kind)
+    if solver is None:
+        return None
+    program = solver.program
+    params = tuple((param.name, param.type.value, param.doc, param.length, param.shape, param.unit)
+                   for param in program.params)
+    answer = formula_kind.answer if isinstance(formula_kind.answer, str) else tuple(formula_kind.answer.items())
+    return (params, program.steps, program.answers, tuple((spelling, symbol.name) for spelling, symbol in program.symbols),
+            answer, formula_kind.symbolic)
+
+
+def kind_from_recipe(data: Any) -> Kind:
+    """The Kind `recipe` describes. Raises ValueError for anything not of a recipe's shape, so a damaged or
+    foreign cache entry cannot make one."""
+    def texts(value: Any, size: int) -> bool:
+        return isinstance(value, tuple) and len(value) == size
+
+    if not (texts(data, 6) and all(isinstance(part, tuple) for part in data[:4]) and isinstance(data[5], bool)):
+        raise ValueError("not a formula kind's recipe")
+    raw_params, steps, answers, symbols, answer, symbolic = data
+    params = []
+    for entry in raw_params:
+        if not (texts(entry, 6) and isinstance(entry[0], str) and entry[1] in ("number", "vector", "matrix")
+                and isinstance(entry[2], str) and (entry[3] is None or isinstance(entry[3], int))
+                and (entry[4] is None or texts(entry[4], 2) and all(isinstance(n, int) for n in entry[4]))
+                and entry[5] in (None, "degrees")):
+            raise ValueError("not a formula kind's parameter")
+        name, type_name, doc, length, shape, unit = entry
+        params.append(Param(name, ParamType(type_name), doc, length=length, shape=shape, unit=unit))
+    if not all(texts(step, 2) and all(isinstance(text, str) for text in step) for step in steps):
+        raise ValueError("not a formula kind's steps")
+    if not all(texts(entry, 2) and (entry[0] is None or isinstance(entry[0], str)) for entry in answers):
+        raise ValueError("not a formula kind's answers")
+    if not all(texts(entry, 2) and all(isinstance(text, str) for text in entry) for entry in symbols):
+        raise ValueError("not a formula kind's symbols")
+    if not (isinstance(answer, str) or isinstance(answer, tuple) and all(
+            texts(entry, 2) and all(isinstance(text, str) for text in entry) for entry in answer)):
+        raise ValueError("not a formula kind's answer")
+    program = Program(tuple(params), steps, answers, tuple((spelling, sympy.Symbol(name)) for spelling, name in symbols))
+    return program_kind(program, answer if isinstance(answer, str) else dict(answer), symbolic)
 
 
 @kind(params=(), answer={})

@@ -20,6 +20,7 @@ def factor_matrix(factor: Factor) -> sympy.ImmutableMatrix:
 
 
 def product_matrix(product: Product) -> sympy.ImmutableMatrix:
+    """The exact 3x3 matrix of a product of elementary transforms."""
     result = sympy.ImmutableMatrix(sympy.eye(3))
     for factor in product.factors:
         result = result * factor_matrix(factor)
@@ -107,6 +108,7 @@ def identify_transform(params: Params) -> dict[str, object]:
     params=(Param("M", ParamType.MATRIX, "an invertible 3x3 homogeneous 2D transform", shape=(3, 3)),),
     answer="matrix",
     check=lambda params: [] if params["M"].det() != 0 else [("M", "the matrix is singular and has no inverse")],
+    homogeneous=frozenset({None}),
 )
 def inverse_matrix(params: Params) -> sympy.ImmutableMatrix:
     """The matrix that undoes M: M⁻¹, with M⁻¹ M = I."""

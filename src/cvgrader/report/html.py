@@ -2,20 +2,23 @@
 
 from __future__ import annotations
 
+import marshal
+import pickle
 from dataclasses import dataclass
 from pathlib import Path
+from types import CodeType
 
 from jinja2 import ChoiceLoader, Environment, FileSystemBytecodeCache, FileSystemLoader, StrictUndefined
+from jinja2.bccache import Bucket, bc_magic
 from markupsafe import Markup
 
-from .. import paths
+from .. import cachedir, paths
 from ..answers import ANSWER_TYPES, AnswerType
-from ..cachedir import cache_dir
 from ..registry import Registry
 from ..formatting import points
 from ..prompts import render_label, render_prompt
 from ..results import GradedSubmission, PartResult, Shown, Status
-from .mathml import latex_to_mathml, markdown_to_html
+from .mathml import latex_to_mathml, markdown_to_html, text_with_math
 
 TEMPLATE = "report.html.j2"
 
@@ -67,38 +70,67 @@ def _environment(templates: Path | None) -> Environment:
         trim_blocks=True,
         lstrip_blocks=True,
     )
-    env.filters.update(markdown=markdown, math=math, points=points, prompt=render_prompt, fill=render_label)
+    env.filters.update(markdown=markdown, math=math, mathtext=mathtext, points=points, prompt=render_prompt,
+                       fill=render_label)
     env.globals.update(status_label=status_label, status_icon=status_icon, chosen=chosen, entry_grid=entry_grid)
     return env
+
+
+class _CheckedBytecodeCache(FileSystemBytecodeCache):
+    """Jinja's file cache, reading only the user's own files, and taking a damaged file for a miss."""
+
+    def load_bytecode(self, bucket: Bucket) -> None:
+        data = cachedir.read(Path(self._get_cache_filename(bucket)))
+        # Jinja would unpickle the checksum from the file; comparing it to the one expected as bytes
+        # unpickles nothing, and a file cut short or for another source is a miss.
+        header = bc_magic + pickle.dumps(bucket.checksum, 2)
+        if data is None or not data.startswith(header):
+            return
+        try:
+            code = marshal.loads(data[len(header):])
+        except Exception:  # damaged: compiled again and rewritten
+            return
+        if isinstance(code, CodeType):
+            bucket.code = code
+
+    def dump_bytecode(self, bucket: Bucket) -> None:
+        try:
+            super().dump_bytecode(bucket)
+        except OSError:  # the cache is an optimisation: a report is still written
+            pass
 
 
 def _bytecode_cache() -> FileSystemBytecodeCache | None:
     # Compiling the template costs about as much as rendering it; Jinja2 keys its cache by the
     # template's source, so an edited course template is recompiled.
-    directory = cache_dir()
-    if directory is None:
-        return None
-    try:
-        (directory / "templates").mkdir(parents=True, exist_ok=True, mode=0o700)
-    except OSError:
-        return None
-    return FileSystemBytecodeCache(str(directory / "templates"))
+    directory = cachedir.subfolder("templates")
+    return None if directory is None else _CheckedBytecodeCache(str(directory))
 
 
 # Only the output of our own converters is marked safe; everything else is autoescaped.
 def markdown(text: str) -> Markup:
+    """Markdown with $…$ math as safe HTML (raw HTML in the text is escaped)."""
     return Markup(markdown_to_html(text))
 
 
+def mathtext(text: str) -> Markup:
+    """Feedback as text with its $…$ math as MathML, like the prompts; everything else escaped, no Markdown
+    (feedback quotes answers such as 3*4, which Markdown would read as emphasis)."""
+    return Markup(text_with_math(text))
+
+
 def math(shown: Shown, display: bool = False) -> Markup:
+    """A shown value as MathML."""
     return Markup(latex_to_mathml(shown.latex, display=display))
 
 
 def status_label(status: Status) -> str:
+    """The words a report shows for a status."""
     return STATUS_LABELS[status][0]
 
 
 def status_icon(status: Status) -> str:
+    """The symbol a report shows beside a status, so it never rests on colour alone."""
     return STATUS_LABELS[status][1]
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Collection, Mapping
 from dataclasses import replace
 from pathlib import Path
@@ -11,17 +12,20 @@ import sympy
 
 from ..answers import ANSWER_TYPES, AnswerType
 from ..answers.base import GENERIC
+from ..answers.forms import FORMS
 from ..kinds.formula import FORMULA
-from ..model import AnswerSettings, ChoiceOption, Exercise, Kind, Mistake, Reveal, Tolerance, ToleranceMode, VariantRules
+from ..model import (AnswerSettings, ChoiceOption, Exercise, Kind, Mistake, Param, ParamType, Reveal, Tolerance,
+                     ToleranceMode, VariantRules)
 from ..parameters import convert_params
 from ..prompts import placeholders
 from ..registry import Registry
+from ..variants.distributions import check_distribution, drawn_shape
 from .declared import check_printed, finished_kind, provisional_kind, refuse_formula_keys
 from .messages import did_you_mean
 from .problems import Collector
 
 # Keys every answer (or part) may carry, whatever its type; the rest belong to the type.
-COMMON_SETTINGS = ("type", "label", "tolerance", "formula")
+COMMON_SETTINGS = ("type", "label", "tolerance", "form", "formula")
 
 _GREEK = {"alpha": "α", "beta": "β", "gamma": "γ", "theta": "θ", "phi": "φ", "lambda": "λ", "sigma": "σ",
           "omega": "ω", "delta": "δ", "mu": "μ"}
@@ -60,6 +64,9 @@ def build_exercise(data: dict[str, Any], path: Path, kind: Kind, problems: Colle
     """
     if ("id",) not in skip and str(data.get("id")) != path.stem:
         problems.add(("id",), f"{data['id']!r} does not match the file name {path.name!r}; name the file {data['id']}.yaml")
+    if ("points",) not in skip and "points" in data and not math.isfinite(float(data["points"])):
+        # NaN slips past the schema's bounds: every comparison is false
+        problems.add(("points",), f"expected a finite number of points, got {data['points']}")
     symbols = symbol_spellings(data.get("symbols", {})) if ("symbols",) not in skip else {}
     formula = kind.name == FORMULA
     if formula:
@@ -109,7 +116,9 @@ def build_exercise(data: dict[str, Any], path: Path, kind: Kind, problems: Colle
         raw_params=raw_params, symbols=symbols, answer=single, parts=parts, tolerance=tolerance,
         reveal=Reveal(data.get("reveal", "answer")) if ("reveal",) not in skip else Reveal.ANSWER,
         mistakes=mistakes, source=path, variants=rules,
-        detectors={name: (setting.get("credit"), setting.get("feedback")) for name, setting in detectors.items()},
+        detectors={name: (setting.get("credit"), setting.get("feedback")) for name, setting in detectors.items()
+                   if isinstance(setting, Mapping)},
+        detectors_off=frozenset(name for name, setting in detectors.items() if not isinstance(setting, Mapping)),
     )
 
 
@@ -135,7 +144,8 @@ def _variant_rules(raw: Mapping[str, Any] | None, kind: Kind, problems: Collecto
         return None
     draw = raw.get("draw", {})
     for name, distribution in draw.items():
-        if kind.param(name) is None:
+        param = kind.param(name)
+        if param is None:
             known = [param.name for param in kind.params]
             problems.add(("variants", "draw", name), f"the {kind.name} kind has no parameter {name!r}"
                          f"{did_you_mean(name, known)}")
@@ -143,9 +153,29 @@ def _variant_rules(raw: Mapping[str, Any] | None, kind: Kind, problems: Collecto
         primary = [key for key in PRIMARY_DRAW_KEYS if key in distribution]
         if len(primary) != 1:
             problems.add(("variants", "draw", name), "give exactly one of " + ", ".join(PRIMARY_DRAW_KEYS))
+            continue
+        for message in check_distribution(distribution):
+            problems.add(("variants", "draw", name), message)
+        shape, wanted = drawn_shape(distribution), _param_shape(param)
+        if shape is not None and wanted is not None and shape != wanted:
+            problems.add(("variants", "draw", name), f"draws {_shape_words(shape)}, but {name} is {_shape_words(wanted)}")
     if raw.get("fixed") and draw:
         problems.add(("variants", "draw"), "a fixed exercise draws nothing; remove draw or fixed")
     return VariantRules(fixed=bool(raw.get("fixed", False)), draw=draw, constraints=tuple(raw.get("constraints", [])))
+
+
+def _param_shape(param: Param) -> tuple[int, ...] | None:
+    if param.type is ParamType.VECTOR and param.length:
+        return (param.length,)
+    if param.type is ParamType.MATRIX and param.shape:
+        return param.shape
+    return None
+
+
+def _shape_words(shape: tuple[int, ...]) -> str:
+    if len(shape) == 1:
+        return f"a vector of {shape[0]} entries"
+    return "a matrix with rows of different lengths" if shape[1] < 0 else f"a {shape[0]}x{shape[1]} matrix"
 
 
 def _tolerance(raw: Mapping[str, Any] | None) -> Tolerance | None:
@@ -216,9 +246,14 @@ def _answer_settings(raw: dict[str, Any], where: tuple, kind: Kind, computed: st
         type=type_name, label=raw.get("label"), options=options, select=raw.get("select", "one"),
         model=raw.get("model"), up_to_scale=bool(raw.get("up_to_scale", False)),
         distinct_from=raw.get("distinct_from"), tolerance=_tolerance(raw.get("tolerance")),
+        form=tuple(raw.get("form", ())),
         extra={key: value for key, value in raw.items() if key in own and key not in known},
     )
     found = list(answer_type.check_settings(settings, computed=computed is not None, parts=parts))
+    for index, name in enumerate(settings.form):
+        if type_name not in FORMS[name].types:
+            found.append((("form", index), f"the {name} form does not apply to a {type_name} answer; it applies to "
+                                           f"{', '.join(sorted(FORMS[name].types))}"))
     for path, message in found:
         problems.add((*where, *path), message)
     if computed is None and answer_type.keyed_in_spec and not found:

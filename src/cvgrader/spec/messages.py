@@ -24,6 +24,7 @@ def did_you_mean(word: str, candidates: Collection[str]) -> str:
 
 
 def schema_messages(error: Any, kinds: Registry[Kind], data: dict[str, Any]) -> Iterable[tuple[tuple[str | int, ...], str]]:
+    """A JSON Schema error as (path, sentence) pairs an instructor can act on."""
     path = tuple(error.absolute_path)
     check, expected, instance = error.validator, error.validator_value, error.instance
     if check == "type":

@@ -7,6 +7,7 @@ from typing import Any
 
 from ..answers import ANSWER_TYPES, AnswerType
 from ..answers.base import GENERIC
+from ..answers.forms import FORMS
 from ..kinds import KINDS
 from ..kinds.formula import FORMULA
 from ..model import Kind, Param, ParamType, Reveal, ToleranceMode
@@ -115,6 +116,8 @@ def _answer_schema(answer_types: Registry[AnswerType], with_parts: bool) -> dict
         "tolerance": {"$ref": "#/$defs/tolerance"},
         "formula": {"type": ["string", "number", "array"],
                     "description": "kind formula: what computes this answer, over the declared parameters and steps"},
+        "form": {"type": "array", "items": {"enum": list(FORMS)}, "uniqueItems": True,
+                 "description": "forms a right answer must be written in, checked on what the student wrote"},
     }
     for _, answer_type in answer_types.items():
         for key, fragment in answer_type.settings_schema.items():
@@ -167,7 +170,7 @@ def exercise_schema(kinds: Registry[Kind] = KINDS, answer_types: Registry[Answer
             "title": {"type": "string", "minLength": 1},
             "prompt": {"type": "string", "minLength": 1, "description": "Markdown with $LaTeX$"},
             "topic": {"type": "string", "minLength": 1},
-            "points": {"type": "number", "exclusiveMinimum": 0},
+            "points": {"type": "number", "exclusiveMinimum": 0, "maximum": 1000},
             "kind": {"enum": list(kinds), "description": "which solver computes the answer"},
             "params": {"type": "object"},
             "declare": {
@@ -197,15 +200,19 @@ def exercise_schema(kinds: Registry[Kind] = KINDS, answer_types: Registry[Answer
             "mistakes": {"type": "array", "items": mistake},
             "detectors": {
                 "type": "object",
-                "description": "this exercise's own feedback and partial credit for generic mistake detectors",
+                "description": "this exercise's own feedback and partial credit for generic mistake detectors, or off",
                 "propertyNames": {"enum": list(GENERIC)},
-                "additionalProperties": {
-                    "type": "object",
-                    "properties": {"credit": {"type": "number", "minimum": 0, "maximum": 1},
-                                   "feedback": {"type": "string", "minLength": 1}},
-                    "additionalProperties": False,
-                    "minProperties": 1,
-                },
+                "additionalProperties": {"anyOf": [
+                    {
+                        "type": "object",
+                        "properties": {"credit": {"type": "number", "minimum": 0, "maximum": 1},
+                                       "feedback": {"type": "string", "minLength": 1}},
+                        "additionalProperties": False,
+                        "minProperties": 1,
+                    },
+                    # `off` unquoted is YAML's false: both switch the detector off for this exercise.
+                    {"enum": ["off", False], "description": "never apply this detector here"},
+                ]},
             },
             "variants": {
                 "type": "object",
