@@ -42,7 +42,7 @@ ROWS = [
     ("variants: {draw: {angle: {range: [1, 360]}}, constraints: [{positive: 'angle - 40'}, {positive: '46 - angle'}]}",
      "of draws meet the constraints", "a constraint met by few draws"),
     ("variants: {draw: {angle: {range: [1, 360]}}, constraints: [{positive: 'angle - 50'}]}",
-     "the printed parameters do not meet these constraints", "a constraint the printed numbers break"),
+     "the printed parameters do not meet this constraint", "a constraint the printed numbers break"),
     ("variants: {draw: {angle: {range: [1, 3]}}, constraints: [{positive: 'angle - 10'}]}",
      "cannot draw a variant", "a constraint no draw meets"),
 ]

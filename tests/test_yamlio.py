@@ -197,7 +197,7 @@ def test_a_second_document_is_refused():
 
 def test_a_syntax_error_after_another_problem_is_what_is_reported():
     line, message = refusal("a: 1\na: 2\nb: [unclosed\n")
-    assert line == 4 and message.startswith("not valid YAML")
+    assert line == 3 and message.startswith("not valid YAML")  # where the bracket was left open
 
 
 def test_reading_on_for_a_later_syntax_error_is_bounded_by_the_budgets():

@@ -25,6 +25,7 @@ from . import __version__
 from .cachedir import cache_dir, read, write
 from .engine import Solution, remember, solve
 from .kinds import KINDS
+from .kinds.formula import kind_from_recipe, recipe
 from .model import Exercise, Kind
 from .variants import Template, cached_template, remember_template
 
@@ -122,9 +123,13 @@ def _entries(loaded: Any) -> list[tuple[Exercise, Solution, Template | None]] | 
 class _Pickler(pickle.Pickler):
     """Writes kinds by registered name and SymPy values as checked parts (see _sympy_from)."""
 
-    def persistent_id(self, obj: Any) -> tuple[str, str] | None:
-        # A kind's solver and checks are code: a cached exercise refers to its kind by name.
+    def persistent_id(self, obj: Any) -> tuple[str, Any] | None:
+        # A kind's solver and checks are code: a cached exercise refers to its kind by name, and a
+        # formula spec's own kind by its recipe, plain data from which it is made again.
         if isinstance(obj, Kind):
+            made = recipe(obj)
+            if made is not None:
+                return ("formula", made)
             if KINDS.get(obj.name) is not obj:
                 raise pickle.PicklingError(f"kind '{obj.name}' is not the registered one")
             return ("kind", obj.name)
@@ -159,6 +164,11 @@ class _Unpickler(pickle.Unpickler):
             found = KINDS.get(pid[1])
             if found is not None:
                 return found
+        if isinstance(pid, tuple) and len(pid) == 2 and pid[0] == "formula":
+            try:
+                return kind_from_recipe(pid[1])
+            except ValueError:
+                pass
         raise pickle.UnpicklingError("unknown persistent id")
 
 

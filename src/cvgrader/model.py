@@ -76,6 +76,9 @@ class Kind:
     # nonzero scale: homogeneous transforms, camera and DLT matrices, homogeneous image vectors.
     # Only for these does "a multiple of the expected one" (the up_to_scale detector) say something true.
     homogeneous: frozenset[str | None] = frozenset()
+    # The kind's own formula language for mistakes, overrides and constraints: (params, formula as
+    # written) -> value. None: answer-shaped formulas over formula_names, read like a student's answer.
+    evaluate: Callable[[Params, Any], Any] | None = None
 
     def __hash__(self) -> int:
         return hash(self.name)  # registered names are unique; the fields hold unhashable mappings

@@ -112,6 +112,38 @@ def load_text(text: str, *, max_nodes: int = MAX_NODES, as_text: Collection[Path
     return builder.located
 
 
+# What YAML says when a bracket or quote is left open, and when a colon in plain text starts a mapping.
+_OPENERS = {"flow sequence": "[", "flow mapping": "{", "quoted scalar": "quote"}
+_COLON_HINT = ("This usually means a colon followed by a space inside unquoted text (e.g. in feedback): put the "
+               "text in quotes, or write it as a block with | or >- on the line above it.")
+
+
+def _open_or_colon(error: yaml.MarkedYAMLError) -> tuple[str, int] | None:
+    """The two syntax errors whose message or line misleads, said at the line where the fault is with
+    a sentence on its usual cause; None for any other.
+
+    YAML notices an unclosed bracket or quote only where the document goes on without it, often
+    the next line; the fault is where it was opened, which YAML reports as the error's context.
+    """
+    problem = str(error.problem or error)
+    context = error.context or ""
+    opened = next((what for what in _OPENERS if context.endswith(what)), None)
+    # Within its own line a bracket may be malformed rather than open; only a later line means it ran on.
+    later = error.problem_mark is not None and error.context_mark is not None \
+        and error.problem_mark.line > error.context_mark.line
+    if opened is not None and later:
+        line = error.context_mark.line + 1
+        if opened == "quoted scalar":
+            return f"not valid YAML: a quote opened on this line is never closed ({problem}); add the closing quote", line
+        bracket = _OPENERS[opened]
+        closer = "]" if bracket == "[" else "}"
+        return (f"not valid YAML: the '{bracket}' opened on this line is never closed ({problem}); add '{closer}', or "
+                "put the text in quotes if the bracket belongs to it", line)
+    if "mapping values are not allowed" in problem and error.problem_mark is not None:
+        return f"not valid YAML: {problem}. {_COLON_HINT}", error.problem_mark.line + 1
+    return None
+
+
 def _parse_on(events: Iterator[yaml.Event], depth: int, budget: int) -> None:
     # Only as far as the budgets allow: PyYAML's scanner does work proportional to the depth for
     # every token, so a deeply nested remainder would take minutes.
@@ -170,7 +202,7 @@ def _syntax_message(error: yaml.MarkedYAMLError, text: str) -> tuple[str, int | 
         return "a tab cannot indent YAML; indent with spaces", mark.line + 1
     if error.problem == "exceeded maximum nesting depth":  # libyaml's own bound, 1,000 levels
         return f"the document is nested more than {MAX_DEPTH} levels deep", mark.line + 1
-    return f"not valid YAML: {error.problem or error}", mark.line + 1
+    return _open_or_colon(error) or (f"not valid YAML: {error.problem or error}", mark.line + 1)
 
 
 def _shown_tag(tag: str) -> str:

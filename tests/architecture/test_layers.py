@@ -17,8 +17,8 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("kinds and engine", ("kinds", "engine", "variants")),
     ("answer types", ("answers",)),
     ("specs and grading", ("spec", "bankcache", "grading", "copies", "soundness", "answers_file", "identity",
-                           "answers_schema")),
-    ("outputs", ("writers", "report", "sheets", "classwriters")),
+                           "answers_schema", "skeleton")),
+    ("outputs", ("writers", "report", "sheets", "classwriters", "preview")),
     ("api", ("api", "extensions", "checks", "gradescope")),
     ("cli", ("cli", "__main__")),
 )

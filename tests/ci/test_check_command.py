@@ -65,9 +65,9 @@ def test_a_mistake_that_equals_the_right_answer_is_found_at_the_mistake(course):
     replace(path, 'formula: ["X/Z", "Y/Z"]', 'formula: ["f*X/Z", "f*Y/Z"]')
     result, issues = _check(course)
     line = line_of(path, "- name: focal_length_forgotten")
-    assert f"week-1/w1a.yaml:{line}: w1a: sample-00000: mistake focal_length_forgotten gives the right answer" \
-        in result.stderr
-    assert {issue["check_name"] for issue in issues} == {"cvgrade-variants"}
+    # Right for the printed numbers too: validation refuses it before any variant is drawn.
+    assert f"week-1/w1a.yaml:{line}: mistakes.1: gives the right answer for the printed numbers" in result.stderr
+    assert "cvgrade-spec" in {issue["check_name"] for issue in issues}
 
 
 def test_latex_that_does_not_render_is_found_at_the_prompt(course):
@@ -119,4 +119,4 @@ def test_under_github_actions_each_problem_is_an_annotation(course):
 def test_the_bundled_bank_passes_every_check(tmp_path):
     result = cvgrade(["check", str(Path(__file__).resolve().parents[2] / "exercises"), "--samples", "5"], cwd=tmp_path)
     assert result.returncode == 0, result.stderr
-    assert "2 solutions files graded (58 answers)" in result.stdout
+    assert "3 solutions files graded (67 answers)" in result.stdout

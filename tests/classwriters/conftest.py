@@ -1,10 +1,9 @@
-"""A class of real graded submissions of Assignment 1, its roster, and a Chromium to open the class report in."""
+"""A class of real graded submissions of Assignment 1 and its roster, to open the class report with."""
 
 from __future__ import annotations
 
 import dataclasses
-import os
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -125,29 +124,7 @@ def write(tmp_path: Path) -> Callable[..., tuple[str, tuple[str, ...]]]:
     return run
 
 
-CHROMIUM = Path("/usr/bin/chromium")
-ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking"]
-
-
-# Module-scoped: Playwright's sync API allows one instance at a time, and the report tests start their
-# own; tests/conftest.py is getting a session-wide browser fixture that will replace this one.
-@pytest.fixture(scope="module")
-def chromium() -> Iterator[Any]:
-    """Debian's Chromium under Playwright, for one test module; skipped (or, in CI, failed) without them."""
-    if os.environ.get("CVGRADER_REQUIRE_BROWSER"):
-        from playwright import sync_api
-
-        assert CHROMIUM.exists(), "the browser tests need Debian's chromium: apt-get install -y chromium"
-    else:
-        sync_api = pytest.importorskip("playwright.sync_api", reason="the browser test needs `pip install playwright`")
-        if not CHROMIUM.exists():
-            pytest.skip("the browser test needs Debian's chromium: apt-get install -y chromium")
-    with sync_api.sync_playwright() as playwright:
-        browser = playwright.chromium.launch(executable_path=str(CHROMIUM), args=ARGS)
-        try:
-            yield browser
-        finally:
-            browser.close()
+# The browser is tests/conftest.py's session `chromium`: Playwright's sync API runs one at a time.
 
 
 @pytest.fixture(scope="session")

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+import difflib
+from collections.abc import Collection, Iterable
 from typing import Any
 
 from .. import exact
@@ -12,6 +13,14 @@ from ..registry import Registry
 
 _TYPE_NAMES = {"number": "a number", "string": "text", "array": "a list", "object": "a mapping",
                "integer": "a whole number", "boolean": "true or false", "null": "nothing"}
+
+
+def did_you_mean(word: str, candidates: Collection[str]) -> str:
+    """The suggestion " (did you mean 'x'?)" of the candidate nearest `word`, or "" when none is near."""
+    # Case is ignored in the comparison (a for A), and kept in the suggestion.
+    spelled = {str(candidate).lower(): str(candidate) for candidate in sorted(map(str, candidates), reverse=True)}
+    near = difflib.get_close_matches(str(word).lower(), list(spelled), n=1, cutoff=0.6)
+    return f" (did you mean {spelled[near[0]]!r}?)" if near and spelled[near[0]] != word else ""
 
 
 def schema_messages(error: Any, kinds: Registry[Kind], data: dict[str, Any]) -> Iterable[tuple[tuple[str | int, ...], str]]:
@@ -35,12 +44,14 @@ def schema_messages(error: Any, kinds: Registry[Kind], data: dict[str, Any]) -> 
         for name in instance:
             if name not in error.schema.get("properties", {}):
                 hint = f"expected one of: {', '.join(allowed)}" if allowed else "this kind takes no parameters"
-                yield (*path, name), f"unknown key; {hint}"
+                yield (*path, name), f"unknown key{did_you_mean(name, allowed)}; {hint}"
     elif check == "enum":
         if path == ("kind",):
-            yield path, f"unknown exercise kind {instance!r}; known kinds: {', '.join(kinds)}"
+            yield path, (f"unknown exercise kind {instance!r}; known kinds: {', '.join(kinds)}"
+                         f"{did_you_mean(instance, list(kinds))}")
         else:
-            yield path, f"expected one of: {', '.join(map(str, expected))}; got {instance!r}"
+            yield path, (f"expected one of: {', '.join(map(str, expected))}; got {instance!r}"
+                         f"{did_you_mean(instance, [str(value) for value in expected])}")
     elif check in ("minItems", "maxItems"):
         yield path, f"expected {'at least' if check == 'minItems' else 'at most'} {expected} entries, got {len(instance)}"
     elif check in ("minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum"):
@@ -63,6 +74,8 @@ def schema_messages(error: Any, kinds: Registry[Kind], data: dict[str, Any]) -> 
 
 
 def _required_hint(path: tuple, name: str, kind: Kind | None) -> str:
+    if path == () and name == "declare":
+        return "a formula exercise declares each parameter with its type, e.g. declare: {d: vector 3, K: matrix 3x3}"
     if kind is not None and path == ("params",) and (param := kind.param(name)) is not None:
         return f"the {kind.name} kind needs it: {param.doc}"
     if kind is not None and path == () and name == "params":
