@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from . import bankcache, formatting, paths
 from .answers_file import AnswersFileError, read_answers
@@ -24,9 +24,15 @@ from .variants import Variant, for_student
 from .writers import STDOUT, WRITERS, OutputError, OutputOptions, Writer
 from .registry import Registry
 
+if TYPE_CHECKING:
+    from .batch import BatchSummary
+    from .batch.regrade import RegradeResult
+    from .batch.review import ImportResult
+
 __all__ = ["AnswersFileError", "CourseConfigError", "ExtensionError", "KeyEntry", "OutputError", "Sheet", "SpecError",
-           "ValidationResult", "VariantCheck", "check_variants", "exercise_sets", "key", "load_assignment", "schema",
-           "sheet", "student_variants", "submit", "validate", "write_outputs"]
+           "ValidationResult", "VariantCheck", "check_variants", "exercise_sets", "grade", "key", "load_assignment",
+           "merge", "regrade", "review_export", "review_import", "schema", "sheet", "student_variants", "submit",
+           "validate", "write_outputs"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -230,3 +236,60 @@ def student_variants(exercises: list[Exercise], *, student: str | None, course: 
 def schema() -> str:
     """The JSON Schema of exercise spec files, as JSON text."""
     return schema_json()
+
+
+# --- a whole class (cvgrader.batch) ---------------------------------------------------------------
+
+def grade(*, submissions: list[Path], out: Path, db: Path | None = None, workers: int = 1, policy: str = "best",
+          exercises: Path | None = None, config: Path | None = None, templates: Path | None = None,
+          shard: tuple[int, int] | None = None, dask: str | None = None,
+          progress: Callable[[int, int], None] | None = None) -> BatchSummary:
+    """Grade a class's submissions into a gradebook (default OUT/gradebook.sqlite), each student's
+    report.html and results.json under OUT/<id>/, and the class files (grades.csv, ...).
+
+    `workers` processes grade (the parent alone writes); `dask` names a Dask scheduler to send
+    chunks to instead; `shard` (i, N) grades the i-th of N shares. Returns the run's BatchSummary.
+    Raises DiscoveryError for a missing input, SpecError, CourseConfigError or ExtensionError for an
+    unusable bank or course, GradebookBusy when another run holds the gradebook, OutputError.
+    """
+    from .batch import grade_class  # lazy for start-up time: sqlite3 and multiprocessing
+
+    return grade_class(submissions=submissions, out=out, db=db, workers=workers, policy=policy,
+                       exercises=exercises if exercises is not None else paths.assignment_dir(), config=config,
+                       templates=templates, shard=shard, dask=dask, progress=progress)
+
+
+def regrade(*, db: Path, exercises: Path | None = None, config: Path | None = None, write: bool = False,
+            out: Path | None = None) -> RegradeResult:
+    """Grade every stored answer again; returns a RegradeResult (whose score changes, by how much).
+    Only with `write` are the results stored and the reports rewritten. Raises GradebookBusy,
+    GradebookError, FileNotFoundError, SpecError, CourseConfigError."""
+    from .batch.regrade import regrade as run  # lazy for start-up time: sqlite3 and multiprocessing
+
+    return run(db=db, exercises=exercises, config=config, write=write, out=out)
+
+
+def review_export(*, db: Path, out: Path) -> tuple[Path, Path, int]:
+    """Write the review CSV (and a readable .html beside it) of the items that need a person.
+    Returns both paths and the number of rows. Raises GradebookError, FileNotFoundError."""
+    from .batch.review import export  # lazy for start-up time: sqlite3
+
+    return export(db=db, out=out)
+
+
+def review_import(*, review: Path, db: Path, out: Path | None = None, exercises: Path | None = None,
+                  config: Path | None = None) -> ImportResult:
+    """Bring a filled-in review CSV back: returns an ImportResult; totals, reports and class files
+    follow. Raises ReviewError (every problem, nothing changed), GradebookBusy, GradebookError."""
+    from .batch.review import import_reviews  # lazy for start-up time: sqlite3
+
+    return import_reviews(review=review, db=db, out=out, exercises=exercises, config=config)
+
+
+def merge(*, shards: list[Path], out: Path, exercises: Path | None = None,
+          config: Path | None = None) -> BatchSummary:
+    """Combine shards' gradebooks and reports into OUT, check copies across them and write the class
+    files; returns a BatchSummary. Raises GradebookError, GradebookBusy, OutputError."""
+    from .batch.merge import merge as run  # lazy for start-up time: sqlite3 and multiprocessing
+
+    return run(shards=shards, out=out, exercises=exercises, config=config)

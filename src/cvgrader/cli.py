@@ -189,3 +189,179 @@ def check_variants(directory: Path | None, samples: int, config: Path | None) ->
 def schema() -> None:
     """Print the JSON Schema of exercise spec files, for editors to validate and complete them."""
     click.echo(api.schema(), nl=False)
+
+
+# --- a whole class ----------------------------------------------------------------------------------
+
+EXIT_BUSY = 4  # another run holds the gradebook
+
+
+class _Shard(click.ParamType):
+    """i/N: the i-th (1..N) of N shares."""
+
+    name = "i/N"
+
+    def convert(self, value, param, ctx):  # noqa: ANN001, ANN201 - click's signature
+        if isinstance(value, tuple):
+            return value
+        try:
+            index, count = (int(part) for part in str(value).split("/"))
+        except ValueError:
+            self.fail(f"{value!r} is not i/N, e.g. 2/4", param, ctx)
+        if not 1 <= index <= count:
+            self.fail(f"{value!r}: i must be from 1 to N, e.g. 2/4", param, ctx)
+        return index, count
+
+
+def _batch_errors() -> tuple[type[Exception], ...]:
+    from .batch import DiscoveryError, GradebookError  # lazy for start-up time: sqlite3
+
+    return (DiscoveryError, GradebookError, api.SpecError, api.CourseConfigError, api.ExtensionError, api.OutputError,
+            FileNotFoundError, ValueError)
+
+
+def _run_batch(work):  # noqa: ANN001, ANN202 - a thunk of an api call
+    """Call `work`, turning the errors a batch command can meet into a message and an exit status."""
+    from .batch import GradebookBusy  # lazy for start-up time: sqlite3
+
+    try:
+        return work()
+    except GradebookBusy as error:
+        _fail(error, EXIT_BUSY)
+    except _batch_errors() as error:
+        _fail(error, EXIT_UNUSABLE)
+    except OSError as error:
+        _fail(error, EXIT_UNUSABLE)
+
+
+def _print_summary(summary) -> None:  # noqa: ANN001 - a batch.BatchSummary
+    out = click.echo
+    mean = "–" if summary.mean is None else f"{formatting.points(round(summary.mean, 2))} / " \
+                                           f"{formatting.points(summary.max_score)}"
+    out(f"Graded {summary.graded} students ({summary.graded_now} submissions new in this run, "
+        f"{summary.found} found); {len(summary.failed)} could not be graded. Mean score: {mean}.")
+    if summary.hardest:
+        out("Hardest items: " + ", ".join(f"{exercise} ({round(100 * share)}%)" for exercise, share in summary.hardest))
+    for student, source, reason in summary.failed:
+        out(f"  not graded: {student} ({source}): {reason}", err=True)
+    for warning in summary.id_warnings:
+        out(f"  warning: {warning}", err=True)
+    for note in summary.notes:
+        out(f"  note: {note}", err=True)
+    if summary.item_errors:
+        out(f"error: cvgrader failed to grade {summary.item_errors} answers (status error); see the review export",
+            err=True)
+    out(f"Reports: {summary.out}/<student>/report.html; gradebook: {summary.db}; class files: "
+        + ", ".join(path.name for path in summary.outputs))
+
+
+@main.command()
+@click.argument("submissions", nargs=-1, required=True, type=click.Path(exists=True, path_type=Path))
+@click.option("--out", required=True, type=click.Path(file_okay=False, path_type=Path),
+              help="The folder for every report, the class files and (by default) the gradebook.")
+@click.option("--db", type=click.Path(dir_okay=False, path_type=Path), help="The gradebook (default OUT/gradebook.sqlite).")
+@click.option("--workers", type=click.IntRange(1, 256), default=1, show_default=True, help="Processes that grade.")
+@click.option("--policy", type=click.Choice(["best", "last", "first"]), default="best", show_default=True,
+              help="Which of a student's attempts counts.")
+@click.option("--exercises", "directory", type=_DIR, help="An assignment folder of specs (default: Assignment 1).")
+@click.option("--templates", type=_DIR, help="A folder of report templates that override the bundled ones.")
+@_CONFIG
+@click.option("--shard", type=_Shard(), help="Grade only the i-th of N shares (1/4 ... 4/4), for a CI matrix.")
+@click.option("--dask", "dask_address", metavar="ADDRESS", help="Send the grading to this Dask scheduler.")
+@click.option("--quiet", is_flag=True, help="No progress bar (a CI log).")
+def grade(submissions: tuple[Path, ...], out: Path, db: Path | None, workers: int, policy: str,
+          directory: Path | None, templates: Path | None, config: Path | None, shard: tuple[int, int] | None,
+          dask_address: str | None, quiet: bool) -> None:
+    """Grade a class: SUBMISSIONS is a folder of answers files, a folder of per-student folders each
+    holding answers.yaml, or answers files. Unchanged submissions already in the gradebook are not
+    graded again.
+
+    Exit status: 0 once the class is graded (submissions that could not be read are listed), 2 for
+    unusable input, 3 when cvgrader failed on some answer, 4 when another run holds the gradebook.
+    """
+    from rich.progress import Progress  # lazy for start-up time: only a terminal's progress bar
+
+    bar = None if quiet or not sys.stderr.isatty() else Progress(transient=True)
+    task = bar.add_task("Grading", total=None) if bar is not None else None
+
+    def progress(done: int, total: int) -> None:
+        if bar is not None:
+            bar.update(task, completed=done, total=total)
+
+    if bar is not None:
+        bar.start()
+    try:
+        summary = _run_batch(lambda: api.grade(
+            submissions=list(submissions), out=out, db=db, workers=workers, policy=policy, exercises=directory,
+            config=config, templates=templates, shard=shard, dask=dask_address, progress=progress))
+    finally:
+        if bar is not None:
+            bar.stop()
+    _print_summary(summary)
+    if summary.item_errors:
+        sys.exit(EXIT_GRADER_FAULT)
+
+
+@main.command()
+@click.option("--db", required=True, type=click.Path(exists=True, dir_okay=False, path_type=Path), help="The gradebook.")
+@click.option("--exercises", "directory", type=_DIR, help="The fixed exercises (default: those that graded it).")
+@_CONFIG
+@click.option("--out", type=click.Path(file_okay=False, path_type=Path), help="Where the reports are (default: the "
+              "gradebook's folder).")
+@click.option("--yes", is_flag=True, help="Store the new results; without it, only show what would change.")
+def regrade(db: Path, directory: Path | None, config: Path | None, out: Path | None, yes: bool) -> None:
+    """Grade every stored answer again (after an exercise is fixed) and show whose score changes and by
+    how much; with --yes, store it and rewrite the reports and class files."""
+    from .batch.regrade import changes_table  # lazy for start-up time: sqlite3
+
+    result = _run_batch(lambda: api.regrade(db=db, exercises=directory, config=config, write=yes, out=out))
+    for line in changes_table(result.changes):
+        click.echo(line)
+    click.echo(f"{len(result.changes)} of {result.attempts} graded attempts change score.")
+    if not yes:
+        click.echo("Nothing was written: run again with --yes to store these results." if result.changes else
+                   "Nothing to write.")
+    elif result.summary is not None:
+        _print_summary(result.summary)
+
+
+@main.group()
+def review() -> None:
+    """The answers a person should grade or check: export them, fill in scores, import them back."""
+
+
+@review.command("export")
+@click.option("--db", required=True, type=click.Path(exists=True, dir_okay=False, path_type=Path), help="The gradebook.")
+@click.option("--out", required=True, type=click.Path(dir_okay=False, path_type=Path), help="The CSV to write "
+              "(a readable .html is written beside it).")
+def review_export(db: Path, out: Path) -> None:
+    """Write the items that need a person (free text, undecided, grader faults, possible copies)."""
+    csv_path, page, count = _run_batch(lambda: api.review_export(db=db, out=out))
+    click.echo(f"{count} answers to review: {csv_path} (fill in score and comment), {page} (to read).")
+
+
+@review.command("import")
+@click.argument("review_csv", type=click.Path(exists=True, dir_okay=False, path_type=Path))
+@click.option("--db", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              help="The gradebook (default: gradebook.sqlite beside the CSV).")
+@click.option("--out", type=click.Path(file_okay=False, path_type=Path), help="Where the reports are (default: the "
+              "gradebook's folder).")
+def review_import(review_csv: Path, db: Path | None, out: Path | None) -> None:
+    """Bring REVIEW_CSV's scores and comments into the gradebook; totals, reports and exports follow."""
+    db = db if db is not None else review_csv.parent / "gradebook.sqlite"
+    result = _run_batch(lambda: api.review_import(review=review_csv, db=db, out=out))
+    click.echo(f"{result.changed} reviewed answers changed"
+               + (f", for {', '.join(result.students)}." if result.students else "."))
+    if result.summary is not None:
+        _print_summary(result.summary)
+
+
+@main.command()
+@click.argument("shards", nargs=-1, required=True, type=_DIR)
+@click.option("--out", required=True, type=click.Path(file_okay=False, path_type=Path), help="The merged folder.")
+@click.option("--exercises", "directory", type=_DIR, help="The exercises (default: those that graded the shards).")
+@_CONFIG
+def merge(shards: tuple[Path, ...], out: Path, directory: Path | None, config: Path | None) -> None:
+    """Combine the folders of `cvgrade grade --shard` runs into one gradebook, reports and class files."""
+    summary = _run_batch(lambda: api.merge(shards=list(shards), out=out, exercises=directory, config=config))
+    _print_summary(summary)

@@ -1,11 +1,13 @@
-"""The course configuration (cvgrade.toml or cvgrade.yaml): variants and their secret, the roster, extensions."""
+"""The course configuration (cvgrade.toml or cvgrade.yaml): variants and their secret, the roster, extensions, the deadline."""
 
 from __future__ import annotations
 
+import math
 import os
 import re
 import tomllib
 from dataclasses import dataclass
+from datetime import date, datetime, timedelta
 from pathlib import Path
 from typing import Any
 
@@ -22,6 +24,23 @@ class CourseConfigError(ValueError):
 
 
 @dataclass(frozen=True, slots=True)
+class Deadline:
+    """When work is due, and the fraction of its score taken off for each day (or part of one) it is late."""
+
+    due: datetime  # with its time zone: a deadline must not move with the machine grading it
+    penalty_per_day: float = 0.0
+
+    def late_days(self, submitted: datetime) -> int:
+        """Whole days, each begun counting as one, from the deadline to `submitted`; 0 when on time."""
+        late = submitted - self.due
+        return 0 if late <= timedelta(0) else math.ceil(late / timedelta(days=1))
+
+    def penalty(self, submitted: datetime) -> float:
+        """The fraction of the score taken off, 0..1."""
+        return min(1.0, self.late_days(submitted) * self.penalty_per_day)
+
+
+@dataclass(frozen=True, slots=True)
 class Course:
     """What a course has set. Without a config file, variants are off: everyone gets the printed numbers."""
 
@@ -31,6 +50,7 @@ class Course:
     path: Path | None = None
     # Python modules of the course's own kinds and answer types, imported from the course folder.
     extensions: tuple[str, ...] = ()
+    deadline: Deadline | None = None
 
     @property
     def folder(self) -> Path | None:
@@ -52,9 +72,10 @@ def load_course(path: Path | None = None) -> Course:
         return Course()
     where = display_path(path)
     data = _read(path, where)
-    unknown = sorted(set(data) - {"variants", "class", "extensions"})
+    unknown = sorted(set(data) - {"variants", "class", "extensions", "deadline"})
     if unknown:
-        raise CourseConfigError(f"{where}: unknown section {unknown[0]!r}; expected: variants, class, extensions")
+        raise CourseConfigError(f"{where}: unknown section {unknown[0]!r}; expected: variants, class, extensions, "
+                                "deadline")
     extensions = data.get("extensions", [])
     if not isinstance(extensions, list) or not all(isinstance(name, str) and _MODULE_NAME.match(name)
                                                    for name in extensions):
@@ -77,7 +98,27 @@ def load_course(path: Path | None = None) -> Course:
     if secret is not None and len(str(secret)) < MIN_SECRET_LENGTH:
         raise CourseConfigError(f"{where}: variants.secret: use at least {MIN_SECRET_LENGTH} characters")
     return Course(enabled, None if secret is None else str(secret), _roster(roster_section, path, where), path,
-                  tuple(extensions))
+                  tuple(extensions), _deadline(_section(data, "deadline", {"due", "penalty_per_day"}, where), where))
+
+
+def _deadline(section: dict[str, Any], where: str) -> Deadline | None:
+    if not section:
+        return None
+    due = section.get("due")
+    if isinstance(due, str):
+        try:
+            due = datetime.fromisoformat(due.strip())
+        except ValueError:
+            due = None
+    if isinstance(due, date) and not isinstance(due, datetime):
+        due = None  # a day alone leaves the hour and the time zone to guess
+    if not isinstance(due, datetime) or due.tzinfo is None:
+        raise CourseConfigError(f"{where}: deadline.due: give a date and time with its time zone, "
+                                "e.g. due = 2026-03-01T23:59:00+01:00")
+    penalty = section.get("penalty_per_day", 0.0)
+    if isinstance(penalty, bool) or not isinstance(penalty, (int, float)) or not 0 <= penalty <= 1:
+        raise CourseConfigError(f"{where}: deadline.penalty_per_day: expected a fraction from 0 to 1, e.g. 0.1")
+    return Deadline(due, float(penalty))
 
 
 def _read(path: Path, where: str) -> dict[str, Any]:

@@ -31,12 +31,17 @@ def grade_submission(exercises: Sequence[Exercise], answers: Mapping[str, Any], 
     `solutions` default to solving each exercise. Never raises for a student's answer: an item
     that fails inside cvgrader gets status `error`.
     """
-    known = {exercise.id for exercise in exercises}
-    unknown = sorted(str(key) for key in answers if str(key) not in known)
-    warnings = (f"These answers are for exercises this assignment does not have: {', '.join(unknown)}",) if unknown else ()
+    warnings = unknown_answers(exercises, answers)
     items = tuple(grade_isolated(exercise, answers.get(exercise.id), (solutions or {}).get(exercise.id), answer_types)
                   for exercise in exercises)
     return GradedSubmission(student, assignment, items, warnings)
+
+
+def unknown_answers(exercises: Sequence[Exercise], answers: Mapping[str, Any]) -> tuple[str, ...]:
+    """The warning for answers to exercises the assignment does not have, if there are any."""
+    known = {exercise.id for exercise in exercises}
+    unknown = sorted(str(key) for key in answers if str(key) not in known)
+    return (f"These answers are for exercises this assignment does not have: {', '.join(unknown)}",) if unknown else ()
 
 
 def grade_isolated(exercise: Exercise, raw: Any, solution: Solution | None,
@@ -110,6 +115,12 @@ def _resolve(exercise: Exercise, part: str | None, replaced: dict[str, Any]) -> 
     return part_of(exercise.kind.solve({**exercise.params, **replaced}), part)
 
 
+def item_result(exercise: Exercise, parts: tuple[PartResult, ...]) -> ItemResult:
+    """An exercise's result from its parts' (its status, score, feedback and diagnosis follow from
+    theirs): also how a person's score for a part, entered in review, reaches the item."""
+    return _item(exercise, parts)
+
+
 def _item(exercise: Exercise, parts: tuple[PartResult, ...]) -> ItemResult:
     score = sum(part.score for part in parts)
     statuses = {part.verdict.status for part in parts}
@@ -138,4 +149,5 @@ def _item(exercise: Exercise, parts: tuple[PartResult, ...]) -> ItemResult:
     return ItemResult(exercise, status, score, exercise.points, feedback, diagnosis, parts)
 
 
-__all__ = ["ERROR_FEEDBACK", "MISSING_FEEDBACK", "error_item", "grade_exercise", "grade_isolated", "grade_submission"]
+__all__ = ["ERROR_FEEDBACK", "MISSING_FEEDBACK", "error_item", "grade_exercise", "grade_isolated", "grade_submission",
+           "item_result", "unknown_answers"]

@@ -18,7 +18,7 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("answer types", ("answers",)),
     ("specs and grading", ("spec", "bankcache", "grading", "copies", "soundness", "answers_file")),
     ("outputs", ("writers", "report", "sheets")),
-    ("api", ("api", "extensions")),
+    ("api", ("api", "extensions", "batch")),
     ("cli", ("cli", "__main__")),
 )
 LAYER_OF = {top: index for index, (_, tops) in enumerate(LAYERS) for top in tops}

@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
+from typing import Any, TypeVar
 
 from jinja2 import ChoiceLoader, Environment, FileSystemBytecodeCache, FileSystemLoader, StrictUndefined
 from markupsafe import Markup
@@ -58,6 +61,13 @@ def render_html(submission: GradedSubmission, *, templates: Path | None = None,
 
 
 def _environment(templates: Path | None) -> Environment:
+    return _environment_for(templates, cache_dir())
+
+
+# Building the environment (and loading the compiled template) costs as much as rendering a page:
+# a class's reports share one. Jinja2 still reloads a template whose file has changed.
+@lru_cache(maxsize=16)
+def _environment_for(templates: Path | None, _cache: Path | None) -> Environment:
     folders = ([templates] if templates is not None else []) + [paths.bundled("templates")]
     env = Environment(
         loader=ChoiceLoader([FileSystemLoader(folder) for folder in folders]),
@@ -67,8 +77,8 @@ def _environment(templates: Path | None) -> Environment:
         trim_blocks=True,
         lstrip_blocks=True,
     )
-    env.filters.update(markdown=markdown, math=math, points=points, prompt=render_prompt, fill=render_label)
-    env.globals.update(status_label=status_label, status_icon=status_icon, chosen=chosen, entry_grid=entry_grid)
+    env.filters.update(markdown=markdown, math=math, points=points, prompt=_prompt, fill=render_label)
+    env.globals.update(status_label=status_label, status_icon=status_icon, chosen=chosen, entry_grid=_entry_grid)
     return env
 
 
@@ -92,6 +102,28 @@ def markdown(text: str) -> Markup:
 
 def math(shown: Shown, display: bool = False) -> Markup:
     return Markup(latex_to_mathml(shown.latex, display=display))
+
+
+T = TypeVar("T")
+
+
+def _by_identity(function: Callable[[T], Any], size: int = 4096) -> Callable[[T], Any]:
+    """`function` remembered per argument object: exercises and parts are frozen, and in a class's
+    batch the same ones (a spec, a common answer's graded part) come back for report after report.
+    An entry holds its argument, so an id is not reused while the entry lives."""
+    made: dict[int, tuple[T, Any]] = {}
+
+    def remembered(argument: T) -> Any:
+        found = made.get(id(argument))
+        if found is not None and found[0] is argument:
+            return found[1]
+        if len(made) >= size:
+            made.pop(next(iter(made)))
+        result = function(argument)
+        made[id(argument)] = (argument, result)
+        return result
+
+    return remembered
 
 
 def status_label(status: Status) -> str:
@@ -132,3 +164,6 @@ def entry_grid(part: PartResult) -> list[list[Cell]]:
     return [[Cell(value(index), marks.get(index))
              for col in range(cols) for index in [(row, col) if matrix else (col,)]] for row in range(rows)]
 
+
+_prompt = _by_identity(render_prompt)
+_entry_grid = _by_identity(entry_grid)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import html
 import re
-from functools import cache
+from functools import cache, lru_cache
 from typing import Any
 from xml.etree.ElementTree import Element
 
@@ -56,6 +56,9 @@ def _write(element: Element, out: list[str]) -> None:
     out.append(f"</{element.tag}>")
 
 
+# A class's reports show the same keys, prompts and common answers again and again: converting
+# each LaTeX string once is most of what rendering a whole class's reports costs.
+@lru_cache(maxsize=8192)
 def latex_to_mathml(latex: str, *, display: bool = False) -> str:
     """A `<math>` element for `latex`; never raises: unreadable LaTeX comes back as escaped `<code>`."""
     try:
@@ -86,6 +89,7 @@ def _render_display_in_paragraph(self: Any, tokens: list[Any], idx: int, options
     return f'<span class="math display">{latex_to_mathml(tokens[idx].content.strip(), display=True)}</span>'
 
 
+@lru_cache(maxsize=2048)
 def markdown_to_html(text: str) -> str:
     """HTML for Markdown `text`: raw HTML escaped, $...$ and $$...$$ math as MathML."""
     return _markdown().render(text)

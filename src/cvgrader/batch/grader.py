@@ -1,0 +1,247 @@
+"""Grading one submission of a batch into what the gradebook stores and the student's two reports, in any process."""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import io
+import json
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from .. import __version__, bankcache
+from ..answers_file import AnswersFile, AnswersFileError, read_answers
+from ..course import Course, load_course
+from ..engine import solve
+from ..extensions import load_extensions
+from ..formatting import points
+from ..grading import item_result, unknown_answers
+from ..model import Exercise
+from ..results import GradedSubmission, ItemResult, Status, Verdict
+from ..spec import SpecError, load_exercises
+from ..variants import Variant, for_student
+from ..writers import WRITERS, OutputOptions
+from . import copyindex
+from .discovery import Submission, file_hash, safe_id, submitted_time
+from .gradebook import StoredAttempt, now
+from .memo import ItemMemo
+
+GRADED, UNREADABLE, ERROR = "graded", "unreadable file", "error"  # classresults.GradingStatus values
+
+
+@dataclass(frozen=True, slots=True)
+class Setup:
+    """What every process of a run needs to grade alike: paths and switches, nothing loaded."""
+
+    exercises: Path
+    config: Path | None = None
+    templates: Path | None = None
+    reports: bool = True  # render each student's report.html and results.json
+
+
+def spec_hash(folder: Path) -> str:
+    """A hash of an assignment's spec files: which version of the exercises graded an attempt."""
+    digest = hashlib.sha256()
+    for spec in sorted(folder.glob("*.yaml")):
+        digest.update(spec.name.encode() + b"\0" + spec.read_bytes() + b"\0")
+    return digest.hexdigest()[:16]
+
+
+def load_bank(folder: Path, course: Course) -> list[Exercise]:
+    """The assignment's exercises, from the bank cache when it is current. Raises SpecError."""
+    load_extensions(course)
+    cached = bankcache.load(folder)
+    if cached is not None:
+        return cached
+    found, problems = load_exercises(folder)
+    if problems:
+        raise SpecError(problems)
+    bankcache.store(folder, found)
+    return found
+
+
+def varies(exercise: Exercise) -> bool:
+    return exercise.variants is not None and exercise.variants.varies
+
+
+@dataclass(frozen=True, slots=True)
+class Outcome:
+    """One submission graded: its gradebook rows, and its reports as text (None when not made)."""
+
+    stored: StoredAttempt
+    html: str | None = None
+    json: str | None = None
+
+
+class Grader:
+    """A run's grading in one process: the course, the bank and the memory of what the class wrote."""
+
+    def __init__(self, setup: Setup):
+        self.setup = setup
+        self.course = load_course(setup.config)
+        self.bank = load_bank(setup.exercises, self.course)
+        self.spec_hash = spec_hash(setup.exercises)
+        self.assignment = setup.exercises.name
+        self.memo = ItemMemo()
+        for exercise in self.bank:
+            solve(exercise)  # the printed keys, before any worker process is made from this one
+
+    @property
+    def secret(self) -> str | None:
+        return self.course.secret if self.course.variants else None
+
+    def variants(self, student: str | None) -> list[Variant]:
+        return [for_student(exercise, student, self.secret) for exercise in self.bank]
+
+    def grade(self, submission: Submission) -> Outcome:
+        """Grade one submission; never raises: an unusable file or a fault of cvgrader's becomes its status."""
+        data, problem = submission.content()
+        digest = file_hash(data if data is not None else f"unreadable: {problem}".encode())
+        if problem is not None:
+            return self._unusable(submission, digest, UNREADABLE, problem)
+        try:
+            answers = read_answers(submission.answers)
+        except AnswersFileError as error:
+            return self._unusable(submission, digest, UNREADABLE, str(error))
+        try:
+            return self._graded(submission, digest, answers)
+        except AnswersFileError as error:
+            return self._unusable(submission, digest, UNREADABLE, str(error))
+        except Exception as error:  # noqa: BLE001 - one submission's fault must not end the class's batch
+            return self._unusable(submission, digest, ERROR, f"{type(error).__name__}: {error}"[:2000])
+
+    def _unusable(self, submission: Submission, digest: str, status: str, reason: str) -> Outcome:
+        when, how = submitted_time(submission, None)
+        stored = StoredAttempt(
+            student=submission.name, name=submission.name, drawn_for=submission.name, file_hash=digest, source=submission.source,
+            submitted=when.isoformat(), submitted_from=how, graded_at=now(), status=status, reason=reason,
+            raw_score=0.0, max_score=sum(exercise.points for exercise in self.bank), late_days=0, penalty=0.0,
+            score=0.0, version=__version__, spec_hash=self.spec_hash, id_warning=None, warnings=(), items=(),
+            parts=(), fingerprints=())
+        return Outcome(stored)
+
+    def _graded(self, submission: Submission, digest: str, answers: AnswersFile) -> Outcome:
+        if self.course.variants and not answers.student:
+            raise AnswersFileError(submission.source, None, "this course gives every student their own numbers: "
+                                   "add your student id to the answers file, e.g. student: jdoe")
+        student = safe_id(answers.student) if answers.student else submission.name
+        id_warning = None
+        if answers.student and student != submission.name:
+            where = "folder" if submission.folder is not None else "file"
+            id_warning = (f"the file says student: {answers.student!r} but its {where} is named "
+                          f"{submission.name!r}; graded as {student}")
+        when, how = submitted_time(submission, answers.submitted)
+        graded = self.grade_answers(answers.answers, student=answers.student or submission.name,
+                                    assignment=answers.assignment)
+        late = self.course.deadline.late_days(when) if self.course.deadline else 0
+        penalty = self.course.deadline.penalty(when) if self.course.deadline else 0.0
+        warnings = graded.warnings  # stored without the late warning, which follows the score when it changes
+        graded = with_lateness(graded, late, penalty)
+        html = json_text = None
+        if self.setup.reports:
+            options = OutputOptions(templates=self.setup.templates, answers_path=submission.answers,
+                                    lines=answers.lines)
+            html, json_text = render(graded, options)
+        stored = StoredAttempt(
+            student=student, name=submission.name, drawn_for=answers.student or submission.name, file_hash=digest, source=submission.source,
+            submitted=when.isoformat(), submitted_from=how, graded_at=now(), status=GRADED, reason=None,
+            raw_score=graded.score, max_score=graded.max_score, late_days=late, penalty=penalty,
+            score=graded.score * (1 - penalty), version=__version__, spec_hash=self.spec_hash, id_warning=id_warning,
+            warnings=warnings, items=item_rows(graded, answers.answers), parts=self.part_rows(graded),
+            fingerprints=self.fingerprint_rows(answers.student or submission.name))
+        return Outcome(stored, html, json_text)
+
+    def grade_answers(self, answers: Mapping[str, Any], *, student: str, assignment: str | None = None) -> GradedSubmission:
+        """A student's answers graded against their own numbers, with the roster warning `submit` gives."""
+        mine = self.variants(student)
+        items = tuple(self.memo.grade(variant, answers.get(variant.exercise.id)) for variant in mine)
+        warnings = unknown_answers(self.bank, answers)
+        if self.course.variants and self.course.roster and student not in self.course.roster:
+            warnings += (f"The student id {student!r} is not on the class roster, so these numbers may not "
+                         "be the ones on your sheet; check the student: line of your answers file.",)
+        return GradedSubmission(student, assignment or self.assignment, items, warnings)
+
+    def part_rows(self, graded: GradedSubmission) -> tuple[tuple[Any, ...], ...]:
+        rows = []
+        for item in graded.items:
+            probing = bool(self.secret) and varies(item.exercise) and item.status is not Status.CORRECT
+            for part in item.parts:
+                probe = None
+                if probing and part.answer is not None:
+                    found = copyindex.ranges(part.answer.value, part.settings,
+                                             part.settings.tolerance or item.exercise.tolerance)
+                    probe = None if found is None else json.dumps(found)
+                rows.append((item.exercise.id, part.name or "", raw_json(part.raw),
+                             part.answer.text if part.answer is not None else None, part.verdict.status.value,
+                             part.score, part.max_score, part.verdict.feedback, part.verdict.diagnosis, probe))
+        return tuple(rows)
+
+    def fingerprint_rows(self, student: str) -> tuple[tuple[str, str, str], ...]:
+        """The fingerprints of a student's own right answers, for classmates' copy checks."""
+        if not self.secret:
+            return ()
+        rows = []
+        for exercise in self.bank:
+            if varies(exercise):
+                mine = for_student(exercise, student, self.secret)
+                rows += [(exercise.id, part, json.dumps(found))
+                         for part, found in copyindex.fingerprints(mine.exercise, mine.solution.expected)]
+        return tuple(rows)
+
+
+def raw_json(raw: Any) -> str:
+    """A raw answer as the gradebook keeps it: JSON (a YAML date or other oddity as its text)."""
+    return json.dumps(raw, ensure_ascii=False, default=str)
+
+
+def item_rows(graded: GradedSubmission, answers: Mapping[str, Any]) -> tuple[tuple[Any, ...], ...]:
+    return tuple((item.exercise.id, position, raw_json(answers.get(item.exercise.id)), item.status.value, item.score,
+                  item.max_score, item.feedback, item.diagnosis, item.error, json.dumps(list(item.matches_variant_of)))
+                 for position, item in enumerate(graded.items))
+
+
+def with_lateness(graded: GradedSubmission, days: int, penalty: float) -> GradedSubmission:
+    """`graded` with a warning that says how late it was and what that costs, when it was late."""
+    if not days:
+        return graded
+    kept = graded.score * (1 - penalty)
+    warning = (f"You handed this in {days} day{'s' if days != 1 else ''} after the deadline: {round(100 * penalty)}% "
+               f"is taken off, so your score counts as {points(kept)} / {points(graded.max_score)}. Hand in on "
+               "time to keep every point.")
+    return dataclasses.replace(graded, warnings=(*graded.warnings, warning))
+
+
+def render(graded: GradedSubmission, options: OutputOptions) -> tuple[str, str]:
+    """The student's report page and results JSON, as text."""
+    html, data = io.StringIO(), io.StringIO()
+    WRITERS["html"].write(graded, html, options)
+    WRITERS["json"].write(graded, data, options)
+    return html.getvalue(), data.getvalue()
+
+
+def with_reviews_and_matches(graded: GradedSubmission, reviews: Mapping[tuple[str, str], tuple[float, str]],
+                             matches: Mapping[str, tuple[str, ...]]) -> GradedSubmission:
+    """`graded` with a person's scores and comments in place of the grader's, and the copy checks' notes."""
+    items: list[ItemResult] = []
+    for item in graded.items:
+        parts = []
+        for part in item.parts:
+            review = reviews.get((item.exercise.id, part.name or ""))
+            if review is not None:
+                score, comment = review
+                credit = score / part.max_score if part.max_score else 0.0
+                status = Status.CORRECT if credit >= 1 else Status.PARTIAL if credit > 0 else Status.INCORRECT
+                part = dataclasses.replace(part, score=score, verdict=Verdict(
+                    status, credit, comment or part.verdict.feedback, part.verdict.diagnosis, part.verdict.entries))
+            parts.append(part)
+        changed = item_result(item.exercise, tuple(parts)) if any(
+            (item.exercise.id, part.name or "") in reviews for part in item.parts) else item
+        if changed is not item:
+            changed = dataclasses.replace(changed, error=item.error)
+        mine = matches.get(item.exercise.id, ())
+        if tuple(changed.matches_variant_of) != tuple(mine):
+            changed = dataclasses.replace(changed, matches_variant_of=tuple(mine))
+        items.append(changed)
+    return dataclasses.replace(graded, items=tuple(items))

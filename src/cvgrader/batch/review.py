@@ -1,0 +1,220 @@
+"""The items that need a person: exported as a CSV to fill in (and a page to read), and the scores and comments brought back."""
+
+from __future__ import annotations
+
+import csv
+import html
+import io
+import json
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..paths import display_path
+from .classexport import write_if_changed
+from .gradebook import Gradebook, now
+from .grader import GRADED
+from .regrade import setup_for
+from .runner import BatchSummary, _grader_for, refresh, summarise
+
+NEEDS_A_PERSON = ("manual", "undecided", "error")
+COLUMNS = ("student", "attempt", "exercise", "part", "reason", "status", "answer", "max_score", "score", "comment")
+MAX_COMMENT = 2000
+
+
+class ReviewError(ValueError):
+    """A review CSV that cannot be imported; every problem is listed, nothing was changed."""
+
+    def __init__(self, problems: Sequence[str]):
+        super().__init__("\n".join(problems))
+        self.problems = tuple(problems)
+
+
+@dataclass(frozen=True, slots=True)
+class ReviewRow:
+    student: str
+    attempt: int
+    exercise: str
+    part: str
+    reason: str
+    status: str
+    answer: str
+    max_score: float
+    score: float
+    comment: str
+
+
+def pending(book: Gradebook, policy: str) -> list[ReviewRow]:
+    """Each part of a counted attempt a person should look at: free text and other manual parts,
+    answers the checker could not decide, items cvgrader failed on, and answers flagged as right
+    for a classmate's numbers; with any score and comment a person already gave."""
+    rows = []
+    for student, attempt in sorted(book.counted(policy).items()):
+        if attempt.status != GRADED:
+            continue
+        flagged = {item["exercise"]: json.loads(item["matches"]) for item in book.items(attempt.id)}
+        reviews = book.reviews(attempt.id)
+        for part in book.parts(attempt.id):
+            others = flagged.get(part["exercise"]) or []
+            if part["status"] in NEEDS_A_PERSON:
+                reason = {"manual": "graded by a person", "undecided": "the checker could not decide",
+                          "error": "cvgrader failed on it"}[part["status"]]
+            elif others:
+                reason = "right for the numbers of " + ", ".join(others)
+            elif (part["exercise"], part["part"]) in reviews:
+                reason = "reviewed"
+            else:
+                continue
+            score, comment = reviews.get((part["exercise"], part["part"]), (part["score"], ""))
+            rows.append(ReviewRow(student, attempt.id, part["exercise"], part["part"], reason, part["status"],
+                                  json.loads(part["raw"]) if part["raw"] != "null" else "", part["max_score"], score,
+                                  comment))
+    return rows
+
+
+def _text(value: object) -> str:
+    return value if isinstance(value, str) else json.dumps(value, ensure_ascii=False)
+
+
+def _cell(value: object) -> str:
+    """A cell a spreadsheet shows as text: student text starting like a formula gets an apostrophe."""
+    text = _text(value)
+    return "'" + text if text.startswith(("=", "+", "-", "@", "\t", "\r")) else text
+
+
+def export(*, db: Path, out: Path, policy: str | None = None) -> tuple[Path, Path, int]:
+    """Write the review CSV at `out` and a page to read beside it (`out` with .html). Returns both
+    paths and the number of rows. Raises GradebookError, FileNotFoundError."""
+    with Gradebook.open(db, write=False, create=False) as book:
+        rows = pending(book, policy or book.meta("policy") or "best")
+        assignment = book.meta("assignment") or ""
+    buffer = io.StringIO()
+    table = csv.writer(buffer, lineterminator="\n")
+    table.writerow(COLUMNS)
+    for row in rows:
+        table.writerow([row.student, row.attempt, row.exercise, row.part, row.reason, row.status, _cell(row.answer),
+                        f"{row.max_score:g}", f"{row.score:g}", _cell(row.comment)])
+    write_if_changed(out, buffer.getvalue())
+    page = out.with_suffix(".html")
+    write_if_changed(page, review_page(rows, assignment, out.name))
+    return out, page, len(rows)
+
+
+def review_page(rows: Sequence[ReviewRow], assignment: str, csv_name: str) -> str:
+    """A self-contained page listing the rows by exercise, every student text escaped."""
+    e = html.escape
+    body = []
+    for exercise in sorted({row.exercise for row in rows}):
+        body.append(f"<h2>{e(exercise)}</h2><table><thead><tr><th>student</th><th>part</th><th>why</th>"
+                    "<th>answer</th><th>score</th><th>comment</th></tr></thead><tbody>")
+        for row in (row for row in rows if row.exercise == exercise):
+            body.append(f"<tr><td>{e(row.student)}</td><td>{e(row.part or '–')}</td><td>{e(row.reason)}</td>"
+                        f"<td><pre>{e(_text(row.answer))}</pre></td><td>{row.score:g} / {row.max_score:g}</td>"
+                        f"<td>{e(row.comment)}</td></tr>")
+        body.append("</tbody></table>")
+    return ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+            f"<title>{e(assignment)}: answers for a person to review</title><style>"
+            "body{font:15px/1.45 system-ui,sans-serif;max-width:70rem;margin:auto;padding:1rem;color:#1f2328}"
+            "table{border-collapse:collapse;width:100%;margin-bottom:1.5rem}th,td{border:1px solid #d0d7de;"
+            "padding:.3rem .5rem;text-align:left;vertical-align:top}pre{margin:0;white-space:pre-wrap}"
+            "</style></head><body>"
+            f"<h1>{e(assignment)}: {len(rows)} answers for a person to review</h1>"
+            f"<p>Fill in <code>score</code> and <code>comment</code> in <code>{e(csv_name)}</code>, then run "
+            f"<code>cvgrade review import {e(csv_name)}</code>.</p>" + "".join(body) + "</body></html>\n")
+
+
+def read_review(path: Path, book: Gradebook) -> list[ReviewRow]:
+    """The rows of a filled-in review CSV, checked against the gradebook. Raises ReviewError listing
+    every problem (file:line: message)."""
+    where = display_path(path)
+    try:
+        text = path.read_text(encoding="utf-8-sig")
+    except (OSError, UnicodeDecodeError) as error:
+        raise ReviewError([f"{where}: cannot read it: {error}"]) from None
+    reader = csv.DictReader(io.StringIO(text))
+    missing = [column for column in ("attempt", "exercise", "part", "score", "comment") if column not in
+               (reader.fieldnames or [])]
+    if missing:
+        raise ReviewError([f"{where}:1: the columns {', '.join(missing)} are missing; export the file again with "
+                           "cvgrade review export"])
+    problems, rows = [], []
+    for line, cells in enumerate(reader, start=2):
+        try:
+            attempt_id = int(cells["attempt"])
+        except (TypeError, ValueError):
+            problems.append(f"{where}:{line}: attempt {cells['attempt']!r} is not a number")
+            continue
+        attempt = book.attempt(attempt_id)
+        part = next((row for row in book.parts(attempt_id) if row["exercise"] == cells["exercise"]
+                     and row["part"] == (cells["part"] or "")), None) if attempt else None
+        if attempt is None or part is None:
+            problems.append(f"{where}:{line}: the gradebook has no attempt {attempt_id} with exercise "
+                            f"{cells['exercise']!r}, part {cells['part']!r}")
+            continue
+        if cells.get("student") and cells["student"] != attempt.student:
+            problems.append(f"{where}:{line}: attempt {attempt_id} is {attempt.student}'s, not {cells['student']}'s")
+            continue
+        try:
+            score = float(cells["score"])
+        except (TypeError, ValueError):
+            problems.append(f"{where}:{line}: score {cells['score']!r} is not a number")
+            continue
+        if not math.isfinite(score) or not 0 <= score <= part["max_score"]:
+            problems.append(f"{where}:{line}: score {score:g} is outside 0 to {part['max_score']:g}")
+            continue
+        comment = (cells.get("comment") or "").strip()
+        if len(comment) > MAX_COMMENT:
+            problems.append(f"{where}:{line}: the comment has {len(comment)} characters; at most {MAX_COMMENT}")
+            continue
+        rows.append(ReviewRow(attempt.student, attempt_id, cells["exercise"], part["part"], cells.get("reason", ""),
+                              part["status"], "", part["max_score"], score, comment.removeprefix("'")))
+    if problems:
+        raise ReviewError(problems)
+    return rows
+
+
+@dataclass(frozen=True, slots=True)
+class ImportResult:
+    changed: int  # parts whose score or comment changed
+    students: tuple[str, ...]
+    summary: BatchSummary | None
+
+
+def import_reviews(*, review: Path, db: Path, out: Path | None = None, exercises: Path | None = None,
+                   config: Path | None = None, templates: Path | None = None) -> ImportResult:
+    """Bring a filled-in review CSV's scores and comments into the gradebook; the students' totals,
+    reports and the class files follow. A row left as exported changes nothing. Raises ReviewError
+    (nothing changed), GradebookBusy, GradebookError."""
+    with Gradebook.open(db, create=False) as book:
+        rows = read_review(review, book)
+        changed = []
+        for row in rows:
+            current = book.reviews(row.attempt).get((row.exercise, row.part))
+            stored = next(part for part in book.parts(row.attempt)
+                          if part["exercise"] == row.exercise and part["part"] == row.part)
+            if current == (row.score, row.comment) or current is None and not row.comment \
+                    and abs(row.score - stored["score"]) < 1e-12:
+                continue
+            changed.append(row)
+        if not changed:
+            return ImportResult(0, (), None)
+        with book.transaction() as connection:
+            connection.executemany(
+                "INSERT OR REPLACE INTO reviews (attempt, exercise, part, score, comment, reviewed_at) "
+                "VALUES (?, ?, ?, ?, ?, ?)",
+                [(row.attempt, row.exercise, row.part, row.score, row.comment, now()) for row in changed])
+        setup = setup_for(book, exercises=exercises, config=config, templates=templates)
+        grader = _grader_for(setup)
+        out = out if out is not None else db.parent
+        policy = book.meta("policy") or "best"
+        counted = {attempt.id for attempt in book.counted(policy).values()}
+        for attempt_id in sorted({row.attempt for row in changed}):
+            attempt = book.attempt(attempt_id)
+            assert attempt is not None
+            refresh(book, grader, attempt, out if attempt_id in counted else None)
+        for attempt in book.counted(policy).values():
+            if attempt.status == GRADED and attempt.id not in counted:
+                refresh(book, grader, attempt, out)  # a person's score made another attempt the best
+        summary = summarise(book, grader, out, db, policy, len(book.attempts()), 0)
+    return ImportResult(len(changed), tuple(sorted({row.student for row in changed})), summary)

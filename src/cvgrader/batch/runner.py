@@ -1,0 +1,316 @@
+"""Grading a class: discover, skip what the gradebook has, grade the rest (in processes or on a Dask cluster),
+store each submission in one transaction, check copies, and write every report and class file."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import multiprocessing
+import sys
+from collections.abc import Callable, Iterable, Iterator, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from .. import __version__
+from ..copies import right_for
+from ..course import find_config
+from ..results import Status
+from ..variants import for_student
+from ..writers import OutputError, OutputOptions
+from . import copyindex
+from .classexport import class_results, write_class_outputs, write_if_changed
+from .discovery import Submission, discover, in_shard
+from .gradebook import Attempt, Gradebook, choose
+from .grader import GRADED, Grader, Outcome, Setup, item_rows, render, varies, with_lateness, with_reviews_and_matches
+
+Progress = Callable[[int, int], None]
+REPORT, RESULTS = "report.html", "results.json"
+
+
+@dataclass(frozen=True, slots=True)
+class BatchSummary:
+    """What a run did, for the closing summary."""
+
+    out: Path
+    db: Path
+    found: int  # submissions found (in this shard)
+    graded_now: int  # graded in this run; the rest the gradebook had
+    graded: int  # students whose counted attempt is graded
+    failed: tuple[tuple[str, str, str], ...]  # (student, source, reason) of students with nothing gradable
+    mean: float | None  # of the counted scores
+    max_score: float
+    hardest: tuple[tuple[str, float], ...]  # (exercise, mean fraction of its points), hardest first
+    outputs: tuple[Path, ...]  # the class-level files
+    id_warnings: tuple[str, ...] = ()
+    item_errors: int = 0  # items cvgrader failed to grade (status error), in counted attempts
+    notes: tuple[str, ...] = ()
+    memo: tuple[int, int] = (0, 0)  # item results remembered, graded: hits and misses in this process
+
+
+def chunked(items: Sequence[Any], size: int) -> list[list[Any]]:
+    return [list(items[start:start + size]) for start in range(0, len(items), size)]
+
+
+# --- grading in other processes: one Grader per process, made once --------------------------------
+
+_GRADER: Grader | None = None
+
+
+def _grader_for(setup: Setup) -> Grader:
+    global _GRADER
+    if _GRADER is None or _GRADER.setup != setup:
+        _GRADER = Grader(setup)
+    return _GRADER
+
+
+def grade_chunk(setup: Setup, chunk: list[Submission]) -> list[Outcome]:
+    """Grade a chunk of submissions in this process (a pool's worker, or a Dask worker)."""
+    grader = _grader_for(setup)
+    return [grader.grade(submission) for submission in chunk]
+
+
+def _pool_chunk(arguments: tuple[Setup, list[Submission]]) -> list[Outcome]:
+    return grade_chunk(*arguments)
+
+
+def _serial(grader: Grader, todo: Sequence[Submission]) -> Iterator[list[Outcome]]:
+    for submission in todo:
+        yield [grader.grade(submission)]
+
+
+def _pool(setup: Setup, todo: Sequence[Submission], workers: int) -> Iterator[list[Outcome]]:
+    # Forked workers start with the parent's loaded bank and solved keys; elsewhere they load their own.
+    method = "fork" if "fork" in multiprocessing.get_all_start_methods() and sys.platform != "darwin" else "spawn"
+    size = max(1, min(32, len(todo) // (workers * 4) or 1))
+    with multiprocessing.get_context(method).Pool(workers) as pool:
+        # In order, so the gradebook's rows come out the same whatever the number of workers.
+        yield from pool.imap(_pool_chunk, [(setup, chunk) for chunk in chunked(todo, size)])
+
+
+def _dask(setup: Setup, todo: Sequence[Submission], address: str) -> Iterator[list[Outcome]]:
+    from distributed import Client  # lazy for start-up time: the optional dask extra
+
+    with Client(address) as client:
+        workers = max(1, len(client.scheduler_info().get("workers", {})))
+        size = max(1, min(64, len(todo) // (workers * 4) or 1))
+        futures = client.map(grade_chunk, [setup] * len(chunked(todo, size)), chunked(todo, size), pure=False)
+        for future in futures:  # in order; the cluster works ahead on the rest meanwhile
+            yield future.result()
+            future.release()
+
+
+# --- the run ----------------------------------------------------------------------------------------
+
+def grade_class(*, submissions: Sequence[Path], out: Path, exercises: Path, db: Path | None = None, workers: int = 1,
+                policy: str = "best", config: Path | None = None, templates: Path | None = None,
+                shard: tuple[int, int] | None = None, dask: str | None = None,
+                progress: Progress | None = None) -> BatchSummary:
+    """Grade every submission under `submissions` into the gradebook and `out` (see the module).
+
+    Raises DiscoveryError for a missing input, SpecError, CourseConfigError or ExtensionError for
+    an unusable bank or course, GradebookBusy when another run holds the gradebook, OutputError for
+    an output behind a link.
+    """
+    config = config.resolve() if config is not None else find_config()
+    setup = Setup(exercises.resolve(), config, templates.resolve() if templates is not None else None)
+    grader = _grader_for(setup)
+    found = discover(submissions)
+    if shard is not None:
+        found = [submission for submission in found if in_shard(submission, *shard)]
+    out.mkdir(parents=True, exist_ok=True)
+    db = db if db is not None else out / "gradebook.sqlite"
+    notes: list[str] = []
+    with Gradebook.open(db) as book:
+        previous = book.meta("spec_hash")
+        if previous is not None and previous != grader.spec_hash:
+            notes.append("the exercises changed since this gradebook's last run: earlier attempts were graded with "
+                         "the old ones; run cvgrade regrade to grade them again")
+        book.set_meta(assignment=grader.assignment, exercises=str(setup.exercises), config=str(config or ""),
+                      spec_hash=grader.spec_hash, policy=policy,
+                      **({"shard": f"{shard[0]}/{shard[1]}"} if shard else {}))
+        known = book.known()
+        todo = [submission for submission in found if (submission.name, submission.key()) not in known]
+        if dask:
+            batches: Iterable[list[Outcome]] = _dask(setup, todo, dask)
+        elif workers > 1 and len(todo) > 1:
+            batches = _pool(setup, todo, workers)
+        else:
+            batches = _serial(grader, todo)
+        done = 0
+        if progress:
+            progress(0, len(todo))
+        for batch in batches:
+            for outcome in batch:
+                store(book, outcome, out, policy)
+            done += len(batch)
+            if progress:
+                progress(done, len(todo))
+        changed = check_copies(book, grader, policy)
+        for attempt in book.counted(policy).values():
+            if attempt.status == GRADED and (attempt.id in changed or not _has_reports(out, attempt.student)):
+                refresh(book, grader, attempt, out)
+        summary = summarise(book, grader, out, db, policy, len(found), len(todo), notes)
+    return summary
+
+
+def store(book: Gradebook, outcome: Outcome, out: Path, policy: str) -> None:
+    """One submission into the gradebook, in one transaction; its reports are written inside it when
+    it is the student's counted attempt, so a run killed in between grades it again next time."""
+    with book.transaction() as db:
+        attempt_id = book.insert(db, outcome.stored)
+        counted = choose(book.attempts(outcome.stored.student), policy)
+        if counted.id == attempt_id and outcome.html is not None and outcome.json is not None:
+            write_reports(out, outcome.stored.student, outcome.html, outcome.json)
+
+
+def student_folder(out: Path, student: str) -> Path:
+    folder = out / student
+    if folder.is_symlink():
+        raise OutputError(f"{folder} is a symbolic link; cvgrader does not write through links")
+    folder.mkdir(exist_ok=True)
+    return folder
+
+
+def write_reports(out: Path, student: str, html: str, json_text: str) -> None:
+    folder = student_folder(out, student)
+    write_if_changed(folder / REPORT, html)
+    write_if_changed(folder / RESULTS, json_text)
+
+
+def _has_reports(out: Path, student: str) -> bool:
+    return (out / student / REPORT).is_file() and (out / student / RESULTS).is_file()
+
+
+def stored_answers(book: Gradebook, attempt_id: int) -> dict[str, Any]:
+    """The raw answers of an attempt, as the answers file held them."""
+    return {exercise: json.loads(raw) for exercise, raw in
+            book.db.execute("SELECT exercise, raw FROM items WHERE attempt = ?", (attempt_id,)) if raw != "null"}
+
+
+def regraded(book: Gradebook, grader: Grader, attempt: Attempt) -> tuple[Any, dict[str, Any]]:
+    """An attempt graded again from its stored answers, with its reviews and copy-check notes applied."""
+    answers = stored_answers(book, attempt.id)
+    graded = grader.grade_answers(answers, student=attempt.drawn_for, assignment=None)
+    matches = {exercise: tuple(json.loads(found)) for exercise, found in
+               book.db.execute("SELECT exercise, matches FROM items WHERE attempt = ?", (attempt.id,))}
+    graded = with_reviews_and_matches(graded, book.reviews(attempt.id), matches)
+    return dataclasses.replace(graded, warnings=attempt.warnings), answers
+
+
+def refresh(book: Gradebook, grader: Grader, attempt: Attempt, out: Path | None, *, stamp: bool = False,
+            done: tuple[Any, dict[str, Any]] | None = None) -> float:
+    """Grade an attempt again from the gradebook (or take `done`, what `regraded` returned), store its
+    results and, with `out`, rewrite its reports. Returns its new score (after any late penalty).
+    With `stamp`, the attempt is marked as graded by this cvgrader and these specs (a regrade)."""
+    graded, answers = done if done is not None else regraded(book, grader, attempt)
+    score = graded.score * (1 - attempt.penalty)
+    with book.transaction() as db:
+        book.replace_results(db, attempt.id, item_rows(graded, answers), grader.part_rows(graded))
+        db.execute("UPDATE attempts SET raw_score = ?, score = ? WHERE id = ?", (graded.score, score, attempt.id))
+        if stamp:
+            db.execute("UPDATE attempts SET spec_hash = ?, cvgrader_version = ? WHERE id = ?",
+                       (grader.spec_hash, __version__, attempt.id))
+        if out is not None:
+            shown = with_lateness(graded, attempt.late_days, attempt.penalty)
+            html, json_text = render(shown, OutputOptions(templates=grader.setup.templates))
+            write_reports(out, attempt.student, html, json_text)
+    return score
+
+
+# --- copy checks ------------------------------------------------------------------------------------
+
+def class_index(book: Gradebook, grader: Grader) -> copyindex.ClassIndex:
+    """The fingerprints of the class's right answers: every student graded, and the roster's others
+    (computed once, then kept in the gradebook)."""
+    index = copyindex.ClassIndex()
+    have = set()
+    for student, exercise, part, found in book.db.execute(
+            "SELECT student, exercise, part, points FROM fingerprints WHERE spec_hash = ?", (grader.spec_hash,)):
+        index.add(student, exercise, part, json.loads(found))
+        have.add(student)
+    drawn = {row[0] for row in book.db.execute("SELECT DISTINCT drawn_for FROM attempts WHERE status = ?", (GRADED,))}
+    missing = sorted((drawn | set(grader.course.roster)) - have)
+    if missing:
+        with book.transaction() as db:
+            for student in missing:
+                rows = grader.fingerprint_rows(student)
+                book.store_fingerprints(db, student, grader.spec_hash, rows)
+                for exercise, part, found in rows:
+                    index.add(student, exercise, part, json.loads(found))
+                index.students.add(student)
+    return index
+
+
+def check_copies(book: Gradebook, grader: Grader, policy: str) -> set[int]:
+    """Mark each counted wrong answer that is right for a classmate's numbers. Returns the attempts
+    whose marks changed. Exercises whose answers have no numbers (products, formulas) are not checked."""
+    if not grader.secret:
+        return set()
+    index = class_index(book, grader)
+    specs = {exercise.id: exercise for exercise in grader.bank if varies(exercise)}
+    theirs: dict[tuple[str, str], Any] = {}
+
+    def variant_of(student: str, exercise: str) -> Any:
+        if (student, exercise) not in theirs:
+            theirs[student, exercise] = for_student(specs[exercise], student, grader.secret)
+        return theirs[student, exercise]
+
+    updates = []
+    for attempt in book.counted(policy).values():
+        if attempt.status != GRADED:
+            continue
+        probes: dict[str, dict[str, Any]] = {}
+        for exercise, part, probe in book.db.execute(
+                "SELECT exercise, part, probe FROM parts WHERE attempt = ?", (attempt.id,)):
+            if exercise in specs:
+                probes.setdefault(exercise, {})[part] = None if probe is None else tuple(map(tuple, json.loads(probe)))
+        for exercise, raw, status, old in book.db.execute(
+                "SELECT exercise, raw, status, matches FROM items WHERE attempt = ?", (attempt.id,)).fetchall():
+            if exercise not in specs:
+                continue
+            matched: tuple[str, ...] = ()
+            answer = json.loads(raw)
+            if status != Status.CORRECT.value and answer is not None:
+                candidates = index.candidates(exercise, probes.get(exercise, {}))
+                if candidates:
+                    matched = tuple(sorted(other for other in candidates - {attempt.drawn_for}
+                                           if right_for(variant_of(other, exercise).exercise, answer,
+                                                        variant_of(other, exercise).solution)))
+            if list(matched) != json.loads(old):
+                updates.append((json.dumps(list(matched)), attempt.id, exercise))
+    if updates:
+        with book.transaction() as db:
+            db.executemany("UPDATE items SET matches = ? WHERE attempt = ? AND exercise = ?", updates)
+    return {attempt_id for _, attempt_id, _ in updates}
+
+
+# --- the closing summary ----------------------------------------------------------------------------
+
+HARDEST = 5
+
+
+def summarise(book: Gradebook, grader: Grader, out: Path, db: Path, policy: str, found: int, graded_now: int,
+              notes: Sequence[str] = ()) -> BatchSummary:
+    """Write the class-level files from the gradebook and sum the run up."""
+    results = class_results(book, grader.bank, policy=policy, assignment=grader.assignment)
+    outputs, written_notes = write_class_outputs(results, out, templates=grader.setup.templates)
+    notes = (*notes, *written_notes)
+    graded = [record for record in results.records if record.graded is not None]
+    facility: dict[str, list[float]] = {}
+    for record in graded:
+        assert record.graded is not None
+        for item in record.graded.items:
+            if item.max_score:
+                facility.setdefault(item.exercise.id, []).append(item.score / item.max_score)
+    hardest = sorted(((exercise, sum(values) / len(values)) for exercise, values in facility.items()),
+                     key=lambda pair: (pair[1], pair[0]))[:HARDEST]
+    return BatchSummary(
+        out=out, db=db, found=found, graded_now=graded_now, graded=len(graded),
+        failed=tuple((record.student, record.source, record.reason or record.status.value)
+                     for record in results.records if record.graded is None),
+        mean=sum(record.score for record in graded) / len(graded) if graded else None,
+        max_score=results.max_score, hardest=tuple(hardest), outputs=tuple(outputs),
+        id_warnings=tuple(f"{record.student}: {record.id_warning}" for record in results.records if record.id_warning),
+        item_errors=sum(item.status is Status.ERROR for record in graded for item in record.graded.items),
+        notes=tuple(notes), memo=(grader.memo.hits, grader.memo.misses))
