@@ -49,6 +49,12 @@ def spec_hash(folder: Path) -> str:
     return digest.hexdigest()[:16]
 
 
+def inputs_hash(setup: Setup) -> str:
+    """What a grader's results depend on besides cvgrader: the specs and the course config."""
+    config = setup.config.read_bytes() if setup.config is not None and setup.config.is_file() else b""
+    return spec_hash(setup.exercises) + hashlib.sha256(config).hexdigest()[:16]
+
+
 def load_bank(folder: Path, course: Course) -> list[Exercise]:
     """The assignment's exercises, from the bank cache when it is current. Raises SpecError."""
     load_extensions(course)
@@ -83,6 +89,7 @@ class Grader:
         self.course = load_course(setup.config)
         self.bank = load_bank(setup.exercises, self.course)
         self.spec_hash = spec_hash(setup.exercises)
+        self.inputs = inputs_hash(setup)
         self.assignment = setup.exercises.name
         self.memo = ItemMemo()
         for exercise in self.bank:

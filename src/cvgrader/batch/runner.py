@@ -22,7 +22,7 @@ from . import copyindex
 from .classexport import class_results, write_class_outputs, write_if_changed
 from .discovery import Submission, discover, in_shard
 from .gradebook import Attempt, Gradebook, choose
-from .grader import GRADED, Grader, Outcome, Setup, item_rows, render, varies, with_lateness, with_reviews_and_matches
+from .grader import GRADED, Grader, Outcome, Setup, inputs_hash, item_rows, render, varies, with_lateness, with_reviews_and_matches
 
 Progress = Callable[[int, int], None]
 REPORT, RESULTS = "report.html", "results.json"
@@ -58,8 +58,9 @@ _GRADER: Grader | None = None
 
 
 def _grader_for(setup: Setup) -> Grader:
+    """This process's grader for `setup`, made again when the specs or the course config have changed."""
     global _GRADER
-    if _GRADER is None or _GRADER.setup != setup:
+    if _GRADER is None or _GRADER.setup != setup or _GRADER.inputs != inputs_hash(setup):
         _GRADER = Grader(setup)
     return _GRADER
 
