@@ -8,6 +8,7 @@ import io
 import json
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 from ..classresults import ClassResults, GradingStatus, SubmissionRecord
 from ..formatting import points
 from ..model import Exercise
@@ -25,10 +26,13 @@ def class_results(book: Gradebook, bank: Sequence[Exercise], *, policy: str, ass
     specs = {exercise.id: exercise for exercise in bank}
     counted = book.counted(policy)
     numbers = _attempt_numbers(book)
+    wanted = {attempt.id for attempt in counted.values()}
+    items, parts = book.rows_by_attempt("items", wanted), book.rows_by_attempt("parts", wanted)
     records = []
     for student in sorted(counted):
         attempt = counted[student]
-        graded = stored_submission(book, attempt, specs, assignment) if attempt.status == "graded" else None
+        graded = stored_submission(book, attempt, specs, assignment, items.get(attempt.id, []),
+                                   parts.get(attempt.id, [])) if attempt.status == "graded" else None
         records.append(SubmissionRecord(
             student=student, status=GradingStatus(attempt.status), graded=graded, source=attempt.source,
             reason=attempt.reason, submitted=attempt.submitted, late_days=attempt.late_days, penalty=attempt.penalty,
@@ -54,10 +58,12 @@ def _attempt_numbers(book: Gradebook) -> dict[int, int]:
     return numbers
 
 
-def stored_submission(book: Gradebook, attempt: Attempt, specs: dict[str, Exercise], assignment: str) -> GradedSubmission:
-    """An attempt's graded submission as the gradebook holds it (see class_results)."""
+def stored_submission(book: Gradebook, attempt: Attempt, specs: dict[str, Exercise], assignment: str,
+                      item_rows: Sequence[Any] | None = None, part_rows: Sequence[Any] | None = None) -> GradedSubmission:
+    """An attempt's graded submission as the gradebook holds it (see class_results); its rows are
+    read unless given."""
     parts_of: dict[str, list[PartResult]] = {}
-    for row in book.parts(attempt.id):
+    for row in part_rows if part_rows is not None else book.parts(attempt.id):
         exercise = specs.get(row["exercise"])
         if exercise is None:
             continue  # an exercise since removed from the assignment
@@ -71,7 +77,7 @@ def stored_submission(book: Gradebook, attempt: Attempt, specs: dict[str, Exerci
             name, settings, json.loads(row["raw"]), shown, None,
             Verdict(Status(row["status"]), credit, row["feedback"], row["diagnosis"]), row["score"], row["max_score"]))
     items = []
-    for row in book.items(attempt.id):
+    for row in item_rows if item_rows is not None else book.items(attempt.id):
         exercise = specs.get(row["exercise"])
         if exercise is None:
             continue
