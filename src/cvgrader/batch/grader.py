@@ -140,8 +140,9 @@ class Grader:
             id_warning = (f"the file says student: {answers.student!r} but its {where} is named "
                           f"{submission.name!r}; graded as {student}")
         when, how = submitted_time(submission, answers.submitted)
+        mine = self.variants(answers.student or submission.name)
         graded = self.grade_answers(answers.answers, student=answers.student or submission.name,
-                                    assignment=answers.assignment)
+                                    assignment=answers.assignment, variants=mine)
         late = self.course.deadline.late_days(when) if self.course.deadline else 0
         penalty = self.course.deadline.penalty(when) if self.course.deadline else 0.0
         warnings = graded.warnings  # stored without the late warning, which follows the score when it changes
@@ -157,12 +158,14 @@ class Grader:
             raw_score=graded.score, max_score=graded.max_score, late_days=late, penalty=penalty,
             score=graded.score * (1 - penalty), version=__version__, spec_hash=self.spec_hash, id_warning=id_warning,
             warnings=warnings, items=item_rows(graded, answers.answers), parts=self.part_rows(graded),
-            fingerprints=self.fingerprint_rows(answers.student or submission.name))
+            fingerprints=self.fingerprint_rows(answers.student or submission.name, mine))
         return Outcome(stored, html, json_text)
 
-    def grade_answers(self, answers: Mapping[str, Any], *, student: str, assignment: str | None = None) -> GradedSubmission:
-        """A student's answers graded against their own numbers, with the roster warning `submit` gives."""
-        mine = self.variants(student)
+    def grade_answers(self, answers: Mapping[str, Any], *, student: str, assignment: str | None = None,
+                      variants: list[Variant] | None = None) -> GradedSubmission:
+        """A student's answers graded against their own numbers (`variants`, made when not given), with
+        the roster warning `submit` gives."""
+        mine = variants if variants is not None else self.variants(student)
         items = tuple(self.memo.grade(variant, answers.get(variant.exercise.id)) for variant in mine)
         warnings = unknown_answers(self.bank, answers)
         if self.course.variants and self.course.roster and student not in self.course.roster:
@@ -185,15 +188,15 @@ class Grader:
                              part.score, part.max_score, part.verdict.feedback, part.verdict.diagnosis, probe))
         return tuple(rows)
 
-    def fingerprint_rows(self, student: str) -> tuple[tuple[str, str, str], ...]:
-        """The fingerprints of a student's own right answers, for classmates' copy checks."""
+    def fingerprint_rows(self, student: str, variants: list[Variant] | None = None) -> tuple[tuple[str, str, str], ...]:
+        """The fingerprints of a student's own right answers (from `variants`, made when not given), for
+        classmates' copy checks."""
         if not self.secret:
             return ()
         rows = []
-        for exercise in self.bank:
-            if varies(exercise):
-                mine = for_student(exercise, student, self.secret)
-                rows += [(exercise.id, part, json.dumps(found))
+        for mine in variants if variants is not None else self.variants(student):
+            if mine.drawn:
+                rows += [(mine.exercise.id, part, json.dumps(found))
                          for part, found in copyindex.fingerprints(mine.exercise, mine.solution.expected)]
         return tuple(rows)
 
