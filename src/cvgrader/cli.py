@@ -281,12 +281,14 @@ def grade(submissions: tuple[Path, ...], out: Path, db: Path | None, workers: in
     """
     from rich.progress import Progress  # lazy for start-up time: only a terminal's progress bar
 
-    bar = None if quiet or not sys.stderr.isatty() else Progress(transient=True)
+    # Refreshed by hand, not by a thread of its own: worker processes are forked while it runs.
+    bar = None if quiet or not sys.stderr.isatty() else Progress(transient=True, auto_refresh=False)
     task = bar.add_task("Grading", total=None) if bar is not None else None
 
     def progress(done: int, total: int) -> None:
         if bar is not None:
             bar.update(task, completed=done, total=total)
+            bar.refresh()
 
     if bar is not None:
         bar.start()
@@ -298,7 +300,7 @@ def grade(submissions: tuple[Path, ...], out: Path, db: Path | None, workers: in
         if bar is not None:
             bar.stop()
     _print_summary(summary)
-    if summary.item_errors:
+    if summary.item_errors or summary.errors:
         sys.exit(EXIT_GRADER_FAULT)
 
 

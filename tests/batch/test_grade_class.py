@@ -215,3 +215,29 @@ def test_the_cli_prints_a_closing_summary(submissions, tmp_path):
     assert "Graded 12 students" in result.output or "Graded 11 students" in result.output
     assert "Hardest items:" in result.output and "Mean score:" in result.output
     assert f"Reports: {tmp_path / 'out'}/<student>/report.html" in result.output
+
+
+def test_an_item_cvgrader_fails_on_is_listed_for_review_and_exits_3(submissions, tmp_path, monkeypatch):
+    from cvgrader import grading
+
+    real = grading.grade_exercise
+
+    def failing(exercise, raw, solution, answer_types=None):
+        if exercise.id == "2k":
+            raise RuntimeError("a solver bug")
+        return real(exercise, raw, solution) if answer_types is None else real(exercise, raw, solution, answer_types)
+
+    monkeypatch.setattr(grading, "grade_exercise", failing)
+    out = tmp_path / "out"
+    result = CliRunner().invoke(main, ["grade", str(submissions), "--out", str(out), "--quiet"])
+    assert result.exit_code == 3 and "cvgrader failed to grade" in result.output
+    api.review_export(db=out / "gradebook.sqlite", out=tmp_path / "review.csv")
+    rows = list(csv.DictReader((tmp_path / "review.csv").open()))
+    assert rows and {row["exercise"] for row in rows} == {"2k"}
+    assert {row["reason"] for row in rows} == {"cvgrader failed on it"}
+
+
+@pytest.mark.parametrize("shard", ["0/2", "3/2", "one/two"])
+def test_a_shard_is_i_of_n_counting_from_one(submissions, tmp_path, shard):
+    result = CliRunner().invoke(main, ["grade", str(submissions), "--out", str(tmp_path / "o"), "--shard", shard])
+    assert result.exit_code == 2 and "e.g. 2/4" in result.output

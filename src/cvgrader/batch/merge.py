@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import shutil
 from collections.abc import Sequence
 from pathlib import Path
 
 from ..paths import display_path
-from ..writers import OutputError
+from .classexport import write_if_changed
 from .gradebook import Gradebook, GradebookError
 from .grader import GRADED
 from .regrade import setup_for
@@ -97,8 +96,6 @@ def _copy_reports(shard: Path, out: Path, student: str) -> bool:
     folder = student_folder(out, student)
     for source in copied:
         target = folder / source.name
-        if target.is_symlink():
-            raise OutputError(f"{target} is a symbolic link; cvgrader does not write through links")
         if source.resolve() != target.resolve():
-            shutil.copyfile(source, target)
+            write_if_changed(target, source.read_text(encoding="utf-8"))
     return True

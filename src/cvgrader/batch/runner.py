@@ -44,6 +44,7 @@ class BatchSummary:
     outputs: tuple[Path, ...]  # the class-level files
     id_warnings: tuple[str, ...] = ()
     item_errors: int = 0  # items cvgrader failed to grade (status error), in counted attempts
+    errors: int = 0  # students whose submission cvgrader failed on as a whole (status error)
     notes: tuple[str, ...] = ()
     memo: tuple[int, int] = (0, 0)  # item results remembered, graded: hits and misses in this process
 
@@ -131,7 +132,12 @@ def grade_class(*, submissions: Sequence[Path], out: Path, exercises: Path, db: 
                       spec_hash=grader.spec_hash, policy=policy,
                       **({"shard": f"{shard[0]}/{shard[1]}"} if shard else {}))
         known = book.known()
-        todo = [submission for submission in found if (submission.name, submission.key()) not in known]
+        todo = []
+        for submission in found:
+            key = (submission.name, submission.key())
+            if key not in known:  # nor twice in one run, where a file is named twice
+                known.add(key)
+                todo.append(submission)
         if dask:
             batches: Iterable[list[Outcome]] = _dask(setup, todo, dask)
         elif workers > 1 and len(todo) > 1:
@@ -314,4 +320,5 @@ def summarise(book: Gradebook, grader: Grader, out: Path, db: Path, policy: str,
         max_score=results.max_score, hardest=tuple(hardest), outputs=tuple(outputs),
         id_warnings=tuple(f"{record.student}: {record.id_warning}" for record in results.records if record.id_warning),
         item_errors=sum(item.status is Status.ERROR for record in graded for item in record.graded.items),
+        errors=sum(record.status.value == "error" for record in results.records),
         notes=tuple(notes), memo=(grader.memo.hits, grader.memo.misses))
