@@ -228,6 +228,7 @@ def test_an_item_cvgrader_fails_on_is_listed_for_review_and_exits_3(submissions,
         return real(exercise, raw, solution) if answer_types is None else real(exercise, raw, solution, answer_types)
 
     monkeypatch.setattr(grading, "grade_exercise", failing)
+    monkeypatch.setattr(runner, "_GRADER", None)  # this process's grader remembers the class's items
     out = tmp_path / "out"
     result = CliRunner().invoke(main, ["grade", str(submissions), "--out", str(out), "--quiet"])
     assert result.exit_code == 3 and "cvgrader failed to grade" in result.output

@@ -87,6 +87,15 @@ def stored_submission(book: Gradebook, attempt: Attempt, specs: dict[str, Exerci
     return GradedSubmission(attempt.drawn_for, assignment, tuple(items), attempt.warnings)
 
 
+def class_files(out: Path) -> list[Path]:
+    """The class-level files a run writes into `out` (see write_class_outputs)."""
+    try:
+        module = importlib.import_module("cvgrader.classwriters")
+    except ImportError:
+        return [out / GRADES_FILE]
+    return [out / module.CLASS_WRITERS[name].filename for name in module.CLASS_WRITERS]
+
+
 def write_class_outputs(results: ClassResults, out: Path, *, templates: Path | None = None) -> tuple[list[Path], list[str]]:
     """Every class-level file in `out`: each writer of cvgrader.classwriters' registry (grades.csv,
     the LMS exports, the class report) where that package is installed, else grades.csv alone,

@@ -19,7 +19,7 @@ from ..results import Status
 from ..variants import for_student
 from ..writers import OutputError, OutputOptions
 from . import copyindex
-from .classexport import class_results, write_class_outputs, write_if_changed
+from .classexport import class_files, class_results, write_class_outputs, write_if_changed
 from .discovery import Submission, discover, in_shard
 from .gradebook import Attempt, Gradebook, choose
 from .grader import GRADED, Grader, Outcome, Setup, inputs_hash, item_rows, render, varies, with_lateness, with_reviews_and_matches
@@ -154,10 +154,13 @@ def grade_class(*, submissions: Sequence[Path], out: Path, exercises: Path, db: 
             if progress:
                 progress(done, len(todo))
         changed = check_copies(book, grader, policy)
-        for attempt in book.counted(policy).values():
-            if attempt.status == GRADED and (attempt.id in changed or not _has_reports(out, attempt.student)):
-                refresh(book, grader, attempt, out)
-        summary = summarise(book, grader, out, db, policy, len(found), len(todo), notes)
+        refreshed = [attempt for attempt in book.counted(policy).values() if attempt.status == GRADED and (
+            attempt.id in changed or not _has_reports(out, attempt.student))]
+        for attempt in refreshed:
+            refresh(book, grader, attempt, out)
+        # Nothing new: the class files stand as they are (a second run changes nothing, not even a file's time).
+        unchanged = not todo and not refreshed and all(path.is_file() for path in class_files(out))
+        summary = summarise(book, grader, out, db, policy, len(found), len(todo), notes, write=not unchanged)
     return summary
 
 
@@ -298,11 +301,14 @@ HARDEST = 5
 
 
 def summarise(book: Gradebook, grader: Grader, out: Path, db: Path, policy: str, found: int, graded_now: int,
-              notes: Sequence[str] = ()) -> BatchSummary:
-    """Write the class-level files from the gradebook and sum the run up."""
+              notes: Sequence[str] = (), *, write: bool = True) -> BatchSummary:
+    """Write the class-level files from the gradebook (unless `write` is off) and sum the run up."""
     results = class_results(book, grader.bank, policy=policy, assignment=grader.assignment)
-    outputs, written_notes = write_class_outputs(results, out, templates=grader.setup.templates)
-    notes = (*notes, *written_notes)
+    if write:
+        outputs, written_notes = write_class_outputs(results, out, templates=grader.setup.templates)
+        notes = (*notes, *written_notes)
+    else:
+        outputs = class_files(out)
     graded = [record for record in results.records if record.graded is not None]
     facility: dict[str, list[float]] = {}
     for record in graded:
