@@ -8,7 +8,8 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any, TypeVar
 
-from jinja2 import ChoiceLoader, Environment, FileSystemBytecodeCache, FileSystemLoader, StrictUndefined
+from jinja2 import ChoiceLoader, Environment, FileSystemBytecodeCache, FileSystemLoader, StrictUndefined, pass_context
+from jinja2.runtime import Context
 from markupsafe import Markup
 
 from .. import paths
@@ -52,6 +53,7 @@ def render_html(submission: GradedSubmission, *, templates: Path | None = None,
         return answer_type.display if answer_type is not None else "math"
 
     return _environment(templates).get_template(TEMPLATE).render(
+        answer_types=answer_types,
         submission=submission,
         items=submission.items,
         counts={status: sum(item.status is status for item in submission.items) for status in Status},
@@ -78,7 +80,8 @@ def _environment_for(templates: Path | None, _cache: Path | None) -> Environment
         lstrip_blocks=True,
     )
     env.filters.update(markdown=markdown, math=math, points=points, prompt=_prompt, fill=render_label)
-    env.globals.update(status_label=status_label, status_icon=status_icon, chosen=chosen, entry_grid=_entry_grid)
+    env.globals.update(status_label=status_label, status_icon=status_icon, chosen=chosen, entry_grid=_entry_grid,
+                       remembered=_remembered)
     return env
 
 
@@ -163,6 +166,25 @@ def entry_grid(part: PartResult) -> list[list[Cell]]:
 
     return [[Cell(value(index), marks.get(index))
              for col in range(cols) for index in [(row, col) if matrix else (col,)]] for row in range(rows)]
+
+
+_SECTIONS: dict[tuple[int, int, int], tuple[Any, Markup]] = {}
+_SECTIONS_MAX = 8192
+
+
+@pass_context
+def _remembered(context: Context, item: Any, macro: Callable[[Any], Markup]) -> Markup:
+    """The macro's markup for `item`, made once per item, environment and answer-type registry: in a
+    class's batch, students who wrote the same answer share one graded item, and one section."""
+    key = (id(item), id(context.environment), id(context.get("answer_types")))
+    found = _SECTIONS.get(key)
+    if found is not None and found[0] is item:
+        return found[1]
+    if len(_SECTIONS) >= _SECTIONS_MAX:
+        _SECTIONS.pop(next(iter(_SECTIONS)))
+    made = Markup(macro(item))
+    _SECTIONS[key] = (item, made)
+    return made
 
 
 _prompt = _by_identity(render_prompt)
