@@ -242,3 +242,20 @@ def test_an_item_cvgrader_fails_on_is_listed_for_review_and_exits_3(submissions,
 def test_a_shard_is_i_of_n_counting_from_one(submissions, tmp_path, shard):
     result = CliRunner().invoke(main, ["grade", str(submissions), "--out", str(tmp_path / "o"), "--shard", shard])
     assert result.exit_code == 2 and "e.g. 2/4" in result.output
+
+
+@pytest.mark.parametrize("with_variants", [False, True])
+def test_each_students_results_are_what_submit_gives_them(submissions, variant_course, tmp_path, with_variants):
+    config, folder = variant_course if with_variants else (None, submissions)
+    out = tmp_path / "out"
+    grade(folder, out, config=config)
+    compared = 0
+    for path in sorted(folder.glob("*.yaml")):
+        try:
+            alone = api.submit(answers=path, config=config, outputs={"json": tmp_path / "alone.json"})
+        except api.AnswersFileError:
+            continue
+        from_batch = json.loads((out / alone.student / "results.json").read_text())
+        assert from_batch == json.loads((tmp_path / "alone.json").read_text()), path.name
+        compared += 1
+    assert compared >= 5
