@@ -28,7 +28,11 @@ def test_worker_processes_give_the_gradebook_one_process_gives(submissions, tmp_
 def test_a_dask_cluster_gives_the_gradebook_one_process_gives(submissions, tmp_path):
     distributed = pytest.importorskip("distributed", reason="dask is not installed: pip install 'cvgrader[dask]'")
     api.grade(submissions=[submissions], out=tmp_path / "one", workers=1)
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None) as cluster:
+    import dask
+
+    # Dask's scratch space goes in the test's own folder, not the machine's temporary one.
+    with dask.config.set({"temporary-directory": str(tmp_path / "scratch")}), distributed.LocalCluster(
+            n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None) as cluster:
         api.grade(submissions=[submissions], out=tmp_path / "dask", dask=cluster.scheduler_address)
     assert content(tmp_path / "dask" / "gradebook.sqlite") == content(tmp_path / "one" / "gradebook.sqlite")
 
