@@ -134,10 +134,12 @@ def test_one_unusable_submission_is_listed_and_the_rest_graded(tmp_path):
     (folder / "good.yaml").write_bytes(KEY.read_bytes().replace(b"student: answer-key", b"student: good"))
     (folder / "broken.yaml").write_text("answers: [1, 2\n")
     (folder / "strange.yaml").write_text("answers: {}\nnickname: bob\n")
+    (folder / "undated.yaml").write_text("answers: {}\nsubmitted: last tuesday\n")
     summary = grade(folder, tmp_path / "out")
     reasons = {student: reason for student, _, reason in summary.failed}
-    assert set(reasons) == {"broken", "strange"}
+    assert set(reasons) == {"broken", "strange", "undated"}
     assert "not valid YAML" in reasons["broken"] and "unknown top-level key 'nickname'" in reasons["strange"]
+    assert "undated.yaml:2: 'submitted' must be a date and time with its time zone" in reasons["undated"]
     assert summary.graded == 1
     rows = {row["student"]: row for row in csv.DictReader((tmp_path / "out" / "grades.csv").open())}
     assert rows["good"]["grading_status"] == "graded" and rows["broken"]["grading_status"] == "unreadable file"
@@ -178,6 +180,17 @@ def test_late_work_loses_the_course_penalty_per_day_begun(tmp_path):
     assert float(rows["late"]["total"]) == pytest.approx(48) and rows["late"]["late_days"] == "2"
     warnings = json.loads((tmp_path / "out" / "late" / "results.json").read_text())["warnings"]
     assert any("2 days after the deadline" in warning and "48 / 60" in warning for warning in warnings)
+
+
+@pytest.mark.parametrize("section, message", [
+    ("due = 2026-03-01T23:59:00\n", "give a date and time with its time zone"),
+    ("due = 2026-03-01T23:59:00Z\npenalty_per_day = 2\n", "expected a fraction from 0 to 1"),
+])
+def test_a_deadline_without_a_time_zone_or_with_a_strange_penalty_is_refused(tmp_path, section, message):
+    config = tmp_path / "cvgrade.toml"
+    config.write_text("[deadline]\n" + section)
+    with pytest.raises(api.CourseConfigError, match=message):
+        grade(tmp_path, tmp_path / "out", config=config)
 
 
 def test_the_time_of_the_last_commit_is_when_a_repository_was_handed_in(tmp_path):

@@ -13,6 +13,7 @@ from typing import Any
 
 from .. import __version__, bankcache
 from ..answers_file import AnswersFile, AnswersFileError, read_answers
+from ..classresults import GradingStatus
 from ..course import Course, load_course
 from ..engine import solve
 from ..extensions import load_extensions
@@ -28,7 +29,7 @@ from .discovery import Submission, file_hash, safe_id, submitted_time
 from .gradebook import StoredAttempt, now
 from .memo import ItemMemo
 
-GRADED, UNREADABLE, ERROR = "graded", "unreadable file", "error"  # classresults.GradingStatus values
+GRADED, UNREADABLE, ERROR = (status.value for status in GradingStatus)  # as the gradebook stores them
 
 
 @dataclass(frozen=True, slots=True)
