@@ -66,6 +66,7 @@ def main() -> None:
     parser.add_argument("--runs", type=int, default=3)
     parser.add_argument("--variants", action="store_true", help="a course with variants on, the class its roster")
     parser.add_argument("--keep", type=Path, help="a folder to keep the generated classes in, to reuse")
+    parser.add_argument("--secret", default=SECRET, help="the variants' secret (of classes already made)")
     args = parser.parse_args()
     keep = args.keep or Path(tempfile.mkdtemp(prefix="bench-batch-"))
     print(f"{os.cpu_count()} cores; load average {os.getloadavg()[0]:.1f}; variants {'on' if args.variants else 'off'}; "
@@ -77,11 +78,11 @@ def main() -> None:
         if args.variants:
             config = keep / f"cvgrade-{size}.toml"
             (keep / f"roster-{size}.txt").write_text("".join(f"s{n:05d}\n" for n in range(1, size + 1)))
-            config.write_text(f'[variants]\nenabled = true\nsecret = "{SECRET}"\n'
+            config.write_text(f'[variants]\nenabled = true\nsecret = "{args.secret}"\n'
                               f'[class]\nroster_file = "roster-{size}.txt"\n')
         if not folder.exists():
             started = time.perf_counter()
-            make_class(folder, size, seed=size, secret=SECRET if args.variants else None)
+            make_class(folder, size, seed=size, secret=args.secret if args.variants else None)
             print(f"  made {size} answers files in {time.perf_counter() - started:.0f} s (not timed)")
         out = keep / f"out-{size}"
         results = [run_once(folder, out, args.workers, config) for _ in range(args.runs if size <= 1000 else 1)]

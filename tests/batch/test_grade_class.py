@@ -193,6 +193,12 @@ def test_a_deadline_without_a_time_zone_or_with_a_strange_penalty_is_refused(tmp
         grade(tmp_path, tmp_path / "out", config=config)
 
 
+def test_a_folder_without_submissions_is_unusable_input(tmp_path):
+    (tmp_path / "empty").mkdir()
+    result = CliRunner().invoke(main, ["grade", str(tmp_path / "empty"), "--out", str(tmp_path / "out")])
+    assert result.exit_code == 2 and "no submissions in" in result.output
+
+
 def test_the_time_of_the_last_commit_is_when_a_repository_was_handed_in(tmp_path):
     if subprocess.run(["git", "--version"], capture_output=True).returncode != 0:
         pytest.skip("git is not installed")

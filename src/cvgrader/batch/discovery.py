@@ -76,7 +76,7 @@ def discover(inputs: Sequence[Path]) -> list[Submission]:
     file); a folder of folders each holding answers.yaml is the repository layout (named by the
     folder); a file is one submission. Hidden entries are skipped. A link that points outside
     the folder it was found in is not followed: it becomes a submission with a problem. Raises
-    DiscoveryError when an input does not exist.
+    DiscoveryError when an input does not exist, or nothing is found.
     """
     found: list[Submission] = []
     for given in inputs:
@@ -86,6 +86,9 @@ def discover(inputs: Sequence[Path]) -> list[Submission]:
             found += _folder(given)
         else:
             raise DiscoveryError(f"{display_path(given)}: no such file or folder")
+    if not found:
+        raise DiscoveryError(f"no submissions in {', '.join(display_path(given) for given in inputs)}: give a folder "
+                             f"of answers files (*.yaml), a folder of folders each holding {ANSWERS_NAME}, or the files")
     return sorted(found, key=lambda submission: (submission.name, submission.source))
 
 
