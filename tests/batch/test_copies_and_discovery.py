@@ -122,3 +122,19 @@ def test_a_folder_of_files_and_a_list_of_files_find_the_same_submissions(generat
     assert [s.name for s in discover([generated])] == [s.name for s in discover(files)] == [f.stem for f in files]
     with pytest.raises(ValueError, match="no such file or folder"):
         discover([generated / "nobody.yaml"])
+
+
+def test_looking_up_an_answer_finds_a_handful_of_classmates_to_check_not_the_class():
+    import random
+
+    generator = random.Random(12)
+    settings, tolerance = AnswerSettings("vector"), Tolerance()
+    rights = [(sympy.Rational(generator.randint(-5000, 5000), 100), sympy.Rational(generator.randint(-5000, 5000), 100))
+              for _ in range(3000)]
+    for size in (30, 3000):
+        index = ClassIndex()
+        for number, right in enumerate(rights[:size]):
+            index.add(f"s{number}", "2k", "", points(right, settings))
+        copied = ranges(tuple(sympy.Float(float(v), 4) for v in rights[size - 1]), settings, tolerance)
+        found = index.candidates("2k", {"": copied})
+        assert f"s{size - 1}" in found and len(found) <= 10  # of 30 or of 3,000: a few cells looked up
