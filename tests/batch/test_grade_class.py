@@ -278,3 +278,10 @@ def test_each_students_results_are_what_submit_gives_them(submissions, variant_c
         assert from_batch == json.loads((tmp_path / "alone.json").read_text()), path.name
         compared += 1
     assert compared >= 5
+
+
+def test_progress_is_told_how_many_of_how_many_are_done(submissions, tmp_path):
+    seen = []
+    api.grade(submissions=[submissions], out=tmp_path / "out", workers=2, progress=lambda done, total: seen.append((done, total)))
+    assert seen[0] == (0, 12) and seen[-1] == (12, 12)
+    assert [done for done, _ in seen] == sorted(done for done, _ in seen)
