@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from .. import __version__, bankcache
+from ..answers import ANSWER_TYPES
 from ..answers_file import AnswersFile, AnswersFileError, read_answers
 from ..classresults import GradingStatus
 from ..course import Course, load_course
@@ -27,7 +28,7 @@ from ..writers import WRITERS, OutputOptions
 from . import copyindex
 from .discovery import Submission, file_hash, safe_id, submitted_time
 from .gradebook import StoredAttempt, now
-from .memo import ItemMemo
+from .memo import ItemMemo, remembering_reads
 
 GRADED, UNREADABLE, ERROR = (status.value for status in GradingStatus)  # as the gradebook stores them
 
@@ -92,7 +93,8 @@ class Grader:
         self.spec_hash = spec_hash(setup.exercises)
         self.inputs = inputs_hash(setup)
         self.assignment = setup.exercises.name
-        self.memo = ItemMemo()
+        self.answer_types = remembering_reads(ANSWER_TYPES)  # after the course's extensions registered theirs
+        self.memo = ItemMemo(answer_types=self.answer_types)
         for exercise in self.bank:
             solve(exercise)  # the printed keys, before any worker process is made from this one
 

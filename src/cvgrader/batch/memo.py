@@ -12,7 +12,9 @@ import json
 from collections import OrderedDict
 from typing import Any
 
+from ..answers import ANSWER_TYPES, AnswerType, Context
 from ..grading import grade_isolated
+from ..registry import Registry
 from ..results import ItemResult
 from ..variants import Variant
 
@@ -29,8 +31,9 @@ def canonical(raw: Any) -> str | None:
 class ItemMemo:
     """Item results by (exercise id, drawn numbers, raw answer), the least recently used dropped first."""
 
-    def __init__(self, size: int = 8192):
+    def __init__(self, size: int = 8192, answer_types: Registry[AnswerType] = ANSWER_TYPES):
         self.size = size
+        self.answer_types = answer_types
         self._results: OrderedDict[tuple[str, str, str], ItemResult] = OrderedDict()
         self.hits = self.misses = 0
 
@@ -40,7 +43,7 @@ class ItemMemo:
         drawn = canonical(variant.drawn) if variant.drawn else ""
         if text is None or drawn is None:
             self.misses += 1
-            return grade_isolated(variant.exercise, raw, variant.solution)
+            return grade_isolated(variant.exercise, raw, variant.solution, self.answer_types)
         key = (variant.exercise.id, drawn, text)
         found = self._results.get(key)
         if found is not None:
@@ -48,7 +51,46 @@ class ItemMemo:
             self._results.move_to_end(key)
             return found
         self.misses += 1
-        found = self._results[key] = grade_isolated(variant.exercise, raw, variant.solution)
+        found = self._results[key] = grade_isolated(variant.exercise, raw, variant.solution, self.answer_types)
         if len(self._results) > self.size:
             self._results.popitem(last=False)
         return found
+
+
+# Built-in answer types whose reading of a raw answer depends only on the spec (its symbols and
+# settings), never on a student's numbers: what they read is the same for every variant.
+READ_ALIKE = frozenset({"number", "vector", "matrix", "homogeneous", "direction", "expression", "dimensions", "choice"})
+_MISSING = object()
+
+
+def remembering_reads(registry: Registry[AnswerType], size: int = 16384) -> Registry[AnswerType]:
+    """`registry` with its READ_ALIKE built-in types remembering what they read, by (exercise id,
+    part, raw answer): with variants on, each student's items differ, but the class writes the same
+    answers, and a copy check reads one answer against many classmates' numbers."""
+    reads: OrderedDict[tuple[str, str | None, str, str], Any] = OrderedDict()
+    made: Registry[AnswerType] = Registry(registry.what)
+    for name, answer_type in registry.items():
+        built_in = type(answer_type).__module__.startswith("cvgrader.answers.")
+        made.add(name, _remembering(answer_type, reads, size) if name in READ_ALIKE and built_in else answer_type)
+    return made
+
+
+def _remembering(answer_type: AnswerType, reads: OrderedDict, size: int) -> AnswerType:
+    base = type(answer_type)
+
+    def read(self: AnswerType, raw: Any, context: Context) -> Any:
+        text = canonical(raw)
+        if text is None:
+            return base.read(self, raw, context)
+        key = (context.exercise.id, context.part, base.name, text)
+        found = reads.get(key, _MISSING)
+        if found is _MISSING:
+            found = reads[key] = base.read(self, raw, context)
+            if len(reads) > size:
+                reads.popitem(last=False)
+        return found
+
+    remembering = type(base.__name__, (base,), {"read": read, "__module__": __name__, "__doc__": base.__doc__})
+    twin = object.__new__(remembering)
+    twin.__dict__.update(getattr(answer_type, "__dict__", {}))
+    return twin

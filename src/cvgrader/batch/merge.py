@@ -10,7 +10,8 @@ from .classexport import write_if_changed
 from .gradebook import Gradebook, GradebookError
 from .grader import GRADED
 from .regrade import setup_for
-from .runner import REPORT, RESULTS, BatchSummary, _grader_for, check_copies, refresh, student_folder, summarise
+from .runner import (REPORT, RESULTS, BatchSummary, _grader_for, check_copies, refresh, remark, student_folder,
+                     summarise)
 
 GRADEBOOK = "gradebook.sqlite"
 _COPIED_META = ("assignment", "exercises", "config", "spec_hash", "policy")
@@ -43,8 +44,10 @@ def merge(*, shards: Sequence[Path], out: Path, db: Path | None = None, exercise
             if attempt.status != GRADED:
                 continue
             shard = sources.get((attempt.name, attempt.file_hash))
-            if attempt.id in marked or shard is None or not _copy_reports(shard, out, student):
+            if shard is None or not _copy_reports(shard, out, student):
                 refresh(book, grader, attempt, out)
+            elif attempt.id in marked:
+                remark(book, attempt, out)
         summary = summarise(book, grader, out, db, policy, len(book.attempts()), 0, notes)
     return summary
 

@@ -9,7 +9,7 @@ from pathlib import Path
 from ..course import find_config
 from .gradebook import Gradebook
 from .grader import GRADED, Grader, Setup
-from .runner import BatchSummary, _grader_for, check_copies, refresh, regraded, summarise
+from .runner import BatchSummary, _grader_for, check_copies, refresh, regraded, remark, summarise
 
 
 @dataclass(frozen=True, slots=True)
@@ -74,8 +74,10 @@ def regrade(*, db: Path, exercises: Path | None = None, config: Path | None = No
         marked = check_copies(book, grader, policy)
         for attempt in book.counted(policy).values():
             # A new best attempt, or new copy-check marks: its reports are written afresh.
-            if attempt.status == GRADED and (attempt.id in marked or attempt.id not in counted):
+            if attempt.status == GRADED and attempt.id not in counted:
                 refresh(book, grader, attempt, out)
+            elif attempt.status == GRADED and attempt.id in marked:
+                remark(book, attempt, out)
         summary = summarise(book, grader, out, db, policy, len(book.attempts()), 0)
     return RegradeResult(tuple(changes), len(graded), True, summary)
 

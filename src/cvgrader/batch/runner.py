@@ -153,11 +153,17 @@ def grade_class(*, submissions: Sequence[Path], out: Path, exercises: Path, db: 
             done += len(batch)
             if progress:
                 progress(done, len(todo))
-        changed = check_copies(book, grader, policy)
-        refreshed = [attempt for attempt in book.counted(policy).values() if attempt.status == GRADED and (
-            attempt.id in changed or not _has_reports(out, attempt.student))]
-        for attempt in refreshed:
-            refresh(book, grader, attempt, out)
+        marked = check_copies(book, grader, policy)
+        refreshed = []
+        for attempt in book.counted(policy).values():
+            if attempt.status != GRADED:
+                continue
+            if not _has_reports(out, attempt.student):
+                refresh(book, grader, attempt, out)
+                refreshed.append(attempt)
+            elif attempt.id in marked:
+                remark(book, attempt, out)
+                refreshed.append(attempt)
         # Nothing new: the class files stand as they are (a second run changes nothing, not even a file's time).
         unchanged = not todo and not refreshed and all(path.is_file() for path in class_files(out))
         summary = summarise(book, grader, out, db, policy, len(found), len(todo), notes, write=not unchanged)
@@ -228,6 +234,22 @@ def refresh(book: Gradebook, grader: Grader, attempt: Attempt, out: Path | None,
     return score
 
 
+def remark(book: Gradebook, attempt: Attempt, out: Path) -> None:
+    """Rewrite the copy checks' marks in a student's results.json: the report never shows them, and
+    the rest of the results stands, so the attempt is not graded again."""
+    path = out / attempt.student / RESULTS
+    data = json.loads(path.read_text(encoding="utf-8"))
+    marks = {exercise: json.loads(found) for exercise, found in
+             book.db.execute("SELECT exercise, matches FROM items WHERE attempt = ?", (attempt.id,))}
+    for index, item in enumerate(data.get("items", [])):
+        others = marks.get(item.get("id"), [])
+        kept = {key: value for key, value in item.items() if key not in ("matches_variant_of", "error")}
+        # In the order the JSON writer gives them: the marks, then a grader fault.
+        data["items"][index] = {**kept, **({"matches_variant_of": others} if others else {}),
+                                **({"error": item["error"]} if "error" in item else {})}
+    write_if_changed(path, json.dumps(data, indent=2, ensure_ascii=False, allow_nan=False) + "\n")
+
+
 # --- copy checks ------------------------------------------------------------------------------------
 
 def class_index(book: Gradebook, grader: Grader) -> copyindex.ClassIndex:
@@ -286,7 +308,7 @@ def check_copies(book: Gradebook, grader: Grader, policy: str) -> set[int]:
                 if candidates:
                     matched = tuple(sorted(other for other in candidates - {attempt.drawn_for}
                                            if right_for(variant_of(other, exercise).exercise, answer,
-                                                        variant_of(other, exercise).solution)))
+                                                        variant_of(other, exercise).solution, grader.answer_types)))
             if list(matched) != json.loads(old):
                 updates.append((json.dumps(list(matched)), attempt.id, exercise))
     if updates:
