@@ -20,21 +20,18 @@ from .gradebook import Attempt, Gradebook
 def class_results(book: Gradebook, bank: Sequence[Exercise], *, policy: str, assignment: str,
                   settings: dict[str, object] | None = None) -> ClassResults:
     """Each student's counted attempt under `policy`, sorted by student id. Graded submissions are
-    rebuilt from the stored rows, not regraded: statuses, scores, feedback, diagnoses and raw answers
+    rebuilt from the stored rows (students who wrote the same share the same objects), not regraded: statuses, scores, feedback, diagnoses and raw answers
     are there, and each answer as read as text (part.answer.text; its latex is that text too);
     the expected answers are not (part.expected is None)."""
-    specs = {exercise.id: exercise for exercise in bank}
     counted = book.counted(policy)
     numbers = _attempt_numbers(book)
-    wanted = {attempt.id for attempt in counted.values()}
-    items, parts = book.rows_by_attempt("items", wanted), book.rows_by_attempt("parts", wanted)
+    graded = _Rebuilt(book, bank, assignment).submissions({attempt.id: attempt for attempt in counted.values()
+                                                            if attempt.status == "graded"})
     records = []
     for student in sorted(counted):
         attempt = counted[student]
-        graded = stored_submission(book, attempt, specs, assignment, items.get(attempt.id, []),
-                                   parts.get(attempt.id, [])) if attempt.status == "graded" else None
         records.append(SubmissionRecord(
-            student=student, status=GradingStatus(attempt.status), graded=graded, source=attempt.source,
+            student=student, status=GradingStatus(attempt.status), graded=graded.get(attempt.id), source=attempt.source,
             reason=attempt.reason, submitted=attempt.submitted, late_days=attempt.late_days, penalty=attempt.penalty,
             attempt=numbers[attempt.id], id_warning=attempt.id_warning))
     return ClassResults(assignment, title(assignment), tuple(bank), tuple(records), dict(settings or {}))
@@ -58,33 +55,56 @@ def _attempt_numbers(book: Gradebook) -> dict[int, int]:
     return numbers
 
 
-def stored_submission(book: Gradebook, attempt: Attempt, specs: dict[str, Exercise], assignment: str,
-                      item_rows: Sequence[Any] | None = None, part_rows: Sequence[Any] | None = None) -> GradedSubmission:
-    """An attempt's graded submission as the gradebook holds it (see class_results); its rows are
-    read unless given."""
-    parts_of: dict[str, list[PartResult]] = {}
-    for row in part_rows if part_rows is not None else book.parts(attempt.id):
-        exercise = specs.get(row["exercise"])
-        if exercise is None:
-            continue  # an exercise since removed from the assignment
-        name = row["part"] or None
-        settings = exercise.answer_settings().get(name)
-        if settings is None:
-            continue
-        credit = row["score"] / row["max_score"] if row["max_score"] else 0.0
-        shown = None if row["answer"] is None else Shown(row["answer"], _as_stored)
-        parts_of.setdefault(row["exercise"], []).append(PartResult(
-            name, settings, json.loads(row["raw"]), shown, None,
-            Verdict(Status(row["status"]), credit, row["feedback"], row["diagnosis"]), row["score"], row["max_score"]))
-    items = []
-    for row in item_rows if item_rows is not None else book.items(attempt.id):
-        exercise = specs.get(row["exercise"])
-        if exercise is None:
-            continue
-        items.append(ItemResult(exercise, Status(row["status"]), row["score"], row["max_score"], row["feedback"],
-                                row["diagnosis"], tuple(parts_of.get(row["exercise"], ())),
-                                tuple(json.loads(row["matches"])), row["error"]))
-    return GradedSubmission(attempt.drawn_for, assignment, tuple(items), attempt.warnings)
+class _Rebuilt:
+    """Graded submissions rebuilt from the gradebook's rows, read a table at a time (not a query per
+    student), each distinct part and item made once: most of a class shares its answers, so a class
+    of ten thousand fits in memory."""
+
+    def __init__(self, book: Gradebook, bank: Sequence[Exercise], assignment: str):
+        self.book, self.assignment = book, assignment
+        self.specs = {exercise.id: exercise for exercise in bank}
+        self._parts: dict[tuple[Any, ...], PartResult] = {}
+        self._items: dict[tuple[Any, ...], ItemResult] = {}
+
+    def submissions(self, attempts: dict[int, Attempt]) -> dict[int, GradedSubmission]:
+        parts: dict[int, dict[str, list[PartResult]]] = {}
+        for row in self.book.db.execute("SELECT attempt, exercise, part, raw, answer, status, score, max_score, "
+                                        "feedback, diagnosis FROM parts ORDER BY attempt, rowid"):
+            if row[0] in attempts:
+                part = self._part(row[1:])
+                if part is not None:
+                    parts.setdefault(row[0], {}).setdefault(row[1], []).append(part)
+        items: dict[int, list[ItemResult]] = {}
+        for row in self.book.db.execute("SELECT attempt, exercise, status, score, max_score, feedback, diagnosis, "
+                                        "matches, error FROM items ORDER BY attempt, position"):
+            if row[0] in attempts and row[1] in self.specs:
+                mine = tuple(parts.get(row[0], {}).get(row[1], ()))
+                items.setdefault(row[0], []).append(self._item(row[1:], mine))
+        return {attempt_id: GradedSubmission(attempt.drawn_for, self.assignment, tuple(items.get(attempt_id, ())),
+                                             attempt.warnings) for attempt_id, attempt in attempts.items()}
+
+    def _part(self, row: tuple[Any, ...]) -> PartResult | None:
+        found = self._parts.get(row)
+        if found is None:
+            exercise_id, name, raw, answer, status, score, max_score, feedback, diagnosis = row
+            exercise = self.specs.get(exercise_id)
+            settings = exercise.answer_settings().get(name or None) if exercise is not None else None
+            if settings is None:
+                return None  # an exercise (or part) since removed from the assignment
+            credit = score / max_score if max_score else 0.0
+            shown = None if answer is None else Shown(answer, _as_stored)
+            found = self._parts[row] = PartResult(name or None, settings, json.loads(raw), shown, None,
+                                                  Verdict(Status(status), credit, feedback, diagnosis), score, max_score)
+        return found
+
+    def _item(self, row: tuple[Any, ...], parts: tuple[PartResult, ...]) -> ItemResult:
+        key = (*row, tuple(id(part) for part in parts))  # parts are made once each: their ids name them
+        found = self._items.get(key)
+        if found is None:
+            exercise_id, status, score, max_score, feedback, diagnosis, matches, error = row
+            found = self._items[key] = ItemResult(self.specs[exercise_id], Status(status), score, max_score, feedback,
+                                                  diagnosis, parts, tuple(json.loads(matches)), error)
+        return found
 
 
 def class_files(out: Path) -> list[Path]:

@@ -301,17 +301,6 @@ class Gradebook:
     def parts(self, attempt_id: int) -> list[sqlite3.Row]:
         return self._rows("SELECT * FROM parts WHERE attempt = ? ORDER BY rowid", attempt_id)
 
-    def rows_by_attempt(self, table: str, attempts: set[int]) -> dict[int, list[sqlite3.Row]]:
-        """The rows of `items` or `parts` of the given attempts, in their order, by attempt: one query
-        for a whole class."""
-        assert table in ("items", "parts")
-        order = "position" if table == "items" else "rowid"
-        found: dict[int, list[sqlite3.Row]] = {}
-        for row in self._rows(f"SELECT * FROM {table} ORDER BY attempt, {order}"):
-            if row["attempt"] in attempts:
-                found.setdefault(row["attempt"], []).append(row)
-        return found
-
     def reviews(self, attempt_id: int) -> dict[tuple[str, str], tuple[float, str]]:
         rows = self.db.execute("SELECT exercise, part, score, comment FROM reviews WHERE attempt = ?", (attempt_id,))
         return {(exercise, part): (score, comment) for exercise, part, score, comment in rows}

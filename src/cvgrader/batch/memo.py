@@ -31,7 +31,7 @@ def canonical(raw: Any) -> str | None:
 class ItemMemo:
     """Item results by (exercise id, drawn numbers, raw answer), the least recently used dropped first."""
 
-    def __init__(self, size: int = 8192, answer_types: Registry[AnswerType] = ANSWER_TYPES):
+    def __init__(self, size: int = 4096, answer_types: Registry[AnswerType] = ANSWER_TYPES):
         self.size = size
         self.answer_types = answer_types
         self._results: OrderedDict[tuple[str, str, str], ItemResult] = OrderedDict()

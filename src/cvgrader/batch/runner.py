@@ -7,6 +7,7 @@ import dataclasses
 import json
 import multiprocessing
 import sys
+import threading
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -66,10 +67,15 @@ def _grader_for(setup: Setup) -> Grader:
     return _GRADER
 
 
+# A Dask worker may run tasks in threads of one process: they share the grader's memory of the class.
+_GRADING = threading.Lock()
+
+
 def grade_chunk(setup: Setup, chunk: list[Submission]) -> list[Outcome]:
     """Grade a chunk of submissions in this process (a pool's worker, or a Dask worker)."""
-    grader = _grader_for(setup)
-    return [grader.grade(submission) for submission in chunk]
+    with _GRADING:
+        grader = _grader_for(setup)
+        return [grader.grade(submission) for submission in chunk]
 
 
 def _pool_chunk(arguments: tuple[Setup, list[Submission]]) -> list[Outcome]:

@@ -168,8 +168,8 @@ def entry_grid(part: PartResult) -> list[list[Cell]]:
              for col in range(cols) for index in [(row, col) if matrix else (col,)]] for row in range(rows)]
 
 
-_SECTIONS: dict[tuple[int, int, int], tuple[Any, Markup]] = {}
-_SECTIONS_MAX = 8192
+_SECTIONS: dict[tuple[int, int, int], tuple[Any, Environment, Markup]] = {}
+_SECTIONS_MAX = 4096
 
 
 @pass_context
@@ -178,12 +178,12 @@ def _remembered(context: Context, item: Any, macro: Callable[[Any], Markup]) -> 
     class's batch, students who wrote the same answer share one graded item, and one section."""
     key = (id(item), id(context.environment), id(context.get("answer_types")))
     found = _SECTIONS.get(key)
-    if found is not None and found[0] is item:
-        return found[1]
+    if found is not None and found[0] is item and found[1] is context.environment:
+        return found[2]
     if len(_SECTIONS) >= _SECTIONS_MAX:
         _SECTIONS.pop(next(iter(_SECTIONS)))
     made = Markup(macro(item))
-    _SECTIONS[key] = (item, made)
+    _SECTIONS[key] = (item, context.environment, made)
     return made
 
 
