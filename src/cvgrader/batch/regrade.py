@@ -8,7 +8,7 @@ from pathlib import Path
 
 from ..course import find_config
 from .gradebook import Gradebook
-from .grader import GRADED, Grader, Setup
+from .grader import GRADED, Setup
 from .runner import BatchSummary, _grader_for, check_copies, refresh, regraded, remark, summarise
 
 

@@ -4,12 +4,14 @@ store each submission in one transaction, check copies, and write every report a
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import json
 import multiprocessing
 import sys
 import threading
+from collections import deque
 from collections.abc import Callable, Iterable, Iterator, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -87,13 +89,30 @@ def _serial(grader: Grader, todo: Sequence[Submission]) -> Iterator[list[Outcome
         yield [grader.grade(submission)]
 
 
+def _windowed(submit: Callable[[list[Submission]], Any], result: Callable[[Any], list[Outcome]],
+              chunks: list[list[Submission]], window: int) -> Iterator[list[Outcome]]:
+    """Each chunk's outcomes, in order, with at most `window` chunks sent ahead: the parent stores
+    more slowly than the workers grade, and their reports would pile up in its memory."""
+    pending: deque[Any] = deque()
+    ahead = iter(chunks)
+    for chunk in itertools.islice(ahead, window):
+        pending.append(submit(chunk))
+    while pending:
+        done = result(pending.popleft())
+        chunk = next(ahead, None)
+        if chunk is not None:
+            pending.append(submit(chunk))
+        yield done
+
+
 def _pool(setup: Setup, todo: Sequence[Submission], workers: int) -> Iterator[list[Outcome]]:
     # Forked workers start with the parent's loaded bank and solved keys; elsewhere they load their own.
     method = "fork" if "fork" in multiprocessing.get_all_start_methods() and sys.platform != "darwin" else "spawn"
     size = max(1, min(32, len(todo) // (workers * 4) or 1))
     with multiprocessing.get_context(method).Pool(workers) as pool:
         # In order, so the gradebook's rows come out the same whatever the number of workers.
-        yield from pool.imap(_pool_chunk, [(setup, chunk) for chunk in chunked(todo, size)])
+        yield from _windowed(lambda chunk: pool.apply_async(_pool_chunk, ((setup, chunk),)),
+                             lambda pending: pending.get(), chunked(todo, size), 3 * workers)
 
 
 def _dask(setup: Setup, todo: Sequence[Submission], address: str) -> Iterator[list[Outcome]]:
@@ -102,10 +121,14 @@ def _dask(setup: Setup, todo: Sequence[Submission], address: str) -> Iterator[li
     with Client(address) as client:
         workers = max(1, len(client.scheduler_info().get("workers", {})))
         size = max(1, min(64, len(todo) // (workers * 4) or 1))
-        futures = client.map(grade_chunk, [setup] * len(chunked(todo, size)), chunked(todo, size), pure=False)
-        for future in futures:  # in order; the cluster works ahead on the rest meanwhile
-            yield future.result()
+
+        def collect(future: Any) -> list[Outcome]:
+            outcomes = future.result()
             future.release()
+            return outcomes
+
+        yield from _windowed(lambda chunk: client.submit(grade_chunk, setup, chunk, pure=False), collect,
+                             chunked(todo, size), 3 * workers)
 
 
 # --- the run ----------------------------------------------------------------------------------------
