@@ -279,10 +279,13 @@ def grade(submissions: tuple[Path, ...], out: Path, db: Path | None, workers: in
     Exit status: 0 once the class is graded (submissions that could not be read are listed), 2 for
     unusable input, 3 when cvgrader failed on some answer, 4 when another run holds the gradebook.
     """
-    from rich.progress import Progress  # lazy for start-up time: only a terminal's progress bar
+    from rich.console import Console  # lazy for start-up time: only a terminal's progress bar
+    from rich.progress import MofNCompleteColumn, Progress
 
     # Refreshed by hand, not by a thread of its own: worker processes are forked while it runs.
-    bar = None if quiet or not sys.stderr.isatty() else Progress(transient=True, auto_refresh=False)
+    bar = None if quiet or not sys.stderr.isatty() else Progress(
+        *Progress.get_default_columns(), MofNCompleteColumn(), console=Console(stderr=True), transient=True,
+        auto_refresh=False)
     task = bar.add_task("Grading", total=None) if bar is not None else None
 
     def progress(done: int, total: int) -> None:
