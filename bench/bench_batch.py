@@ -31,6 +31,7 @@ sys.path.insert(0, str(ROOT / "bench"))
 from make_class import make_class  # noqa: E402
 
 SECRET = "bench-batch-secret-0123456789"
+PARENT_PEAKS: list[float] = []  # the coordinating process's own peak, per run
 
 
 def run_once(submissions: Path, out: Path, workers: int, config: Path | None) -> tuple[float, float, float]:
@@ -42,14 +43,16 @@ def run_once(submissions: Path, out: Path, workers: int, config: Path | None) ->
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
     process = psutil.Popen(command, env=environment, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    peak = 0.0
+    peak = parent = 0.0
     while process.poll() is None:
         try:
             family = [process, *process.children(recursive=True)]
             peak = max(peak, sum(member.memory_info().rss for member in family) / 2**20)
+            parent = max(parent, process.memory_info().rss / 2**20)
         except psutil.Error:
             pass
         time.sleep(0.05)
+    PARENT_PEAKS.append(parent)
     wall = time.perf_counter() - start
     if process.returncode != 0:
         raise SystemExit(f"cvgrade grade failed: {process.stderr.read().decode()}")
@@ -91,7 +94,8 @@ def main() -> None:
         peak = max(result[2] for result in results)
         per_submission.append(wall / size)
         print(f"{size:>6} submissions: median {wall:6.1f} s wall over {len(results)} runs, {cpu:6.1f} s CPU, "
-              f"peak {peak:5.0f} MB, {1000 * wall / size:5.1f} ms per submission "
+              f"peak {peak:5.0f} MB (the parent alone {max(PARENT_PEAKS[-len(results):]):4.0f}; a sum of resident sets, "
+              f"which counts pages the forked workers share with it twice), {1000 * wall / size:5.1f} ms per submission "
               f"(load average now {os.getloadavg()[0]:.1f})")
     if len(per_submission) > 1:
         print("time per submission relative to the smallest class: "

@@ -52,7 +52,13 @@ def load_text(text: str) -> Located:
     located = Located(None)
     if node is None:
         return located
-    located.data = _convert(node, (), located.lines, [MAX_NODES])
+    try:
+        located.data = _convert(node, (), located.lines, [MAX_NODES])
+    finally:
+        # The constructor remembers every node it built, for YAML anchors within one document; kept
+        # across documents, that is every scalar of every file a class's batch reads.
+        _constructor.constructed_objects.clear()
+        _constructor.recursive_objects.clear()
     return located
 
 
