@@ -47,7 +47,13 @@ def cache(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
 
 
 def graded_right(bank: Path) -> bool:
-    """Whether the key's answers for the bank grade all correct, with the report written."""
+    """Whether the key's answers for the bank grade all correct, with the report written.
+
+    Each call starts like a new process: the report's template environment, which a class's batch
+    shares in memory, is built afresh, so its compiled code comes from the cache folder."""
+    from cvgrader.report import html as report_html
+
+    report_html._environment_for.cache_clear()
     report = bank.parent / "report.html"
     graded = api.submit(answers=bank.parent / "answers.yaml", exercises=bank, outputs={"html": report})
     return report.stat().st_size > 1000 and [item.status for item in graded.items] == [Status.CORRECT] * len(SPECS)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from datetime import date, datetime, time, timezone
 from pathlib import Path
 from typing import Any
 
@@ -12,7 +13,7 @@ from .yamlio import YamlError, load_file
 MAX_BYTES = 1_000_000  # a whole class's worth of answers is a few kB; more is a mistake or an attack
 MAX_VALUES = 50_000  # a full answer set holds a few hundred values; aliases count as copies
 MAX_ID_LENGTH = 200
-TOP_LEVEL = ("student", "assignment", "answers", "explanations")
+TOP_LEVEL = ("student", "assignment", "answers", "explanations", "submitted")
 
 
 class AnswersFileError(Exception):
@@ -31,6 +32,7 @@ class AnswersFile:
     assignment: str | None = None
     explanations: dict[str, str] = field(default_factory=dict)
     lines: dict[str, int] = field(default_factory=dict)  # exercise id -> line of its answer
+    submitted: datetime | None = None  # when the student handed it in, if the file says (with its time zone)
 
 
 def read_answers(path: Path) -> AnswersFile:
@@ -65,12 +67,14 @@ def read_answers(path: Path) -> AnswersFile:
     explanations = data.get("explanations") or {}
     if not isinstance(explanations, dict):
         raise AnswersFileError(file, located.line_of(("explanations",)), "'explanations' must be a mapping")
+    submitted = _submitted(data.get("submitted"), file, located.line_of(("submitted",)))
     return AnswersFile(
         path=path, student=student,
         answers={str(key): value for key, value in answers.items()},
         assignment=str(data["assignment"]) if data.get("assignment") is not None else None,
         explanations={str(key): str(value) for key, value in explanations.items()},
         lines={str(key): located.line_of(("answers", key)) or 0 for key in answers},
+        submitted=submitted,
     )
 
 
@@ -91,3 +95,20 @@ def _id_problem(student: object) -> str | None:
         what = "a line break" if bad in "\r\n\x85\u2028\u2029" else f"the character U+{ord(bad):04X}"
         return f"'student' holds {what}; write your id as one line of printable text"
     return None
+
+
+def _submitted(value: object, file: str, line: int | None) -> datetime | None:
+    """The `submitted:` time as an aware datetime; a date alone means its first moment, in UTC."""
+    if value is None:
+        return None
+    if isinstance(value, str):
+        try:
+            value = datetime.fromisoformat(value.strip())
+        except ValueError:
+            value = None
+    elif isinstance(value, date) and not isinstance(value, datetime):
+        value = datetime.combine(value, time(), timezone.utc)
+    if not isinstance(value, datetime) or value.tzinfo is None:
+        raise AnswersFileError(file, line, "'submitted' must be a date and time with its time zone, "
+                               "e.g. submitted: 2026-03-01T23:59:00+01:00")
+    return value

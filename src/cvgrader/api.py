@@ -7,7 +7,7 @@ import json
 import sys
 import tempfile
 import traceback
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -21,7 +21,7 @@ from .engine import solve
 from .extensions import ExtensionError, load_extensions
 from .grading import error_item, grade_submission
 from .model import Exercise
-from .paths import display_path
+from .paths import assignment_title, display_path
 from .results import GradedSubmission, ItemResult
 from .soundness import VariantCheck, check_spec
 from .spec import Problem, SpecError, load_exercise, load_exercises, schema_json
@@ -33,14 +33,18 @@ from .skeleton import SkeletonError, write_skeleton
 from .gradescope import GradescopeError
 
 if TYPE_CHECKING:
+    from .batch import BatchSummary
+    from .batch.regrade import RegradeResult
+    from .batch.review import ImportResult
     from .preview import SpecPreview
 
 __all__ = ["AnswersFileError", "CheckReport", "CourseConfigError", "ExtensionError", "GradescopeError", "KeyEntry",
            "NewSpec", "OutputError", "Sheet", "SkeletonError", "SpecError", "ValidationResult", "VariantCheck",
-           "answers_schema", "below", "check", "check_variants", "codequality_json", "exercise_sets", "graded_student",
-           "gradescope_build", "gradescope_run", "key", "load_assignment", "new_spec", "platform_failure",
-           "platform_outputs", "preview", "preview_pages", "schema", "sheet", "student_variants", "submit", "validate",
-           "write_outputs"]
+           "answers_schema", "below", "check", "check_variants", "codequality_json", "exercise_sets", "grade",
+           "graded_student", "gradescope_build", "gradescope_run", "key", "load_assignment", "merge", "new_spec",
+           "platform_failure", "platform_outputs", "preview", "preview_pages", "regrade", "review_export",
+           "review_import", "schema", "sheet", "student_variants", "submit", "validate", "write_outputs"]
+
 
 
 @dataclass(frozen=True, slots=True)
@@ -280,12 +284,6 @@ def _check_destinations(outputs: Mapping[str, Path | str], answers: Path, writer
             raise OutputError(f"{display_path(path)} is a symbolic link; cvgrader does not write through links")
         if name in OVERWRITE_CHECKED:
             check_overwrite(path, what="report", force=force)
-
-
-def assignment_title(name: str) -> str:
-    """An assignment as people name it: assignment-1 -> Assignment 1, lecture-12 -> Lecture 12."""
-    words = name.replace("_", " ").replace("-", " ").split()
-    return " ".join(word[:1].upper() + word[1:] for word in words) or name
 
 
 def student_variants(exercises: list[Exercise], *, student: str | None, course: Course) -> list[Variant]:
@@ -553,3 +551,60 @@ def gradescope_run(*, root: Path) -> dict[str, Any]:
     written = gradescope.failure_results(message, visibility=visibility)
     gradescope.write_results(results, written)
     return written
+
+
+# --- a whole class (cvgrader.batch) ---------------------------------------------------------------
+
+def grade(*, submissions: list[Path], out: Path, db: Path | None = None, workers: int = 1, policy: str = "best",
+          exercises: Path | None = None, config: Path | None = None, templates: Path | None = None,
+          shard: tuple[int, int] | None = None, dask: str | None = None,
+          progress: Callable[[int, int], None] | None = None) -> BatchSummary:
+    """Grade a class's submissions into a gradebook (default OUT/gradebook.sqlite), each student's
+    report.html and results.json under OUT/<id>/, and the class files (grades.csv, ...).
+
+    `workers` processes grade (the parent alone writes); `dask` names a Dask scheduler to send
+    chunks to instead; `shard` (i, N) grades the i-th of N shares. Returns the run's BatchSummary.
+    Raises DiscoveryError for a missing input, SpecError, CourseConfigError or ExtensionError for an
+    unusable bank or course, GradebookBusy when another run holds the gradebook, OutputError.
+    """
+    from .batch import grade_class  # lazy for start-up time: sqlite3 and multiprocessing
+
+    return grade_class(submissions=submissions, out=out, db=db, workers=workers, policy=policy,
+                       exercises=exercises if exercises is not None else paths.assignment_dir(), config=config,
+                       templates=templates, shard=shard, dask=dask, progress=progress)
+
+
+def regrade(*, db: Path, exercises: Path | None = None, config: Path | None = None, write: bool = False,
+            out: Path | None = None) -> RegradeResult:
+    """Grade every stored answer again; returns a RegradeResult (whose score changes, by how much).
+    Only with `write` are the results stored and the reports rewritten. Raises GradebookBusy,
+    GradebookError, FileNotFoundError, SpecError, CourseConfigError."""
+    from .batch.regrade import regrade as run  # lazy for start-up time: sqlite3 and multiprocessing
+
+    return run(db=db, exercises=exercises, config=config, write=write, out=out)
+
+
+def review_export(*, db: Path, out: Path) -> tuple[Path, Path, int]:
+    """Write the review CSV (and a readable .html beside it) of the items that need a person.
+    Returns both paths and the number of rows. Raises GradebookError, FileNotFoundError."""
+    from .batch.review import export  # lazy for start-up time: sqlite3
+
+    return export(db=db, out=out)
+
+
+def review_import(*, review: Path, db: Path, out: Path | None = None, exercises: Path | None = None,
+                  config: Path | None = None) -> ImportResult:
+    """Bring a filled-in review CSV back: returns an ImportResult; totals, reports and class files
+    follow. Raises ReviewError (every problem, nothing changed), GradebookBusy, GradebookError."""
+    from .batch.review import import_reviews  # lazy for start-up time: sqlite3
+
+    return import_reviews(review=review, db=db, out=out, exercises=exercises, config=config)
+
+
+def merge(*, shards: list[Path], out: Path, exercises: Path | None = None,
+          config: Path | None = None) -> BatchSummary:
+    """Combine shards' gradebooks and reports into OUT, check copies across them and write the class
+    files; returns a BatchSummary. Raises GradebookError, GradebookBusy, OutputError."""
+    from .batch.merge import merge as run  # lazy for start-up time: sqlite3 and multiprocessing
+
+    return run(shards=shards, out=out, exercises=exercises, config=config)

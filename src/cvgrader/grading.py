@@ -37,9 +37,7 @@ def grade_submission(exercises: Sequence[Exercise], answers: Mapping[str, Any], 
     that fails inside cvgrader gets status `error`. `timings`, when given, receives each
     exercise's grading time in seconds (for reports such as JUnit's; no verdict reads it).
     """
-    known = {exercise.id for exercise in exercises}
-    unknown = sorted(str(key) for key in answers if str(key) not in known)
-    warnings = [f"These answers are for exercises this assignment does not have: {', '.join(unknown)}"] if unknown else []
+    warnings = list(unknown_answers(exercises, answers))
     for exercise in exercises:
         raw = answers.get(exercise.id)
         if exercise.has_parts and isinstance(raw, Mapping):
@@ -53,6 +51,13 @@ def grade_submission(exercises: Sequence[Exercise], answers: Mapping[str, Any], 
         if timings is not None:
             timings[exercise.id] = time.perf_counter() - start
     return GradedSubmission(student, assignment, tuple(items), tuple(warnings))
+
+
+def unknown_answers(exercises: Sequence[Exercise], answers: Mapping[str, Any]) -> tuple[str, ...]:
+    """The warning for answers to exercises the assignment does not have, if there are any."""
+    known = {exercise.id for exercise in exercises}
+    unknown = sorted(str(key) for key in answers if str(key) not in known)
+    return (f"These answers are for exercises this assignment does not have: {', '.join(unknown)}",) if unknown else ()
 
 
 def grade_isolated(exercise: Exercise, raw: Any, solution: Solution | None,
@@ -155,6 +160,12 @@ def _resolve(exercise: Exercise, part: str | None, replaced: dict[str, Any]) -> 
     return part_of(exercise.kind.solve({**exercise.params, **replaced}), part)
 
 
+def item_result(exercise: Exercise, parts: tuple[PartResult, ...]) -> ItemResult:
+    """An exercise's result from its parts' (its status, score, feedback and diagnosis follow from
+    theirs): also how a person's score for a part, entered in review, reaches the item."""
+    return _item(exercise, parts)
+
+
 def _item(exercise: Exercise, parts: tuple[PartResult, ...]) -> ItemResult:
     score = sum(part.score for part in parts)
     statuses = {part.verdict.status for part in parts}
@@ -183,4 +194,5 @@ def _item(exercise: Exercise, parts: tuple[PartResult, ...]) -> ItemResult:
     return ItemResult(exercise, status, score, exercise.points, feedback, diagnosis, parts)
 
 
-__all__ = ["ERROR_FEEDBACK", "MISSING_FEEDBACK", "error_item", "grade_exercise", "grade_isolated", "grade_submission"]
+__all__ = ["ERROR_FEEDBACK", "MISSING_FEEDBACK", "error_item", "grade_exercise", "grade_isolated", "grade_submission",
+           "item_result", "unknown_answers"]

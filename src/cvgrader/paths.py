@@ -32,3 +32,9 @@ def display_path(path: Path) -> str:
     except ValueError:  # another drive on Windows
         return str(path)
     return relative if not relative.startswith("..") else str(path)
+
+
+def assignment_title(name: str) -> str:
+    """An assignment as people name it: assignment-1 -> Assignment 1, lecture-12 -> Lecture 12."""
+    words = name.replace("_", " ").replace("-", " ").split()
+    return " ".join(word[:1].upper() + word[1:] for word in words) or name

@@ -98,7 +98,7 @@ class ChoiceAnswer(AnswerType):
             if option_id is None:
                 offset = text.find(piece) if isinstance(raw, str) else None
                 return FormatFailure(f"You wrote '{piece[:40]}', which is not one of the options: "
-                                     f"{', '.join(option.id for option in settings.options)}.", text, offset,
+                                     f"{', '.join(sorted(option.id for option in settings.options))}.", text, offset,
                                      self._example(context))
             chosen.add(option_id)
         if settings.select == "one" and len(chosen) > 1:
@@ -107,9 +107,10 @@ class ChoiceAnswer(AnswerType):
         return frozenset(chosen)
 
     def _example(self, context: Context) -> str:
-        first = context.settings.options[0].id
+        # In id order, not the order shown: a student's order is drawn for them, the feedback is the same for all.
+        first, second = sorted(option.id for option in context.settings.options)[:2]
         return f"Write one option id, e.g. {first}." if context.settings.select == "one" else \
-            f"Write a list of option ids, e.g. [{first}, {context.settings.options[1].id}]."
+            f"Write a list of option ids, e.g. [{first}, {second}]."
 
     def match(self, answer: Any, target: Any, context: Context) -> Match:
         return Match(answer == target)

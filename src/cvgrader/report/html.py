@@ -4,12 +4,16 @@ from __future__ import annotations
 
 import marshal
 import pickle
+from collections.abc import Callable
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 from types import CodeType
+from typing import Any, TypeVar
 
-from jinja2 import ChoiceLoader, Environment, FileSystemBytecodeCache, FileSystemLoader, StrictUndefined
+from jinja2 import ChoiceLoader, Environment, FileSystemBytecodeCache, FileSystemLoader, StrictUndefined, pass_context
 from jinja2.bccache import Bucket, bc_magic
+from jinja2.runtime import Context
 from markupsafe import Markup
 
 from .. import cachedir, paths
@@ -52,6 +56,7 @@ def render_html(submission: GradedSubmission, *, templates: Path | None = None,
         return answer_type.display if answer_type is not None else "math"
 
     return _environment(templates).get_template(TEMPLATE).render(
+        answer_types=answer_types,
         submission=submission,
         items=submission.items,
         counts={status: sum(item.status is status for item in submission.items) for status in Status},
@@ -61,6 +66,13 @@ def render_html(submission: GradedSubmission, *, templates: Path | None = None,
 
 
 def _environment(templates: Path | None) -> Environment:
+    return _environment_for(templates, cachedir.cache_dir())
+
+
+# Building the environment (and loading the compiled template) costs as much as rendering a page:
+# a class's reports share one. Jinja2 still reloads a template whose file has changed.
+@lru_cache(maxsize=16)
+def _environment_for(templates: Path | None, _cache: Path | None) -> Environment:
     folders = ([templates] if templates is not None else []) + [paths.bundled("templates")]
     env = Environment(
         loader=ChoiceLoader([FileSystemLoader(folder) for folder in folders]),
@@ -70,9 +82,10 @@ def _environment(templates: Path | None) -> Environment:
         trim_blocks=True,
         lstrip_blocks=True,
     )
-    env.filters.update(markdown=markdown, math=math, mathtext=mathtext, points=points, prompt=render_prompt,
+    env.filters.update(markdown=markdown, math=math, mathtext=mathtext, points=points, prompt=_prompt,
                        fill=render_label)
-    env.globals.update(status_label=status_label, status_icon=status_icon, chosen=chosen, entry_grid=entry_grid)
+    env.globals.update(status_label=status_label, status_icon=status_icon, chosen=chosen, entry_grid=_entry_grid,
+                       remembered=_remembered)
     return env
 
 
@@ -124,6 +137,28 @@ def math(shown: Shown, display: bool = False) -> Markup:
     return Markup(latex_to_mathml(shown.latex, display=display))
 
 
+T = TypeVar("T")
+
+
+def _by_identity(function: Callable[[T], Any], size: int = 4096) -> Callable[[T], Any]:
+    """`function` remembered per argument object: exercises and parts are frozen, and in a class's
+    batch the same ones (a spec, a common answer's graded part) come back for report after report.
+    An entry holds its argument, so an id is not reused while the entry lives."""
+    made: dict[int, tuple[T, Any]] = {}
+
+    def remembered(argument: T) -> Any:
+        found = made.get(id(argument))
+        if found is not None and found[0] is argument:
+            return found[1]
+        if len(made) >= size:
+            made.pop(next(iter(made)))
+        result = function(argument)
+        made[id(argument)] = (argument, result)
+        return result
+
+    return remembered
+
+
 def status_label(status: Status) -> str:
     """The words a report shows for a status."""
     return STATUS_LABELS[status][0]
@@ -164,3 +199,25 @@ def entry_grid(part: PartResult) -> list[list[Cell]]:
     return [[Cell(value(index), marks.get(index))
              for col in range(cols) for index in [(row, col) if matrix else (col,)]] for row in range(rows)]
 
+
+_SECTIONS: dict[tuple[int, int, int], tuple[Any, Environment, Markup]] = {}
+_SECTIONS_MAX = 4096
+
+
+@pass_context
+def _remembered(context: Context, item: Any, macro: Callable[[Any], Markup]) -> Markup:
+    """The macro's markup for `item`, made once per item, environment and answer-type registry: in a
+    class's batch, students who wrote the same answer share one graded item, and one section."""
+    key = (id(item), id(context.environment), id(context.get("answer_types")))
+    found = _SECTIONS.get(key)
+    if found is not None and found[0] is item and found[1] is context.environment:
+        return found[2]
+    if len(_SECTIONS) >= _SECTIONS_MAX:
+        _SECTIONS.pop(next(iter(_SECTIONS)))
+    made = Markup(macro(item))
+    _SECTIONS[key] = (item, context.environment, made)
+    return made
+
+
+_prompt = _by_identity(render_prompt)
+_entry_grid = _by_identity(entry_grid)
