@@ -69,3 +69,23 @@ def test_a_folder_with_no_specs_fails_the_gate(tmp_path: Path, command: str) -> 
     (tmp_path / "empty-subfolder").mkdir()
     result = CliRunner().invoke(main, [command, str(tmp_path)])
     assert result.exit_code == 1 and "no exercise files" in result.stderr
+
+
+@pytest.mark.parametrize("prompt, words", [
+    ("Find it. <script>alert(1)</script>", "raw HTML (<script"),
+    ("Find it. <img src=x onerror=alert(1)>", "raw HTML (<img"),
+    ("Find {{ ''.__class__.__mro__ }} now.", "is not a placeholder"),
+    ("Find {% for x in y %}{% endfor %} now.", "is not a placeholder"),
+])
+def test_markup_or_template_syntax_in_a_prompt_is_refused(tmp_path: Path, prompt: str, words: str) -> None:
+    (tmp_path / "2d.yaml").write_text(BASE.replace("prompt: Rotate ${{point}}$ by ${{angle}}°$ about ${{centre}}$.",
+                                                   f"prompt: {prompt!r}"), encoding="utf-8")
+    result = CliRunner().invoke(main, ["validate", str(tmp_path)])
+    assert result.exit_code == 1 and words in result.stderr and "2d.yaml:6: prompt" in result.stderr, result.output
+
+
+def test_a_mistake_formula_that_is_code_is_refused(tmp_path: Path) -> None:
+    (tmp_path / "2d.yaml").write_text(BASE + "mistakes:\n  - {name: m, formula: [\"__import__('os')\", 1], "
+                                             "feedback: x}\n", encoding="utf-8")
+    result = CliRunner().invoke(main, ["validate", str(tmp_path)])
+    assert result.exit_code == 1 and "2d.yaml:10: mistakes" in result.stderr and "Traceback" not in result.output

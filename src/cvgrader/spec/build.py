@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Collection, Mapping
 from dataclasses import replace
 from pathlib import Path
@@ -90,11 +91,15 @@ def build_exercise(data: dict[str, Any], path: Path, kind: Kind, problems: Colle
         seen_names.add(mistake.name)
     texts = [(("prompt",), data.get("prompt") if ("prompt",) not in skip else None)]
     texts += [(("answer", "parts", part, "label"), settings.label) for part, settings in parts.items() if settings.label]
+    texts += [(("mistakes", index, "feedback"), raw.get("feedback")) for index, raw in enumerate(data.get("mistakes") or [])
+              if isinstance(raw, dict)]
     for where, text in texts:
         for name in placeholders(text) if isinstance(text, str) else ():
             if kind.param(name) is None:
                 known = [param.name for param in kind.params]
                 problems.add(where, f"{{{{{name}}}}} names no parameter of the {kind.name} kind{did_you_mean(name, known)}")
+        for message in _markup_problems(text) if isinstance(text, str) else ():
+            problems.add(where, message)
     detectors = data.get("detectors", {}) if ("detectors",) not in skip else {}
     if answer_ok:
         _check_detectors(detectors, single, parts, answer_types, problems)
@@ -125,6 +130,26 @@ def build_exercise(data: dict[str, Any], path: Path, kind: Kind, problems: Colle
 def _points(data: Mapping[str, Any], skip: Collection[tuple]) -> float:
     # A spec whose points the schema refused is still built, to find its other problems; it never loads.
     return float(data["points"]) if ("points",) not in skip and "points" in data else 1.0
+
+
+# Prompts and feedback are Markdown with $…$ math, shown as text: markup in them would be escaped
+# and shown to students as tags, so it is refused where an instructor can fix it.
+_HTML_TAG = re.compile(r"<\s*/?\s*(script|style|iframe|img|a|div|span|p|br|svg|object|embed|link|meta|form|input|"
+                       r"button|table|html|body|head|base|textarea|video|audio|source|details|template)\b", re.I)
+_BRACES = re.compile(r"\{\{(.*?)\}\}|\{%.*?%\}", re.S)
+
+
+def _markup_problems(text: str) -> list[str]:
+    found = []
+    if (tag := _HTML_TAG.search(text)) is not None:
+        found.append(f"raw HTML ({tag.group(0).strip()}…) is not allowed: prompts and feedback are Markdown with $…$ "
+                     "math, shown as text")
+    for match in _BRACES.finditer(text):
+        inner = (match.group(1) or "").strip()
+        if not inner.isidentifier():
+            found.append(f"{match.group(0)[:40]!r} is not a placeholder: only {{{{name}}}} of a parameter is "
+                         "filled in; write other braces inside $…$ math or escape them")
+    return found
 
 
 def _check_detectors(detectors: Mapping[str, Any], single: AnswerSettings | None, parts: Mapping[str, AnswerSettings],
