@@ -13,11 +13,11 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from .answers import ANSWER_TYPES, AnswerType, Context
-from .answers.base import invalid, read_and_match
+from .answers.base import invalid, read_and_match, undecided_verdict
 from .answers.forms import FORMS
 from .engine import Solution, part_of, solve
 from .model import Exercise, LiteralAnswer, Reveal
-from .parsing import FormatFailure
+from .parsing import FormatFailure, describe_raw
 from .registry import Registry
 from .results import GradedSubmission, ItemResult, PartResult, Status, Verdict
 
@@ -82,7 +82,7 @@ def grade_exercise(exercise: Exercise, raw: Any, solution: Solution,
     settings = exercise.answer_settings()
     points_each = exercise.points / len(settings) if settings else exercise.points
     if exercise.has_parts and raw is not None and not isinstance(raw, Mapping):
-        failure = FormatFailure(f"This question has parts ({', '.join(settings)}); answer each by name.", str(raw)[:200],
+        failure = FormatFailure(f"This question has parts ({', '.join(settings)}); answer each by name.", describe_raw(raw),
                                 None, "Write e.g. {" + ", ".join(f"{name}: ..." for name in settings) + "}.")
         return _item(exercise, tuple(PartResult(name, part_settings, raw, None, None, invalid(failure), 0.0, points_each)
                                      for name, part_settings in settings.items()))
@@ -129,6 +129,9 @@ def _grade_part(exercise: Exercise, name: str | None, raw: Any, solution: Soluti
         return PartResult(name, settings, raw, None, shown_expected, invalid(reading.failure), 0.0, points)
     if name is not None:
         read_answers[name] = reading.value
+    if reading.undecided is not None:
+        return PartResult(name, settings, raw, answer_type.show(reading.value, context), shown_expected,
+                          undecided_verdict(reading.undecided), 0.0, points)
     verdict = answer_type.grade(reading.value, context, reading.match)
     if verdict.status is Status.CORRECT:
         verdict = _in_form(verdict, raw, reading.value, context)
@@ -161,8 +164,8 @@ def _item(exercise: Exercise, parts: tuple[PartResult, ...]) -> ItemResult:
         status = Status.MISSING
     elif Status.MANUAL in statuses and statuses <= {Status.MANUAL, Status.CORRECT}:
         status = Status.MANUAL
-    elif Status.UNDECIDED in statuses and statuses <= {Status.UNDECIDED, Status.CORRECT, Status.MANUAL}:
-        status = Status.UNDECIDED
+    elif Status.UNDECIDED in statuses:
+        status = Status.UNDECIDED  # a person has to look before the item's score means anything
     elif score > 0:
         status = Status.PARTIAL
     elif statuses <= {Status.INVALID, Status.MISSING}:

@@ -11,6 +11,7 @@ from ..model import AnswerSettings, Exercise, LiteralAnswer, Mistake, Tolerance
 from ..parsing import FormatFailure
 from ..registry import Registry
 from ..results import EntryVerdict, Shown, Status, Verdict
+from .bounds import UNDECIDED_FEEDBACK, Undecided
 
 
 @dataclass(frozen=True, slots=True)
@@ -62,6 +63,7 @@ class Reading:
     value: Any = None
     failure: FormatFailure | None = None
     match: Match | None = None
+    undecided: Undecided | None = None  # the comparison could not be decided within its bounds
 
     @property
     def equal(self) -> bool:
@@ -139,7 +141,17 @@ class AnswerType:
         return "Your answer does not match the expected one."
 
     def grade(self, answer: Any, context: Context, match: Match | None = None) -> Verdict:
-        """Right, one of the spec's mistakes, one of the generic mistakes, or wrong."""
+        """Right, one of the spec's mistakes, one of the generic mistakes, wrong, or undecided.
+
+        Undecided when a comparison could not be decided within its bounds (a comparator raised
+        Undecided), whether for the right answer or for a mistake that could earn credit.
+        """
+        try:
+            return self.graded(answer, context, match)
+        except Undecided as undecided:
+            return undecided_verdict(undecided)
+
+    def graded(self, answer: Any, context: Context, match: Match | None = None) -> Verdict:
         match = match if match is not None else self.match(answer, context.expected, context)
         if match.equal:
             return Verdict(Status.CORRECT, 1.0, RIGHT, entries=match.entries)
@@ -151,7 +163,10 @@ class AnswerType:
 
     def diagnose(self, answer: Any, context: Context) -> Diagnosis | None:
         for mistake, value in context.mistakes:
-            if read_and_match(self, answer, value, context).equal:
+            reading = read_and_match(self, answer, value, context)
+            if reading.undecided is not None and mistake.credit > 0:
+                raise reading.undecided  # it might be this mistake, which earns credit: a person decides
+            if reading.equal:
                 return Diagnosis(mistake.name, mistake.feedback, mistake.credit)
         found = next((found for found in self.detectors(answer, context) if applies(found.name, context)), None)
         if found is not None and found.name in context.exercise.detectors:
@@ -199,7 +214,8 @@ def read_and_match(answer_type: AnswerType, answer: Any, target: Any, context: C
 
     Either side is an exact value (a key, a mistake, an answer already read) or a LiteralAnswer:
     text as a student writes it, read by the type's reader. Returns a Reading whose failure says
-    why a LiteralAnswer could not be read (a failed target reads as no match). Raises ShapeError
+    why a LiteralAnswer could not be read (a failed target reads as no match), and whose
+    `undecided` says the comparison could not be decided within its bounds. Raises ShapeError
     for an exact value of the wrong shape, which a loaded spec never holds.
     """
     value = _resolve(answer_type, answer, context)
@@ -208,7 +224,10 @@ def read_and_match(answer_type: AnswerType, answer: Any, target: Any, context: C
     target_value = _resolve(answer_type, target, context)
     if isinstance(target_value, FormatFailure):
         return Reading(value, match=Match(False))
-    return Reading(value, match=answer_type.match(value, target_value, context))
+    try:
+        return Reading(value, match=answer_type.match(value, target_value, context))
+    except Undecided as undecided:
+        return Reading(value, undecided=undecided)
 
 
 def _resolve(answer_type: AnswerType, value: Any, context: Context) -> Any:
@@ -265,6 +284,11 @@ GENERIC: dict[str, Detector] = {detector.name: detector for detector in (
 )}
 
 
+def undecided_verdict(undecided: Undecided) -> Verdict:
+    """The verdict on an answer that a person has to check, saying why in the student's words."""
+    return Verdict(Status.UNDECIDED, 0.0, f"{UNDECIDED_FEEDBACK} (Why: {undecided.reason}.)")
+
+
 def invalid(failure: FormatFailure) -> Verdict:
     """The verdict of an unreadable answer: no points, the reader's message and an example of the form."""
     feedback = failure.message + (f" {failure.example}" if failure.example else "")
@@ -272,4 +296,4 @@ def invalid(failure: FormatFailure) -> Verdict:
 
 
 __all__ = ["ANSWER_TYPES", "AnswerType", "Context", "Diagnosis", "GENERIC", "Match", "RIGHT", "Reading", "ShapeError",
-           "answer_type", "applies", "invalid", "read_and_match"]
+           "Undecided", "answer_type", "applies", "invalid", "read_and_match", "undecided_verdict"]

@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Collection
 from typing import Any
 
+from ..results import Status, Verdict
 from .base import AnswerType, Context, Match, answer_type
 from ..model import AnswerSettings
 from ..results import Status, Verdict
@@ -30,7 +31,7 @@ class _UpToScale(AnswerType):
         expected = context.expected
         if len(answer) != len(expected):
             return f"Your {self.what} has {len(answer)} entries; {len(expected)} are expected."
-        if all(same(entry, 0 * entry, context.tolerance) for entry in answer):
+        if all(entry == 0 for entry in answer):  # exactly: a tiny multiple is still a multiple
             return f"The zero vector is not a {self.what}: at least one entry must be nonzero."
         return f"Your {self.what} is not a multiple of the expected one: the ratios of its entries differ."
 
@@ -49,8 +50,8 @@ class HomogeneousAnswer(_UpToScale):
         if settings.distinct_from is not None and settings.distinct_from not in parts:
             yield ("distinct_from",), f"no part named {settings.distinct_from!r}"
 
-    def grade(self, answer: Any, context: Context, match: Match | None = None):
-        verdict = super().grade(answer, context, match)
+    def graded(self, answer: Any, context: Context, match: Match | None = None) -> Verdict:
+        verdict = super().graded(answer, context, match)
         other = context.sibling(context.settings.distinct_from) if context.settings.distinct_from and context.sibling else None
         if verdict.credit == 1 and isinstance(other, tuple) and len(other) == len(answer) \
                 and all(same(a, b, context.tolerance) for a, b in zip(answer, other)):

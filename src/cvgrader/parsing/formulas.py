@@ -11,10 +11,11 @@ from typing import Any
 import sympy
 
 from ..transforms import rotation, scaling, translation
+from .evaluate import MAX_TRIG_ARGUMENT
 from .expression import CONSTANTS, FUNCTIONS, NO_SYMBOLS, check_defined
 from .failure import FormatFailure, Refused
 from .limits import Limits
-from .parser import NameKind, Operand, parse
+from .parser import NameRole, Operand, parse
 from .products import MatrixAlgebra, degrees_argument
 
 # A spec's formula is longer than a student's answer (a DLT system is an 8×9 matrix written out),
@@ -133,11 +134,11 @@ class FormulaAlgebra(MatrixAlgebra):
         self.heavy = False
 
     # -- names ---------------------------------------------------------------------------
-    def kind(self, name: str) -> NameKind | None:
+    def role(self, name: str) -> NameRole | None:
         if name in self.matrices or name in self.symbols or name in CONSTANTS:
-            return NameKind.VALUE
+            return NameRole.VALUE
         if name in self.functions or name in _ARITY or name in _INVERSE_TRIG or name in FUNCTION_NAMES:
-            return NameKind.FUNCTION
+            return NameRole.FUNCTION
         return None
 
     def name(self, name: str) -> object:
@@ -169,12 +170,30 @@ class FormulaAlgebra(MatrixAlgebra):
         return value
 
     def binary(self, op: str, left: Operand, right: Operand, op_offset: int) -> object:
-        return self.settle(super().binary(op, left, right, op_offset), op_offset)
+        a, b = left.value, right.value
+        if not is_matrix(a) and not is_matrix(b):
+            return self.settle(super().binary(op, left, right, op_offset), op_offset)
+        # Matrices here are always explicit: a formula's value is computed, never held for later.
+        if op in "+-":
+            if not (is_matrix(a) and is_matrix(b)) or a.shape != b.shape:
+                return super().binary(op, left, right, op_offset)  # raises, saying why
+            return self.settle(a + b if op == "+" else a - b, op_offset)
+        if op == "/":
+            if is_matrix(b) or self.is_zero(b, right):
+                return super().binary(op, left, right, op_offset)  # raises, saying why
+            return self.settle(a / b, op_offset)
+        if is_matrix(a) and is_matrix(b) and a.cols != b.rows:
+            return super().binary(op, left, right, op_offset)  # raises, saying why
+        return self.settle(sympy.ImmutableMatrix(a * b), op_offset)
 
     def negate(self, operand: Operand) -> object:
+        if is_matrix(operand.value):
+            return self.settle(-operand.value, operand.start)
         return self.settle(super().negate(operand), operand.start)
 
     def transpose(self, operand: Operand) -> object:
+        if is_matrix(operand.value):
+            return self.settle(operand.value.T, operand.start)
         return self.settle(super().transpose(operand), operand.start)
 
     def power(self, base: Operand, exponent: Operand) -> object:
@@ -216,7 +235,11 @@ class FormulaAlgebra(MatrixAlgebra):
             return self.settle(getattr(self, f"_{name}")(args, start), start)
         if name in _TRIG:
             argument = self.scalar(self.one(args, spelling, start), f"take {spelling} of")
-            return _TRIG[name](_degrees_to_radians(argument))
+            if argument.is_number and abs(self.settled(argument, args[0])) > MAX_TRIG_ARGUMENT:
+                # Trigonometry of larger arguments needs working precision that grows with them.
+                raise self.fail(f"The angle {self.quote(args[0])} is too large: keep it between "
+                                f"-{MAX_TRIG_ARGUMENT:,} and {MAX_TRIG_ARGUMENT:,} degrees.", args[0].start)
+            return self.checked(_TRIG[name](_degrees_to_radians(argument)), start, end)
         if name in _INVERSE_TRIG:
             argument = self.scalar(self.one(args, spelling, start), f"take {spelling} of")
             return _INVERSE_TRIG[name](argument) * 180 / sympy.pi
