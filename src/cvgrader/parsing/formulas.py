@@ -16,6 +16,7 @@ from .expression import CONSTANTS, FUNCTIONS, NO_SYMBOLS, check_defined
 from .failure import FormatFailure, Refused
 from .limits import Limits
 from .parser import NameRole, Operand, parse
+from .held import Held
 from .products import MatrixAlgebra, degrees_argument
 
 # A spec's formula is longer than a student's answer (a DLT system is an 8×9 matrix written out),
@@ -121,6 +122,28 @@ def is_matrix(value: object) -> bool:
     return isinstance(value, sympy.MatrixBase)
 
 
+def _exact(node: Held) -> sympy.ImmutableMatrix:
+    """A held matrix expression multiplied out exactly. The student parser holds products it
+    cannot multiply out cheaply; a spec's formula is the instructor's, its matrices are small
+    (MAX_ENTRIES), and its key must be exact, so here the product is carried out."""
+    args = [_exact(arg) if isinstance(arg, Held) else arg for arg in node.args]
+    explicit = [sympy.ImmutableMatrix(arg.as_explicit()) if getattr(arg, "is_Matrix", False)
+                and not isinstance(arg, sympy.ImmutableMatrix) else arg for arg in args]
+    if node.op == "mul":
+        return sympy.ImmutableMatrix(explicit[0] * explicit[1])
+    if node.op == "add":
+        return sympy.ImmutableMatrix(explicit[0] + explicit[1])
+    if node.op == "pow":
+        return sympy.ImmutableMatrix(explicit[0] ** int(explicit[1]))
+    if node.op == "inverse":
+        return sympy.ImmutableMatrix(explicit[0].inv())
+    if node.op == "transpose":
+        return sympy.ImmutableMatrix(explicit[0].T)
+    if node.op == "scale":
+        return sympy.ImmutableMatrix(explicit[0] * explicit[1])
+    raise ValueError(f"unknown held operation {node.op!r}")
+
+
 class FormulaAlgebra(MatrixAlgebra):
     """MatrixAlgebra over concrete values: a spec's parameters and steps, and the functions above."""
 
@@ -159,6 +182,8 @@ class FormulaAlgebra(MatrixAlgebra):
     # -- values --------------------------------------------------------------------------
     def settle(self, value: object, where: int | None) -> object:
         """A 1×1 result is a number; a matrix may not outgrow MAX_ENTRIES."""
+        if isinstance(value, Held):
+            value = _exact(value)
         if is_matrix(value):
             if value.shape == (1, 1):
                 return value[0, 0]
@@ -170,30 +195,12 @@ class FormulaAlgebra(MatrixAlgebra):
         return value
 
     def binary(self, op: str, left: Operand, right: Operand, op_offset: int) -> object:
-        a, b = left.value, right.value
-        if not is_matrix(a) and not is_matrix(b):
-            return self.settle(super().binary(op, left, right, op_offset), op_offset)
-        # Matrices here are always explicit: a formula's value is computed, never held for later.
-        if op in "+-":
-            if not (is_matrix(a) and is_matrix(b)) or a.shape != b.shape:
-                return super().binary(op, left, right, op_offset)  # raises, saying why
-            return self.settle(a + b if op == "+" else a - b, op_offset)
-        if op == "/":
-            if is_matrix(b) or self.is_zero(b, right):
-                return super().binary(op, left, right, op_offset)  # raises, saying why
-            return self.settle(a / b, op_offset)
-        if is_matrix(a) and is_matrix(b) and a.cols != b.rows:
-            return super().binary(op, left, right, op_offset)  # raises, saying why
-        return self.settle(sympy.ImmutableMatrix(a * b), op_offset)
+        return self.settle(super().binary(op, left, right, op_offset), op_offset)
 
     def negate(self, operand: Operand) -> object:
-        if is_matrix(operand.value):
-            return self.settle(-operand.value, operand.start)
         return self.settle(super().negate(operand), operand.start)
 
     def transpose(self, operand: Operand) -> object:
-        if is_matrix(operand.value):
-            return self.settle(operand.value.T, operand.start)
         return self.settle(super().transpose(operand), operand.start)
 
     def power(self, base: Operand, exponent: Operand) -> object:
