@@ -146,3 +146,9 @@ def test_every_documented_function_is_callable():
         failure = evaluate(f"{name}()", VALUES)
         # empty brackets are refused by the grammar, not as an unknown name: each name is known
         assert isinstance(failure, FormatFailure) and "empty brackets" in failure.message, name
+
+
+def test_a_huge_angle_is_refused_before_its_trigonometry_is_worked_out():
+    failure = evaluate("sin(10^7)", VALUES)
+    assert isinstance(failure, FormatFailure) and "is too large: keep it between -1,000,000 and 1,000,000" in failure.message
+    assert value("cos(360 * 1000)") == 1

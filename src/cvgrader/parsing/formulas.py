@@ -11,6 +11,7 @@ from typing import Any
 import sympy
 
 from ..transforms import rotation, scaling, translation
+from .evaluate import MAX_TRIG_ARGUMENT
 from .expression import CONSTANTS, FUNCTIONS, NO_SYMBOLS, check_defined
 from .failure import FormatFailure, Refused
 from .limits import Limits
@@ -241,7 +242,11 @@ class FormulaAlgebra(MatrixAlgebra):
             return self.settle(getattr(self, f"_{name}")(args, start), start)
         if name in _TRIG:
             argument = self.scalar(self.one(args, spelling, start), f"take {spelling} of")
-            return _TRIG[name](_degrees_to_radians(argument))
+            if argument.is_number and abs(self.settled(argument, args[0])) > MAX_TRIG_ARGUMENT:
+                # Trigonometry of larger arguments needs working precision that grows with them.
+                raise self.fail(f"The angle {self.quote(args[0])} is too large: keep it between "
+                                f"-{MAX_TRIG_ARGUMENT:,} and {MAX_TRIG_ARGUMENT:,} degrees.", args[0].start)
+            return self.checked(_TRIG[name](_degrees_to_radians(argument)), start, end)
         if name in _INVERSE_TRIG:
             argument = self.scalar(self.one(args, spelling, start), f"take {spelling} of")
             return _INVERSE_TRIG[name](argument) * 180 / sympy.pi
