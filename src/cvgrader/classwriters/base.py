@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import sys
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -11,7 +10,7 @@ from typing import Any, TextIO
 from ..answers import ANSWER_TYPES, AnswerType
 from ..classresults import ClassResults
 from ..registry import Registry
-from ..writers.base import STDOUT, OutputError, atomic_text
+from ..writers.base import STDOUT, OutputError, write_text
 
 Destination = Path | str
 Notes = tuple[str, ...]  # what the instructor should know about a written file: students left out, and why
@@ -51,15 +50,10 @@ class ClassWriter:
         destination, OSError when the file cannot be written.
         """
         options = options or ClassOutputOptions()
-        if str(destination) == STDOUT:
-            notes = self.write(results, sys.stdout, options)
-            sys.stdout.flush()
-            return notes
         path = Path(destination)
-        if path.is_dir() and not path.is_symlink():
-            path = path / self.filename
-        with atomic_text(path) as stream:
-            return self.write(results, stream, options)
+        if str(destination) != STDOUT and path.is_dir() and not path.is_symlink():
+            destination = path / self.filename
+        return write_text(destination, lambda stream: self.write(results, stream, options))
 
 
 CLASS_WRITERS: Registry[ClassWriter] = Registry("class output")

@@ -4,6 +4,6 @@ A new output format is a new writer, registered under its name, not a new keywor
 """
 
 from . import github, gradescope, html, json, junit, terminal  # noqa: F401
-from .base import STDOUT, WRITERS, OutputError, OutputOptions, Writer, atomic_text, writer
+from .base import STDOUT, WRITERS, OutputError, OutputOptions, Writer, atomic_text, write_text, writer
 
-__all__ = ["STDOUT", "WRITERS", "OutputError", "OutputOptions", "Writer", "atomic_text", "writer"]
+__all__ = ["STDOUT", "WRITERS", "OutputError", "OutputOptions", "Writer", "atomic_text", "write_text", "writer"]

@@ -9,11 +9,13 @@ from collections.abc import Callable, Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, TextIO
+from typing import Any, TextIO, TypeVar
 
 from ..answers import ANSWER_TYPES, AnswerType
 from ..registry import Registry
 from ..results import GradedSubmission
+
+T = TypeVar("T")
 
 STDOUT = "-"  # the destination that means standard output, for the text formats
 
@@ -56,21 +58,27 @@ class Writer:
         Raises OutputError for a destination this writer refuses, OSError when the file cannot be written.
         """
         options = options or OutputOptions()
-        if str(destination) == STDOUT:
-            if not self.to_stdout:
-                raise OutputError(f"the {self.name} output cannot go to standard output; give a file name")
-            self.write(graded, sys.stdout, options)
-            sys.stdout.flush()
-            return
-        if self.append:
+        if str(destination) == STDOUT and not self.to_stdout:
+            raise OutputError(f"the {self.name} output cannot go to standard output; give a file name")
+        if self.append and str(destination) != STDOUT:
             path = Path(destination)
             if path.is_symlink():
                 raise OutputError(f"{path} is a symbolic link; cvgrader does not write through links")
             with path.open("a", encoding="utf-8", newline="") as stream:
                 self.write(graded, stream, options)
             return
-        with atomic_text(Path(destination)) as stream:
-            self.write(graded, stream, options)
+        write_text(destination, lambda stream: self.write(graded, stream, options))
+
+
+def write_text(destination: Destination, write: Callable[[TextIO], T]) -> T:
+    """Run `write` on standard output for "-", else on a file that replaces `destination` only once
+    complete (never through a symlink); returns what `write` returns. Shared by every kind of writer."""
+    if str(destination) == STDOUT:
+        result = write(sys.stdout)
+        sys.stdout.flush()
+        return result
+    with atomic_text(Path(destination)) as stream:
+        return write(stream)
 
 
 @contextmanager
