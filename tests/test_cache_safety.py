@@ -1,4 +1,8 @@
-"""A planted or damaged cache file runs no code and breaks no run: it is ignored, and a damaged one rewritten."""
+"""A planted or damaged cache file runs no code and breaks no run: it is ignored, and a damaged one rewritten.
+
+Entries are signed with a key kept outside the cache folder, so a file cvgrader did not write is a miss
+before it is unpickled; the tests that plant a signed file show what the restricted unpickler alone does.
+"""
 
 from __future__ import annotations
 
@@ -16,6 +20,7 @@ from pathlib import Path
 import pytest
 import sympy
 import yaml
+from jinja2 import FileSystemBytecodeCache
 from jinja2.bccache import Bucket, bc_magic
 
 from cvgrader import api, bankcache, cachedir, paths
@@ -61,6 +66,15 @@ def graded_right(bank: Path) -> bool:
 
 def entry(bank: Path, cache: Path) -> Path:
     return cache / f"{bankcache.fingerprint(bank)}.pickle"
+
+
+def plant(path: Path, payload: bytes, *, signed: bool) -> None:
+    """Put `payload` at `path` as an attacker without the key can (unsigned), or as one with it (signed)."""
+    if signed:
+        cachedir.write(path, payload)
+    else:
+        path.write_bytes(payload)
+        path.chmod(0o600)
 
 
 class _Call:
@@ -190,7 +204,7 @@ def test_without_posix_owners_the_folder_is_used_and_the_unpickler_still_guards(
     monkeypatch.delattr(os, "getuid", raising=False)  # as on Windows
     cache.mkdir()
     marker = tmp_path / "marker"
-    entry(bank, cache).write_bytes(planted("builtins.open", marker))
+    plant(entry(bank, cache), planted("builtins.open", marker), signed=True)
     assert cachedir.cache_dir() == cache.resolve()
     assert graded_right(bank)
     assert not marker.exists()
@@ -199,14 +213,15 @@ def test_without_posix_owners_the_folder_is_used_and_the_unpickler_still_guards(
 
 # A folder that passes the checks: the restricted unpickler ---------------------------------------
 
+@pytest.mark.parametrize("signed", [False, True], ids=["unsigned", "signed"])
 @pytest.mark.parametrize("kind", [
     pytest.param("os.system", marks=POSIX), "builtins.open", "sympify", pytest.param("re-exported", marks=POSIX)])
-def test_a_planted_pickle_in_a_safe_folder_is_refused_and_replaced(bank, cache, tmp_path, kind):
+def test_a_planted_pickle_in_a_safe_folder_is_refused_and_replaced(bank, cache, tmp_path, kind, signed):
     marker = tmp_path / "marker"
     payload = planted(kind, marker)
     assert_would_run(payload, marker)
     cache.mkdir(mode=0o700)
-    entry(bank, cache).write_bytes(payload)
+    plant(entry(bank, cache), payload, signed=signed)
 
     assert bankcache.load(bank) is None
     assert graded_right(bank)
@@ -263,18 +278,132 @@ PREMISES = {"OverflowError": OverflowError, "RecursionError": RecursionError}
                                   "a dict", "pairs", "wrong triples", "empty"])
 def test_a_damaged_entry_is_a_miss_and_is_rewritten(bank, cache, kind):
     api.load_assignment(exercises=bank)
-    good = entry(bank, cache).read_bytes()
+    good = cachedir.read(entry(bank, cache))
+    assert good is not None
     bad = damaged(kind, good)
     if kind in PREMISES:
         with pytest.raises(PREMISES[kind]):
             pickle.loads(bad)
-    entry(bank, cache).write_bytes(bad)
-    entry(bank, cache).chmod(0o600)
+    plant(entry(bank, cache), bad, signed=True)  # signed, so that the unpickler meets it
 
     assert bankcache.load(bank) is None
     assert graded_right(bank)
-    assert entry(bank, cache).read_bytes() != bad
+    assert cachedir.read(entry(bank, cache)) == good
     assert bankcache.load(bank) is not None
+
+
+@pytest.mark.parametrize("damage", ["cut short", "one bit flipped", "signature only", "empty", "another key"])
+def test_an_entry_not_signed_with_the_users_key_is_never_unpickled(bank, cache, monkeypatch, tmp_path, damage):
+    api.load_assignment(exercises=bank)
+    signed = entry(bank, cache).read_bytes()
+    if damage == "another key":  # e.g. a cache folder restored from another machine's or account's run
+        with monkeypatch.context() as elsewhere:
+            elsewhere.setenv("XDG_DATA_HOME", str(tmp_path / "elsewhere"))
+            cachedir.write(entry(bank, cache), signed[32:])
+        bad = entry(bank, cache).read_bytes()
+        assert bad != signed and bad[32:] == signed[32:]  # the same bank, signed with the other key
+    else:
+        middle = len(signed) // 2
+        flipped = signed[:middle] + bytes([signed[middle] ^ 1]) + signed[middle + 1:]
+        bad = {"cut short": signed[:-1], "one bit flipped": flipped, "signature only": signed[:32], "empty": b""}[damage]
+    plant(entry(bank, cache), bad, signed=False)
+    unpickled = []
+    with monkeypatch.context() as spy:
+        spy.setattr(bankcache._Unpickler, "load", lambda self: unpickled.append(self) or [])
+        assert bankcache.load(bank) is None
+    assert unpickled == []
+    assert graded_right(bank)
+    assert entry(bank, cache).read_bytes() == signed  # rewritten, signed again with the user's key
+
+
+DEEP = 150_000
+
+
+def deep_dict_key() -> bytes:
+    """150 KB: an empty dict given a 150,000-deep nested tuple as a key; hashing it recurses in C."""
+    return b"\x80\x04}" + b")" + b"\x85" * DEEP + b"Ns."
+
+
+def test_a_deep_pickle_planted_in_a_safe_folder_is_a_miss_not_a_crash(bank, cache, tmp_path):
+    payload = deep_dict_key()
+    assert len(payload) > DEEP
+    # The premise, in a process of its own: plain pickle does not survive this file (CPython 3.11
+    # segfaults; a version that bounds its C recursion raises instead).
+    premise = subprocess.run([sys.executable, "-c", "import pickle, sys; pickle.loads(sys.stdin.buffer.read())"],
+                             input=payload, capture_output=True, check=False)
+    assert premise.returncode != 0
+    api.load_assignment(exercises=bank)
+    good = entry(bank, cache).read_bytes()
+    command = [sys.executable, "-m", "cvgrader", "submit", str(tmp_path / "answers.yaml"), "--exercises", str(bank),
+               "--report", "none", "--json", "-"]
+    env = {**os.environ, "PYTHONPATH": str(SRC)}
+    alone = subprocess.run(command, env=env, cwd=tmp_path, capture_output=True, text=True, check=False)
+    assert alone.returncode == 0, alone.stderr
+    plant(entry(bank, cache), payload, signed=False)
+
+    # In a process of its own, so that a crash fails this test instead of killing pytest.
+    planted_run = subprocess.run(command, env=env, cwd=tmp_path, capture_output=True, text=True, check=False)
+    assert planted_run.returncode == 0, (planted_run.returncode, planted_run.stderr)
+    assert json.loads(planted_run.stdout) == json.loads(alone.stdout)
+    assert {item["status"] for item in json.loads(planted_run.stdout)["items"]} == {"correct"}
+    assert entry(bank, cache).read_bytes() == good  # the miss was rewritten as the entry it replaced
+    assert bankcache.load(bank) is not None
+
+
+# The key ----------------------------------------------------------------------------------------
+
+def key_path() -> Path:
+    return Path(os.environ["XDG_DATA_HOME"]) / "cvgrader" / cachedir.KEY_FILE
+
+
+@POSIX
+def test_the_key_is_made_private_outside_the_cache_folder(bank, cache):
+    assert not key_path().exists()
+    api.load_assignment(exercises=bank)
+    key = key_path()
+    assert key.stat().st_mode & 0o777 == 0o600 and key.parent.stat().st_mode & 0o777 == 0o700
+    assert len(key.read_bytes()) == 32
+    assert not key.is_relative_to(cache) and not list(cache.rglob(cachedir.KEY_FILE))
+    assert cachedir.signing_key() == key.read_bytes()
+
+
+@POSIX
+@pytest.mark.parametrize("fault", ["readable by others", "writable by others", "too short", "a symlink"])
+def test_a_key_others_could_know_or_a_damaged_one_is_replaced_and_old_entries_miss(bank, cache, tmp_path, fault):
+    api.load_assignment(exercises=bank)
+    key = key_path()
+    old = key.read_bytes()
+    cachedir._keys.clear()  # as a new process would start
+    if fault == "readable by others":
+        key.chmod(0o644)
+    elif fault == "writable by others":
+        key.chmod(0o622)
+    elif fault == "too short":
+        key.write_bytes(old[:16])
+    else:
+        elsewhere = tmp_path / "known.key"
+        elsewhere.write_bytes(old)
+        elsewhere.chmod(0o600)
+        key.unlink()
+        key.symlink_to(elsewhere)
+
+    assert bankcache.load(bank) is None  # signed with a key that may be known: not trusted
+    assert key.is_file() and not key.is_symlink() and key.stat().st_mode & 0o777 == 0o600
+    assert key.read_bytes() != old and len(key.read_bytes()) == 32
+    assert graded_right(bank)
+    assert bankcache.load(bank) is not None
+
+
+@POSIX
+def test_a_key_folder_others_can_write_turns_the_cache_off_with_one_warning(bank, cache, capsys):
+    folder = key_path().parent
+    folder.mkdir(parents=True, mode=0o700)
+    folder.chmod(0o777)
+    assert graded_right(bank)
+    assert bankcache.load(bank) is None
+    assert not key_path().exists() and not list(cache.glob("*.pickle"))
+    warning = capsys.readouterr().err.strip().splitlines()
+    assert len(warning) == 1 and "cache key's folder" in warning[0] and "can be written by other users" in warning[0]
 
 
 @pytest.mark.skipif(sys.platform != "linux", reason="address-space limit as Linux enforces it")
@@ -284,8 +413,7 @@ def test_an_entry_that_makes_pickle_run_out_of_memory_is_a_miss(bank, cache):
     # address-space limit the allocation fails at once instead of touching memory.
     bad = b"\x80\x04N" + b"r" + (2**32 - 1).to_bytes(4, "little") + b"."
     api.load_assignment(exercises=bank)
-    entry(bank, cache).write_bytes(bad)
-    entry(bank, cache).chmod(0o600)
+    plant(entry(bank, cache), bad, signed=True)
     used = next(int(line.split()[1]) * 1024 for line in open("/proc/self/status") if line.startswith("VmSize"))
     soft, hard = resource.getrlimit(resource.RLIMIT_AS)
     limit = used + 4 * 2**30
@@ -337,19 +465,46 @@ def test_damaged_template_bytecode_is_a_miss_and_is_rewritten(bank, cache, damag
     assert graded_right(bank)
     first = (bank.parent / "report.html").read_text(encoding="utf-8")
     [compiled] = list((cache / "templates").iterdir())
-    good = compiled.read_bytes()
+    signed = compiled.read_bytes()
+    good = cachedir.read(compiled)
     header = header_length(good)
     bad = {"cut after the magic": good[:len(bc_magic)], "cut after the header": good[:header],
            "cut in the code": good[:header + 40], "garbage": random.Random(12).randbytes(2048)}[damage]
     if damage == "cut after the magic":  # stock Jinja fails on this file in every later run
         with pytest.raises(EOFError):
             template_bucket()[1].bytecode_from_string(bad)
-    compiled.write_bytes(bad)
+    plant(compiled, bad, signed=True)  # signed, so that the checks after the signature meet it
 
     assert graded_right(bank)
     assert (bank.parent / "report.html").read_text(encoding="utf-8") == first
-    assert compiled.read_bytes() == good
+    assert compiled.read_bytes() == signed
     assert marshal.loads(good[header:]) is not None
+
+
+def test_template_bytecode_planted_unsigned_in_a_safe_folder_is_not_run(bank, cache, tmp_path):
+    assert graded_right(bank)
+    [compiled] = list((cache / "templates").iterdir())
+    signed = compiled.read_bytes()
+    good = cachedir.read(compiled)
+    marker = tmp_path / "marker"
+    code = compile(f"open({str(marker)!r}, 'w').close()", "planted", "exec")
+    payload = good[:header_length(good)] + marshal.dumps(code)
+    # The premise: stock Jinja, given this file, runs it as the template's code.
+    env = html._environment(None)
+    source, filename, _ = env.loader.get_source(env, html.TEMPLATE)
+    stock = FileSystemBytecodeCache(str(tmp_path / "stock"))
+    (tmp_path / "stock").mkdir()
+    bucket = stock.get_bucket(env, html.TEMPLATE, filename, source)
+    Path(stock._get_cache_filename(bucket)).write_bytes(payload)
+    stock.load_bytecode(bucket)
+    exec(bucket.code, {})
+    assert marker.exists()
+    marker.unlink()
+    plant(compiled, payload, signed=False)
+
+    assert graded_right(bank)
+    assert not marker.exists()
+    assert compiled.read_bytes() == signed
 
 
 @POSIX
@@ -357,8 +512,9 @@ def test_template_bytecode_planted_in_a_folder_others_can_write_is_not_run(bank,
     assert graded_right(bank)
     [compiled] = list((cache / "templates").iterdir())
     marker = tmp_path / "marker"
-    good = compiled.read_bytes()
-    compiled.write_bytes(good[:header_length(good)] + marshal.dumps(compile(f"open({str(marker)!r}, 'w')", "planted", "exec")))
+    good = cachedir.read(compiled)
+    plant(compiled, good[:header_length(good)] + marshal.dumps(compile(f"open({str(marker)!r}, 'w')", "planted", "exec")),
+          signed=True)
     (cache / "templates").chmod(0o777)
 
     assert graded_right(bank)

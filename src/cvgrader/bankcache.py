@@ -4,9 +4,11 @@
 # both depend only on the spec files and on cvgrader itself, so their result is kept, keyed by a
 # fingerprint of both. The cache is an optimisation only: any failure to read or write it is a miss.
 #
-# A cache file is read only from a folder the current user alone can write (see cachedir), and is
-# unpickled by an unpickler that builds nothing but cvgrader's own classes, registered kinds (by
-# name) and SymPy values rebuilt from checked parts, so a planted file cannot call `os.system`.
+# A cache file is read only from a folder the current user alone can write, and only when signed
+# with the user's cache key (see cachedir: an unsigned file is never unpickled, since a deep enough
+# pickle crashes CPython whatever it builds); it is then unpickled by an unpickler that builds
+# nothing but cvgrader's own classes, registered kinds (by name) and SymPy values rebuilt from
+# checked parts, so even a signed file cannot call `os.system`.
 
 from __future__ import annotations
 

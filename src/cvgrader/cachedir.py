@@ -1,8 +1,11 @@
-"""cvgrader's cache folder, used only when the current user alone can write to it."""
+"""cvgrader's cache folder, used only when the current user alone can write to it, and its entries, signed with the user's key."""
 
 from __future__ import annotations
 
+import hashlib
+import hmac
 import os
+import secrets
 import stat
 import sys
 import tempfile
@@ -12,7 +15,22 @@ from pathlib import Path
 # folder, or a file in it, that someone else owns or may write is never read from or written to.
 _WRITABLE_BY_OTHERS = stat.S_IWGRP | stat.S_IWOTH
 
+# Every entry is signed, and an entry whose signature is wrong is a miss before a byte of it is
+# unpickled or unmarshalled. The restricted unpickler decides which classes a pickle may build, but
+# not how deep it nests: 150 KB of nested tuples used as a dict key make CPython's hashing recurse
+# in C until it segfaults, and a Jinja bytecode file is code that runs. Bounding the pickle's shape
+# instead (walking its opcodes with pickletools before loading) would cost every warm run a pass in
+# Python over the whole bank and would still leave the bytecode file trusted; an HMAC costs a hash.
+# The key lives outside the cache folder (in the user's data folder, mode 0600), so a file that
+# reaches the cache some other way (copied, restored from a CI cache, planted, cut short) was not
+# signed with it. The owner and mode checks stay the boundary: whoever can write both folders is you.
+KEY_FILE = "cache.key"
+_KEY_BYTES = 32
+_TAG_BYTES = hashlib.sha256().digest_size
+_PRIVATE = 0o077  # a key that others may read (or write) can be forged with: it is replaced
+
 _warned: set[str] = set()
+_keys: dict[Path, bytes] = {}
 
 
 def cache_dir() -> Path | None:
@@ -41,11 +59,101 @@ def subfolder(name: str) -> Path | None:
 
 
 def read(path: Path) -> bytes | None:
-    """The bytes of the cache file `path`, or None when it is missing, unreadable or not safe to trust.
+    """The data `write` stored in the cache file `path`, or None when the file is missing,
+    unreadable, not safe to trust, or not signed with this user's cache key (planted, copied from
+    elsewhere, or damaged).
 
     A file is trusted when it is a regular file (not a symlink) of the current user's that no one
     else may write. Raises nothing.
     """
+    signed = _read_private(path, _WRITABLE_BY_OTHERS)
+    key = signing_key()
+    if signed is None or key is None or len(signed) < _TAG_BYTES:
+        return None
+    tag, data = signed[:_TAG_BYTES], signed[_TAG_BYTES:]
+    return data if hmac.compare_digest(tag, _tag(key, path.name, data)) else None
+
+
+def write(path: Path, data: bytes) -> None:
+    """Replace the cache file `path` by `data`, signed with this user's cache key, atomically:
+    readers see the old file or the new one.
+
+    Raises OSError when it cannot be written or there is no usable key (the caller decides whether
+    that matters).
+    """
+    key = signing_key()
+    if key is None:
+        raise OSError("no cache key to sign the entry with")
+    _replace(path, _tag(key, path.name, data) + data)
+
+
+def signing_key() -> bytes | None:
+    """This user's cache key: the KEY_FILE in cvgrader's user data folder (~/.local/share/cvgrader
+    on Linux), made (mode 0600) when missing, and replaced when it is damaged or others may read it.
+
+    Returns None when CVGRADER_NO_CACHE is set, when the key cannot be made, or when it cannot be
+    kept safe (its folder is not the user's alone: one line on standard error says so). Raises nothing.
+    """
+    if os.environ.get("CVGRADER_NO_CACHE"):
+        return None
+    # Lazy for start-up time, as in cache_dir.
+    from platformdirs import user_data_dir
+
+    folder = _safe_folder(Path(user_data_dir("cvgrader", appauthor=False)),
+                          advice="make it a folder only you can write (chmod 700)", what="the cache key's folder")
+    if folder is None:
+        return None
+    path = folder / KEY_FILE
+    known = _keys.get(path)
+    if known is not None:
+        return known
+    key = _read_private(path, _PRIVATE)
+    if key is None or len(key) != _KEY_BYTES:
+        try:
+            key = _new_key(path, replace=key is not None or os.path.lexists(path))
+        except OSError:
+            return None
+    _keys[path] = key
+    return key
+
+
+def _new_key(path: Path, *, replace: bool) -> bytes:
+    """A fresh key at `path`; when none was there, the one another process made first wins."""
+    key = secrets.token_bytes(_KEY_BYTES)
+    handle = tempfile.NamedTemporaryFile(dir=path.parent, prefix=path.name, suffix=".tmp", delete=False)  # 0600
+    try:
+        with handle:
+            handle.write(key)
+        if replace:
+            os.replace(handle.name, path)
+            return key
+        try:
+            # A link fails where a file is already there, so concurrent first runs agree on one key.
+            os.link(handle.name, path)
+        except FileExistsError:
+            theirs = _read_private(path, _PRIVATE)
+            if theirs is None or len(theirs) != _KEY_BYTES:
+                raise OSError("the cache key another process made is not usable") from None
+            return theirs
+        except OSError:  # a file system without hard links
+            os.replace(handle.name, path)
+        return key
+    finally:
+        try:
+            os.unlink(handle.name)
+        except OSError:
+            pass
+
+
+def _tag(key: bytes, name: str, data: bytes) -> bytes:
+    # The entry's name is signed with it, so a signed entry cannot be served under another bank's name.
+    message = b"cvgrader cache entry\0" + name.encode("utf-8", "surrogateescape") + b"\0"
+    return hmac.new(key, message + data, hashlib.sha256).digest()
+
+
+def _read_private(path: Path, forbidden: int) -> bytes | None:
+    """The bytes of `path` when it is a regular file of the current user's with none of the
+    `forbidden` mode bits, else None. Raises nothing."""
     try:
         descriptor = os.open(path, os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_BINARY", 0))
     except (OSError, ValueError):
@@ -53,18 +161,14 @@ def read(path: Path) -> bytes | None:
     try:
         with os.fdopen(descriptor, "rb") as handle:
             # Checked on the open file, so a file swapped in after the check is not what is read.
-            if _problem(os.fstat(handle.fileno()), folder=False) is not None:
+            if _problem(os.fstat(handle.fileno()), folder=False, forbidden=forbidden) is not None:
                 return None
             return handle.read()
     except (OSError, ValueError, MemoryError):
         return None
 
 
-def write(path: Path, data: bytes) -> None:
-    """Replace the cache file `path` by `data` atomically: readers see the old file or the new one.
-
-    Raises OSError when it cannot be written (the caller decides whether that matters).
-    """
+def _replace(path: Path, data: bytes) -> None:
     handle = tempfile.NamedTemporaryFile(dir=path.parent, prefix=path.name, suffix=".tmp", delete=False)
     try:
         with handle:
@@ -82,7 +186,10 @@ def write(path: Path, data: bytes) -> None:
         raise
 
 
-def _safe_folder(path: Path) -> Path | None:
+_CACHE_ADVICE = "use a folder only you can write (chmod 700), or set CVGRADER_CACHE_DIR to one"
+
+
+def _safe_folder(path: Path, *, advice: str = _CACHE_ADVICE, what: str = "") -> Path | None:
     # Resolved once and used from then on, so a symlink changed after the check cannot redirect us;
     # a link to a folder of one's own is fine, and the folder itself is what is checked.
     try:
@@ -96,12 +203,12 @@ def _safe_folder(path: Path) -> Path | None:
         return None
     problem = _problem(found, folder=True)
     if problem is not None:
-        _warn(path, problem)
+        _warn(f"{what} {path}".strip(), problem, advice)
         return None
     return path
 
 
-def _problem(found: os.stat_result, *, folder: bool) -> str | None:
+def _problem(found: os.stat_result, *, folder: bool, forbidden: int = _WRITABLE_BY_OTHERS) -> str | None:
     if folder and not stat.S_ISDIR(found.st_mode):
         return "is not a folder"
     if not folder and not stat.S_ISREG(found.st_mode):
@@ -113,14 +220,15 @@ def _problem(found: os.stat_result, *, folder: bool) -> str | None:
         return None
     if found.st_uid != getuid():
         return "belongs to another user"
-    if found.st_mode & _WRITABLE_BY_OTHERS:
+    if found.st_mode & forbidden & _WRITABLE_BY_OTHERS:
         return "can be written by other users"
+    if found.st_mode & forbidden:
+        return "can be read by other users"
     return None
 
 
-def _warn(path: Path, problem: str) -> None:
-    if str(path) in _warned:
+def _warn(subject: str, problem: str, advice: str) -> None:
+    if subject in _warned:
         return
-    _warned.add(str(path))
-    print(f"cvgrader: not using the cache: {path} {problem}; use a folder only you can write (chmod 700), "
-          "or set CVGRADER_CACHE_DIR to one.", file=sys.stderr)
+    _warned.add(subject)
+    print(f"cvgrader: not using the cache: {subject} {problem}; {advice}.", file=sys.stderr)

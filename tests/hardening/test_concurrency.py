@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from cvgrader import bankcache
+from cvgrader import bankcache, cachedir
 
 from hostile import FIXTURES, environment, small_bank
 
@@ -18,7 +18,7 @@ RUNS = 20
 
 
 def submit(answers: Path, bank: Path, out: Path, cache: Path, home: Path) -> subprocess.Popen[str]:
-    env = environment(CVGRADER_CACHE_DIR=str(cache), HOME=str(home))
+    env = environment(CVGRADER_CACHE_DIR=str(cache), HOME=str(home), XDG_DATA_HOME=str(home / ".local" / "share"))
     env.pop("CVGRADER_NO_CACHE", None)
     return subprocess.Popen([sys.executable, "-m", "cvgrader", "submit", str(answers), "--exercises", str(bank),
                              "--report", str(out / "r.html"), "--json", str(out / "r.json")], cwd=out,
@@ -37,11 +37,12 @@ def test_twenty_submits_on_one_cold_cache_agree_with_one_run_alone(tmp_path):
     # on two cores, and the race is in the cache, which a small bank fills as the whole one does.
     answers = FIXTURES / "wrong-answers.yaml"
     bank = small_bank(tmp_path)
-    home = tmp_path / "home"
+    home, home_alone = tmp_path / "home", tmp_path / "home-alone"  # the twenty make their signing key at once
     home.mkdir()
+    home_alone.mkdir()
     alone = tmp_path / "alone"
     alone.mkdir()
-    assert finish(submit(answers, bank, alone, tmp_path / "cache-alone", home)) == (0, "")
+    assert finish(submit(answers, bank, alone, tmp_path / "cache-alone", home_alone)) == (0, "")
     expected = json.loads((alone / "r.json").read_text(encoding="utf-8"))
     assert len({item["status"] for item in expected["items"]}) >= 2  # grades that could come out otherwise
 
@@ -60,6 +61,9 @@ def test_twenty_submits_on_one_cold_cache_agree_with_one_run_alone(tmp_path):
     entry = f"{bankcache.fingerprint(bank)}.pickle"
     assert names == sorted([entry, "templates"])
     assert not [path for path in cache.rglob("*") if path.name.endswith(".tmp")]
+    # The first runs made the signing key together: one key, which every entry is signed with.
+    keys = home / ".local" / "share" / "cvgrader"
+    assert sorted(path.name for path in keys.iterdir()) == [cachedir.KEY_FILE]
     later = submit(answers, bank, alone, cache, home)  # and the cache they left serves a later run
     assert finish(later) == (0, "")
     assert json.loads((alone / "r.json").read_text(encoding="utf-8")) == expected

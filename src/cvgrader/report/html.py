@@ -90,7 +90,8 @@ def _environment_for(templates: Path | None, _cache: Path | None) -> Environment
 
 
 class _CheckedBytecodeCache(FileSystemBytecodeCache):
-    """Jinja's file cache, reading only the user's own files, and taking a damaged file for a miss."""
+    """Jinja's file cache, reading only the user's own files signed with their cache key (see
+    cachedir), and taking a damaged file for a miss."""
 
     def load_bytecode(self, bucket: Bucket) -> None:
         data = cachedir.read(Path(self._get_cache_filename(bucket)))
@@ -108,7 +109,7 @@ class _CheckedBytecodeCache(FileSystemBytecodeCache):
 
     def dump_bytecode(self, bucket: Bucket) -> None:
         try:
-            super().dump_bytecode(bucket)
+            cachedir.write(Path(self._get_cache_filename(bucket)), bucket.bytecode_to_string())
         except OSError:  # the cache is an optimisation: a report is still written
             pass
 
