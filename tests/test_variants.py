@@ -96,8 +96,9 @@ def test_each_students_own_key_scores_full_marks_and_another_students_does_not(c
     # wrong for alice, right for bob: noted for the instructor
     noted = [item for item in copied.items if item.matches_variant_of]
     assert len(noted) >= 10 and all(item.matches_variant_of == ("bob",) for item in noted)
-    as_json = copied.as_dict()["items"]
-    assert any(item.get("matches_variant_of") == ["bob"] for item in as_json)
+    for_instructor = copied.as_dict(instructor=True)["items"]
+    assert any(item.get("matches_variant_of") == ["bob"] for item in for_instructor)
+    assert not any("matches_variant_of" in item for item in copied.as_dict()["items"])  # what a student reads
 
 
 def test_the_report_shows_the_students_own_numbers_and_names_no_other_student(course, tmp_path):

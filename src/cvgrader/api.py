@@ -176,7 +176,7 @@ def submit(*, answers: Path, exercises: Path | None = None, outputs: Mapping[str
            templates: Path | None = None, config: Path | None = None,
            writers: Registry[Writer] = WRITERS, student: str | None = None,
            environ: Mapping[str, str] | None = None, extra: Mapping[str, Any] | None = None,
-           force: bool = False) -> GradedSubmission:
+           force: bool = False, instructor: bool = False) -> GradedSubmission:
     """Grade an answers file against an assignment and write each output asked for.
 
     `outputs` maps a writer's name (html, json, table, junit, gradescope, summary, annotations,
@@ -184,11 +184,16 @@ def submit(*, answers: Path, exercises: Path | None = None, outputs: Mapping[str
     course config that turns variants on, each answer is graded against the student's own
     numbers. Who is graded: `student` when given, else the platform identity found in `environ`
     (GitHub Actions), else the answers file's `student:`. `extra` reaches the writers (e.g.
-    Gradescope notes). Returns the graded submission (an item cvgrader failed to grade has status
-    error). Raises AnswersFileError for an unusable answers file or one whose `student:` is not the
-    student graded, SpecError for a broken bank, CourseConfigError for a broken course config,
+    Gradescope notes). With `instructor` (an instructor's own run, never one whose outputs a student
+    sees), the JSON also names the classmates whose numbers a wrong answer is right for; the
+    returned submission always holds them (ItemResult.matches_variant_of).
+
+    Returns the graded submission (an item cvgrader failed to grade has status error). Raises
+    AnswersFileError for an unusable answers file or one whose `student:` is not the student
+    graded, SpecError for a broken bank, CourseConfigError for a broken course config,
     ExtensionError for a broken extension, OutputError for a destination that would overwrite the
-    answers or go through a symlink, or an HTML report over a file cvgrader did not write (unless `force`).
+    answers or go through a symlink, or an HTML report over a file cvgrader did not write (unless
+    `force`).
     """
     answers_file = read_answers(answers)
     course = load_course(config)
@@ -224,7 +229,8 @@ def submit(*, answers: Path, exercises: Path | None = None, outputs: Mapping[str
                 f"The student id {who!r} is not on the class roster, so these numbers may not "
                 "be the ones on your sheet; check the student: line of your answers file.")))
     settings = {"timings": timings, "gradescope": {"visibility": course.gradescope.visibility},
-                "annotation_path": _workspace_path(answers, environ or {}), **(extra or {})}
+                "annotation_path": _workspace_path(answers, environ or {}), "instructor": instructor,
+                **(extra or {})}
     write_outputs(graded, outputs, OutputOptions(templates=templates, answers_path=answers, lines=answers_file.lines,
                                                  extra=settings), writers=writers)
     return graded

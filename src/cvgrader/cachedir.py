@@ -1,4 +1,4 @@
-"""cvgrader's cache folder, used only when the current user alone can write to it, and its entries, signed with the user's key."""
+"""cvgrader's cache folder, used only when the current user alone can write it, and its signed entries."""
 
 from __future__ import annotations
 

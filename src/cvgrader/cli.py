@@ -116,10 +116,12 @@ class _Destination(click.ParamType):
 @click.option("--student", help="Grade as this student id; a different student: in the file is an error.")
 @click.option("--templates", type=_DIR, help="A folder of report templates that override the bundled ones.")
 @click.option("--force", is_flag=True, help="Let --report overwrite a file that is not a report cvgrader wrote.")
+@click.option("--instructor", is_flag=True, help="Name in the JSON the classmates whose numbers a wrong answer is "
+              "right for (copy checks). For your own runs only: never for a file a student sees.")
 @_CONFIG
 def submit(answers: Path, directory: Path | None, report: Path | str | None, json_path: Path | str | None,
            junit_path: Path | str | None, gradescope_path: Path | str | None, classroom: bool,
-           fail_under: float | None, student: str | None, templates: Path | None, force: bool,
+           fail_under: float | None, student: str | None, templates: Path | None, force: bool, instructor: bool,
            config: Path | None) -> None:
     """Grade ANSWERS (an answers.yaml) and write a feedback report.
 
@@ -145,7 +147,7 @@ def submit(answers: Path, directory: Path | None, report: Path | str | None, jso
         outputs |= api.platform_outputs(os.environ, classroom=classroom,
                                         stdout_free=not any(str(d) == "-" for d in outputs.values()))
         graded = api.submit(answers=answers, exercises=directory, outputs=outputs, templates=templates, config=config,
-                            student=student, environ=os.environ, force=force)
+                            student=student, environ=os.environ, force=force, instructor=instructor)
     except api.AnswersFileError as error:
         for line in api.platform_failure(error, environ=os.environ, classroom=classroom):
             click.echo(line)

@@ -100,11 +100,13 @@ class ItemResult:
     feedback: str  # one line for the terminal table
     diagnosis: str | None
     parts: tuple[PartResult, ...]
-    # Other students whose variant this (wrong) answer is right for: for the instructor, never the report.
+    # Other students whose variant this (wrong) answer is right for: for the instructor, never in
+    # an output a student sees.
     matches_variant_of: tuple[str, ...] = ()
     error: str | None = None  # what went wrong inside cvgrader (status error): for the instructor only
 
-    def as_dict(self) -> dict[str, Any]:
+    def as_dict(self, *, instructor: bool = False) -> dict[str, Any]:
+        """The item as JSON data; classmates' ids (copy checks) only with `instructor`."""
         return {
             "id": self.exercise.id,
             "status": self.status.value,
@@ -117,7 +119,8 @@ class ItemResult:
                  "max_score": part.max_score, "feedback": part.verdict.feedback, "diagnosis": part.verdict.diagnosis}
                 for part in self.parts if part.name is not None
             ],
-            **({"matches_variant_of": list(self.matches_variant_of)} if self.matches_variant_of else {}),
+            **({"matches_variant_of": list(self.matches_variant_of)} if instructor and self.matches_variant_of
+               else {}),
             **({"error": self.error} if self.error else {}),
         }
 
@@ -156,7 +159,8 @@ class GradedSubmission:
     def display_title(self) -> str:
         return self.title or self.assignment
 
-    def as_dict(self) -> dict[str, Any]:
+    def as_dict(self, *, instructor: bool = False) -> dict[str, Any]:
+        """The submission as JSON data; classmates' ids (copy checks) only with `instructor`."""
         return {
             "student": self.student,
             "assignment": self.assignment,
@@ -165,6 +169,6 @@ class GradedSubmission:
             "max_score": self.max_score,
             "graded_max_score": self.graded_max_score,
             "pending_max_score": self.pending_max_score,
-            "items": [item.as_dict() for item in self.items],
+            "items": [item.as_dict(instructor=instructor) for item in self.items],
             "warnings": list(self.warnings),
         }

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib.util
+import json
 import sqlite3
 from pathlib import Path
 
@@ -40,3 +41,21 @@ def content(db: Path) -> dict[str, list[tuple]]:
         return found
     finally:
         connection.close()
+
+
+def copy_marks(db: Path, student: str) -> dict[str, list[str]]:
+    """The classmates each of `student`'s counted answers is right for, as the gradebook keeps them
+    for the instructor (exercise -> ids; only the exercises with any)."""
+    connection = sqlite3.connect(db)
+    try:
+        rows = connection.execute(
+            "SELECT items.exercise, items.matches, attempts.score, attempts.id FROM items JOIN attempts "
+            "ON items.attempt = attempts.id WHERE attempts.student = ? AND attempts.status = 'graded'",
+            (student,)).fetchall()
+    finally:
+        connection.close()
+    if not rows:
+        return {}
+    counted = max(rows, key=lambda row: (row[2], -row[3]))[3]  # the best score, the earliest of equals
+    return {exercise: json.loads(found) for exercise, found, _, attempt in rows
+            if attempt == counted and json.loads(found)}

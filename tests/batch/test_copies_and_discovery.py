@@ -19,6 +19,8 @@ from cvgrader.copies import note_other_variants
 from cvgrader.course import load_course
 from cvgrader.model import AnswerSettings, Tolerance
 
+from batchkit import copy_marks
+
 KEY = paths.bundled("solutions") / "assignment-1.yaml"
 
 
@@ -43,13 +45,17 @@ def test_the_class_index_marks_what_checking_every_classmate_marks(variant_cours
             continue
         graded = api.submit(answers=path, config=config)
         slow = note_other_variants(graded, answers.answers, bank, roster=course.roster, secret=course.secret)
-        expected = {item.exercise.id: list(item.matches_variant_of) for item in slow.items}
+        expected = {item.exercise.id: list(item.matches_variant_of) for item in slow.items if item.matches_variant_of}
+        assert copy_marks(tmp_path / "out" / "gradebook.sqlite", answers.student) == expected, path.name
+        # The student's own results name no classmate: those marks are the instructor's.
         stored = json.loads((tmp_path / "out" / answers.student / "results.json").read_text())
-        found = {item["id"]: item.get("matches_variant_of", []) for item in stored["items"]}
-        assert found == expected, path.name
-    marked = json.loads((tmp_path / "out" / "s00001" / "results.json").read_text())
-    assert {item["id"]: item.get("matches_variant_of") for item in marked["items"] if item["id"] in ("1a", "2c", "2k")} \
-        == {"1a": ["s00004"], "2c": ["s00004"], "2k": ["s00004"]}
+        assert not any("matches_variant_of" in item for item in stored["items"]), path.name
+    assert {exercise: ids for exercise, ids in copy_marks(tmp_path / "out" / "gradebook.sqlite", "s00001").items()
+            if exercise in ("1a", "2c", "2k")} == {"1a": ["s00004"], "2c": ["s00004"], "2k": ["s00004"]}
+    for student in ("s00001", "s00003"):
+        shown = (tmp_path / "out" / student / "results.json").read_text() + (
+            tmp_path / "out" / student / "report.html").read_text()
+        assert "s00004" not in shown and "s00002" not in shown
 
 
 def _written(value):

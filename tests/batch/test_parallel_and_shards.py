@@ -14,7 +14,7 @@ from cvgrader import api
 from cvgrader.batch import discover
 from cvgrader.batch.discovery import in_shard
 
-from batchkit import content
+from batchkit import content, copy_marks
 
 
 def test_worker_processes_give_the_gradebook_one_process_gives(submissions, tmp_path):
@@ -75,8 +75,10 @@ def test_shards_of_a_course_with_variants_check_copies_across_the_class_once_mer
     copier.answers.write_text(yaml.safe_dump(data))
     for index in (1, 2):
         api.grade(submissions=[submissions], out=tmp_path / f"shard-{index}", shard=(index, 2), config=config)
-    alone = json.loads((tmp_path / "shard-1" / copier.name / "results.json").read_text())
-    assert "matches_variant_of" not in next(item for item in alone["items"] if item["id"] == "1a")
+    assert "1a" not in copy_marks(tmp_path / "shard-1" / "gradebook.sqlite", copier.name)
     api.merge(shards=[tmp_path / "shard-1", tmp_path / "shard-2"], out=tmp_path / "merged", config=config)
+    assert copy_marks(tmp_path / "merged" / "gradebook.sqlite", copier.name)["1a"] == [source.name]
+    # Where the student's own files are concerned, the merge changes nothing: they name no classmate.
     merged = json.loads((tmp_path / "merged" / copier.name / "results.json").read_text())
-    assert next(item for item in merged["items"] if item["id"] == "1a")["matches_variant_of"] == [source.name]
+    assert not any("matches_variant_of" in item for item in merged["items"])
+    assert source.name in (tmp_path / "merged" / "class-report.html").read_text(encoding="utf-8")

@@ -1,8 +1,9 @@
-"""No output a student sees holds the course secret or a classmate's numbers, and a weak secret is
-refused with the name of the setting that gave it."""
+"""No output a student sees holds the course secret, a classmate's numbers or a classmate's id, and a
+weak secret is refused with the name of the setting that gave it."""
 
 from __future__ import annotations
 
+import base64
 import json
 from pathlib import Path
 
@@ -12,6 +13,7 @@ from click.testing import CliRunner
 from cvgrader import api, formatting
 from cvgrader.cli import main
 from cvgrader.course import CourseConfigError, load_course
+from cvgrader.writers import WRITERS
 
 from hostile import cvgrade
 
@@ -112,3 +114,40 @@ def test_a_weak_secret_is_refused_naming_the_setting_used(tmp_path, monkeypatch,
     answers.write_text("student: alice\nanswers: {}\n", encoding="utf-8")
     process = cvgrade(["submit", str(answers), "--config", str(config), "--report", "none"], cwd=tmp_path, **environ)
     assert process.returncode == 2 and message in process.stderr
+
+
+CLASSMATE = "Kbx-classmate-73"  # an id no other text of the outputs could hold by chance
+
+
+def test_no_output_a_student_sees_names_a_classmate_the_answers_are_right_for(tmp_path, monkeypatch):
+    config = tmp_path / "cvgrade.toml"
+    config.write_text(f'[variants]\nenabled = true\nsecret = "{SECRET}"\n[class]\nroster = ["alice", "{CLASSMATE}"]\n',
+                      encoding="utf-8")
+    theirs = {entry.exercise.id: entry.expected for entry in api.key(student=CLASSMATE, config=config)}
+    answers = tmp_path / "answers.yaml"
+    # alice hands in her classmate's right answers of two exercises whose numbers vary
+    written = {exercise: [str(value) for value in theirs[exercise]] for exercise in ("1a", "2c")}
+    answers.write_text(json.dumps({"student": "alice", "answers": written}), encoding="utf-8")
+    files = {name: tmp_path / f"out-{name}.txt" for name in WRITERS}
+    graded = api.submit(answers=answers, config=config, outputs=files)
+    # The premise: the copy check found the classmate, for the instructor.
+    assert {item.exercise.id for item in graded.items if item.matches_variant_of == (CLASSMATE,)} == {"1a", "2c"}
+    assert set(files) >= {"html", "json", "table", "junit", "gradescope", "classroom", "summary", "annotations"}
+
+    shown = {name: path.read_text(encoding="utf-8") for name, path in files.items()}
+    shown["classroom (decoded)"] = base64.b64decode(shown["classroom"].strip().split("=", 1)[1]).decode("utf-8")
+    monkeypatch.chdir(tmp_path)
+    printed = CliRunner().invoke(main, ["submit", str(answers), "--config", str(config), "--report", "none",
+                                        "--json", "-"])
+    assert printed.exit_code == 0, printed.output
+    shown["printed"] = printed.stdout + printed.stderr
+    for name, text in shown.items():
+        assert CLASSMATE not in text, name
+    assert "alice" in shown["json"] and json.loads(shown["json"])["items"]  # the search reads real outputs
+
+    # Only an instructor's run, asked for, names them.
+    for_instructor = CliRunner().invoke(main, ["submit", str(answers), "--config", str(config), "--report", "none",
+                                               "--json", "-", "--instructor"])
+    items = json.loads(for_instructor.stdout)["items"]
+    assert {item["id"]: item.get("matches_variant_of") for item in items if item["id"] in ("1a", "2c")} \
+        == {"1a": [CLASSMATE], "2c": [CLASSMATE]}

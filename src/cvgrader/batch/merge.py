@@ -10,7 +10,7 @@ from .classexport import write_if_changed
 from .gradebook import Gradebook, GradebookError
 from .grader import GRADED
 from .regrade import setup_for
-from .runner import (REPORT, RESULTS, BatchSummary, _grader_for, check_copies, refresh, remark, student_folder,
+from .runner import (REPORT, RESULTS, BatchSummary, _grader_for, check_copies, refresh, student_folder,
                      summarise)
 
 GRADEBOOK = "gradebook.sqlite"
@@ -39,15 +39,13 @@ def merge(*, shards: Sequence[Path], out: Path, db: Path | None = None, exercise
         setup = setup_for(book, exercises=exercises, config=config, templates=templates)
         grader = _grader_for(setup)
         policy = book.meta("policy") or "best"
-        marked = check_copies(book, grader, policy)
+        check_copies(book, grader, policy)
         for student, attempt in book.counted(policy).items():
             if attempt.status != GRADED:
                 continue
             shard = sources.get((attempt.name, attempt.file_hash))
             if shard is None or not _copy_reports(shard, out, student):
                 refresh(book, grader, attempt, out)
-            elif attempt.id in marked:
-                remark(book, attempt, out)
         summary = summarise(book, grader, out, db, policy, len(book.attempts()), 0, notes)
     return summary
 

@@ -9,7 +9,7 @@ from pathlib import Path
 from ..course import find_config
 from .gradebook import Gradebook
 from .grader import GRADED, Setup
-from .runner import BatchSummary, _grader_for, check_copies, refresh, regraded, remark, summarise
+from .runner import BatchSummary, _grader_for, check_copies, refresh, regraded, summarise
 
 
 @dataclass(frozen=True, slots=True)
@@ -71,13 +71,11 @@ def regrade(*, db: Path, exercises: Path | None = None, config: Path | None = No
         for attempt in graded:
             refresh(book, grader, attempt, out if attempt.id in counted else None, stamp=True, done=done[attempt.id])
         book.set_meta(spec_hash=grader.spec_hash, exercises=str(setup.exercises))
-        marked = check_copies(book, grader, policy)
+        check_copies(book, grader, policy)
         for attempt in book.counted(policy).values():
-            # A new best attempt, or new copy-check marks: its reports are written afresh.
+            # A new best attempt: its reports are written afresh (copy-check marks live in the gradebook).
             if attempt.status == GRADED and attempt.id not in counted:
                 refresh(book, grader, attempt, out)
-            elif attempt.status == GRADED and attempt.id in marked:
-                remark(book, attempt, out)
         summary = summarise(book, grader, out, db, policy, len(book.attempts()), 0)
     return RegradeResult(tuple(changes), len(graded), True, summary)
 

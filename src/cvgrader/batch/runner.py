@@ -190,8 +190,7 @@ def grade_class(*, submissions: Sequence[Path], out: Path, exercises: Path, db: 
             if not _has_reports(out, attempt.student):
                 refresh(book, grader, attempt, out)
                 refreshed.append(attempt)
-            elif attempt.id in marked:
-                remark(book, attempt, out)
+            elif attempt.id in marked:  # new copy-check marks: the gradebook has them, the class files follow
                 refreshed.append(attempt)
         # Nothing new: the class files stand as they are (a second run changes nothing, not even a file's time).
         unchanged = not todo and not refreshed and all(path.is_file() for path in class_files(out))
@@ -261,22 +260,6 @@ def refresh(book: Gradebook, grader: Grader, attempt: Attempt, out: Path | None,
             html, json_text = render(shown, OutputOptions(templates=grader.setup.templates))
             write_reports(out, attempt.student, html, json_text)
     return score
-
-
-def remark(book: Gradebook, attempt: Attempt, out: Path) -> None:
-    """Rewrite the copy checks' marks in a student's results.json: the report never shows them, and
-    the rest of the results stands, so the attempt is not graded again."""
-    path = out / attempt.student / RESULTS
-    data = json.loads(path.read_text(encoding="utf-8"))
-    marks = {exercise: json.loads(found) for exercise, found in
-             book.db.execute("SELECT exercise, matches FROM items WHERE attempt = ?", (attempt.id,))}
-    for index, item in enumerate(data.get("items", [])):
-        others = marks.get(item.get("id"), [])
-        kept = {key: value for key, value in item.items() if key not in ("matches_variant_of", "error")}
-        # In the order the JSON writer gives them: the marks, then a grader fault.
-        data["items"][index] = {**kept, **({"matches_variant_of": others} if others else {}),
-                                **({"error": item["error"]} if "error" in item else {})}
-    write_if_changed(path, json.dumps(data, indent=2, ensure_ascii=False, allow_nan=False) + "\n")
 
 
 # --- copy checks ------------------------------------------------------------------------------------
