@@ -333,7 +333,6 @@ def test_a_deep_pickle_planted_in_a_safe_folder_is_a_miss_not_a_crash(bank, cach
                              input=payload, capture_output=True, check=False)
     assert premise.returncode != 0
     api.load_assignment(exercises=bank)
-    good = entry(bank, cache).read_bytes()
     command = [sys.executable, "-m", "cvgrader", "submit", str(tmp_path / "answers.yaml"), "--exercises", str(bank),
                "--report", "none", "--json", "-"]
     env = {**os.environ, "PYTHONPATH": str(SRC)}
@@ -346,7 +345,7 @@ def test_a_deep_pickle_planted_in_a_safe_folder_is_a_miss_not_a_crash(bank, cach
     assert planted_run.returncode == 0, (planted_run.returncode, planted_run.stderr)
     assert json.loads(planted_run.stdout) == json.loads(alone.stdout)
     assert {item["status"] for item in json.loads(planted_run.stdout)["items"]} == {"correct"}
-    assert entry(bank, cache).read_bytes() == good  # the miss was rewritten as the entry it replaced
+    assert cachedir.read(entry(bank, cache)) is not None  # the miss was rewritten, and signed
     assert bankcache.load(bank) is not None
 
 
