@@ -192,14 +192,15 @@ def submit(*, answers: Path, exercises: Path | None = None, outputs: Mapping[str
     AnswersFileError for an unusable answers file or one whose `student:` is not the student
     graded, SpecError for a broken bank, CourseConfigError for a broken course config,
     ExtensionError for a broken extension, OutputError for a destination that would overwrite the
-    answers or go through a symlink, or an HTML report over a file cvgrader did not write (unless
-    `force`).
+    answers or go through a symlink, or over (or onto the end of) a file that output's writer does
+    not recognise as its own earlier output (unless `force`; the platform's own step files are
+    always added to).
     """
     answers_file = read_answers(answers)
     course = load_course(config)
     folder = exercises if exercises is not None else paths.assignment_dir()
     outputs = dict(outputs or {})
-    _check_destinations(outputs, answers, writers, force=force)
+    _check_destinations(outputs, answers, writers, force=force, platform_files=_platform_files(environ or {}))
     who = graded_student(answers_file, student=student, environ=environ, course=course)
     if course.variants and not who:
         raise AnswersFileError(display_path(answers), None, "this course gives every student their own numbers: "
@@ -249,11 +250,10 @@ def write_outputs(graded: GradedSubmission, outputs: Mapping[str, Path | str], o
 
 GENERATOR_MARKS = (b'<meta name="generator" content="cvgrader">', b"<!-- generator: cvgrader -->")
 _MARK_WINDOW = 4096  # bytes at the start of a file where the mark is looked for
-OVERWRITE_CHECKED = ("html",)  # outputs a person names freely (--report), where a typo can hit their own file
 
 
 def made_by_cvgrader(path: Path) -> bool:
-    """Whether `path` starts like a report or sheet cvgrader wrote (the generator mark in its head)."""
+    """Whether `path` starts like a report, sheet or preview cvgrader wrote (the generator mark in its head)."""
     try:
         with path.open("rb") as stream:
             head = stream.read(_MARK_WINDOW)
@@ -262,18 +262,30 @@ def made_by_cvgrader(path: Path) -> bool:
     return any(mark in head for mark in GENERATOR_MARKS)
 
 
-def check_overwrite(path: Path, *, what: str, force: bool = False) -> None:
-    """Refuse to write `what` to `path` through a symbolic link, or over a file cvgrader did not write
-    unless `force`. Raises OutputError saying what to do."""
+def check_overwrite(path: Path, *, what: str, force: bool = False,
+                    recognises: Callable[[Path], bool] = made_by_cvgrader) -> None:
+    """Refuse to write `what` to `path` through a symbolic link, or over a file that `recognises`
+    (default: the generator mark of reports, sheets and previews) does not take for cvgrader's own
+    earlier `what`, unless `force`. Raises OutputError saying what to do."""
     if path.is_symlink():
         raise OutputError(f"{display_path(path)} is a symbolic link; cvgrader does not write through links")
-    if path.exists() and not force and not made_by_cvgrader(path):
-        raise OutputError(f"{display_path(path)} exists and is not a {what} cvgrader wrote; choose another file, "
+    if path.exists() and not force and not recognises(path):
+        raise OutputError(f"{display_path(path)} exists and is not {_a(what)} cvgrader wrote; choose another file, "
                           "or pass --force to overwrite it")
 
 
+def _a(noun: str) -> str:
+    return f"{'an' if noun[:1].lower() in 'aeiou' else 'a'} {noun}"
+
+
+def _platform_files(environ: Mapping[str, str]) -> frozenset[str]:
+    """The files a CI platform makes for each step to add to ($GITHUB_STEP_SUMMARY, $GITHUB_OUTPUT):
+    what other commands wrote there belongs there too."""
+    return frozenset(environ[name] for name in ("GITHUB_STEP_SUMMARY", "GITHUB_OUTPUT") if environ.get(name))
+
+
 def _check_destinations(outputs: Mapping[str, Path | str], answers: Path, writers: Registry[Writer], *,
-                        force: bool = False) -> None:
+                        force: bool = False, platform_files: frozenset[str] = frozenset()) -> None:
     """Refuse, before grading, what could only fail or destroy work afterwards."""
     to_stdout = [name for name, destination in outputs.items() if str(destination) == STDOUT]
     if len(to_stdout) > 1:
@@ -288,8 +300,11 @@ def _check_destinations(outputs: Mapping[str, Path | str], answers: Path, writer
                               "choose another file")
         if path.is_symlink():
             raise OutputError(f"{display_path(path)} is a symbolic link; cvgrader does not write through links")
-        if name in OVERWRITE_CHECKED:
-            check_overwrite(path, what="report", force=force)
+        output = writers[name]
+        if not force and str(destination) not in platform_files and not output.may_overwrite(path):
+            verb = "add to" if output.append else "overwrite"
+            raise OutputError(f"{display_path(path)} exists and is not {_a(output.noun or f'{name} output')} "
+                              f"cvgrader wrote; choose another file, or pass --force to {verb} it")
 
 
 def student_variants(exercises: list[Exercise], *, student: str | None, course: Course) -> list[Variant]:
@@ -482,18 +497,31 @@ def codequality_json(report: CheckReport) -> str:
     return json.dumps(codequality(report.findings), indent=2, ensure_ascii=False) + "\n"
 
 
+def is_codequality_report(path: Path) -> bool:
+    """Whether `path` is Code Quality JSON as codequality_json writes it: a list of cvgrade-* issues. Raises nothing."""
+    try:
+        with path.open("rb") as stream:
+            head = stream.read(_MARK_WINDOW).decode("utf-8", "replace")
+    except OSError:
+        return False
+    return head.strip() == "[]" or (head.startswith('[\n  {\n    "description": ')
+                                    and '\n    "check_name": "cvgrade-' in head)
+
+
 # --- Gradescope -------------------------------------------------------------------------------
 
 def gradescope_build(*, output: Path, exercises: Path | None = None, config: Path | None = None,
-                     wheel: Path | None = None, dependencies: Path | None = None) -> list[str]:
+                     wheel: Path | None = None, dependencies: Path | None = None, force: bool = False) -> list[str]:
     """Write the Gradescope autograder zip for one assignment folder; returns notes for the instructor.
 
     The zip carries a cvgrader wheel (`wheel`, or one built from this checkout), the set, and the
     course config with its secret and roster written in; `dependencies`, a folder of wheels, makes
     setup.sh install without a package index. Raises SpecError for a broken set, CourseConfigError
-    or ExtensionError for a broken course, GradescopeError when no wheel can be had, OSError when a
-    file cannot be read or written.
+    or ExtensionError for a broken course, GradescopeError when no wheel can be had, OutputError for
+    an `output` that is a link or a file other than an autograder zip (unless `force`), OSError when
+    a file cannot be read or written.
     """
+    check_overwrite(output, what="autograder zip", force=force, recognises=gradescope.is_autograder_zip)
     course = load_course(config)
     folder = exercises if exercises is not None else paths.assignment_dir()
     load_assignment(exercises=folder, course=course)  # a set that does not load must not reach students
@@ -540,8 +568,10 @@ def gradescope_run(*, root: Path) -> dict[str, Any]:
                          "applies no late penalty itself: your course's policy does.")
         if len(metadata.group) > 1:
             notes.append(f"A group submission: graded with the numbers of {metadata.group[0]}.")
+        # The platform's own results file: whatever an earlier step left there is replaced.
         submit(answers=answers, exercises=package.exercises, config=package.config, outputs={"gradescope": results},
-               student=metadata.student.student, extra={"gradescope": {"visibility": visibility, "notes": notes}})
+               student=metadata.student.student, extra={"gradescope": {"visibility": visibility, "notes": notes}},
+               force=True)
         return json.loads(results.read_text(encoding="utf-8"))
     except AnswersFileError as error:
         message = f"Your answers file could not be graded: {str(error).rstrip('.')}. Fix it and submit again."

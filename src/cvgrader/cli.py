@@ -115,7 +115,8 @@ class _Destination(click.ParamType):
               help="Exit 1 when the score is below PCT percent of the points (a CI gate).")
 @click.option("--student", help="Grade as this student id; a different student: in the file is an error.")
 @click.option("--templates", type=_DIR, help="A folder of report templates that override the bundled ones.")
-@click.option("--force", is_flag=True, help="Let --report overwrite a file that is not a report cvgrader wrote.")
+@click.option("--force", is_flag=True, help="Let each output overwrite (or add to) a file that is not that output as "
+              "cvgrader wrote it before.")
 @click.option("--instructor", is_flag=True, help="Name in the JSON the classmates whose numbers a wrong answer is "
               "right for (copy checks). For your own runs only: never for a file a student sees.")
 @_CONFIG
@@ -266,8 +267,10 @@ def schema(for_answers: bool, directory: Path | None, config: Path | None) -> No
               help="Variants to draw per spec when comparing mistakes with the right answer.")
 @click.option("--codequality", "codequality_path", type=click.Path(dir_okay=False, path_type=Path),
               help="Also write the problems as GitLab Code Quality JSON to this file.")
+@click.option("--force", is_flag=True, help="Let --codequality overwrite a file that is not a Code Quality report "
+              "cvgrader wrote.")
 @_CONFIG
-def check(directory: Path | None, solutions: Path | None, samples: int, codequality_path: Path | None,
+def check(directory: Path | None, solutions: Path | None, samples: int, codequality_path: Path | None, force: bool,
           config: Path | None) -> None:
     """Check an exercise repository: specs, solutions, mistakes, rendering, choice bias; exit 1 on any problem.
 
@@ -275,8 +278,11 @@ def check(directory: Path | None, solutions: Path | None, samples: int, codequal
     Each problem is printed as file:line: message, and as an annotation under GitHub Actions.
     """
     try:
+        if codequality_path is not None:  # before the checks, which take a while
+            api.check_overwrite(codequality_path, what="Code Quality report", force=force,
+                                recognises=api.is_codequality_report)
         report = api.check(directory=directory, solutions=solutions, samples=samples, config=config)
-    except (api.CourseConfigError, api.ExtensionError) as error:
+    except (api.CourseConfigError, api.ExtensionError, api.OutputError) as error:
         _fail(error, 1)
     for line in api.check_annotations(report, os.environ):
         click.echo(line)
@@ -285,7 +291,11 @@ def check(directory: Path | None, solutions: Path | None, samples: int, codequal
     for sentence in report.checked:
         click.echo(f"checked: {sentence}")
     if codequality_path is not None:
-        codequality_path.write_text(api.codequality_json(report), encoding="utf-8")
+        try:
+            with atomic_text(codequality_path) as stream:
+                stream.write(api.codequality_json(report))
+        except (api.OutputError, OSError) as error:
+            _fail(error, 1)
     if report.findings:
         click.echo(f"{len(report.findings)} problems found.", err=True)
         sys.exit(1)
@@ -305,13 +315,15 @@ def gradescope() -> None:
 @click.option("--wheel", type=click.Path(exists=True, dir_okay=False, path_type=Path),
               help="A cvgrader wheel to carry (default: one built from this checkout).")
 @click.option("--dependencies", type=_DIR, help="A folder of dependency wheels to carry, so setup.sh needs no index.")
+@click.option("--force", is_flag=True, help="Overwrite a file that is not an autograder zip cvgrader built.")
 def gradescope_build(directory: Path | None, config: Path | None, output: Path, wheel: Path | None,
-                     dependencies: Path | None) -> None:
+                     dependencies: Path | None, force: bool) -> None:
     """Write autograder.zip: setup.sh and run_autograder, a cvgrader wheel, the set and the course config."""
     try:
         notes = api.gradescope_build(output=output, exercises=directory, config=config, wheel=wheel,
-                                     dependencies=dependencies)
-    except (api.SpecError, api.CourseConfigError, api.ExtensionError, api.GradescopeError, OSError) as error:
+                                     dependencies=dependencies, force=force)
+    except (api.SpecError, api.CourseConfigError, api.ExtensionError, api.GradescopeError, api.OutputError,
+            OSError) as error:
         _fail(error, 1)
     for note in notes:
         click.echo(f"note: {note}", err=True)
@@ -356,8 +368,9 @@ def new(exercise_id: str, kind: str, folder: Path, force: bool, config: Path | N
 @click.option("--output", type=click.Path(allow_dash=True, path_type=Path), default=Path("preview.html"),
               show_default=True, help="The page to write (- for standard output), or an existing folder for "
               "one page per spec.")
+@click.option("--force", is_flag=True, help="Overwrite a file that is not a preview cvgrader wrote.")
 @_CONFIG
-def preview(specs: tuple[Path, ...], student: str | None, output: Path, config: Path | None) -> None:
+def preview(specs: tuple[Path, ...], student: str | None, output: Path, force: bool, config: Path | None) -> None:
     """Write a page showing each SPEC (a file or a folder of them) as its author needs to see it: the prompt
     a student sees, the key, every mistake's value and feedback, the generic detectors, three sample
     variants. Exit 1 when a spec does not load (the page shows why)."""
@@ -365,7 +378,14 @@ def preview(specs: tuple[Path, ...], student: str | None, output: Path, config: 
         previews = api.preview(specs=list(specs), student=student, config=config)
     except (api.CourseConfigError, api.ExtensionError) as error:
         _fail(error, 1)
-    for destination, page in api.preview_pages(previews, output).items():
+    pages = api.preview_pages(previews, output)
+    try:
+        for destination in pages:
+            if destination != "-":
+                api.check_overwrite(Path(destination), what="preview", force=force)
+    except api.OutputError as error:
+        _fail(error, 1)
+    for destination, page in pages.items():
         if destination == "-":
             click.echo(page, nl=False)
         else:

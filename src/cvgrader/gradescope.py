@@ -135,6 +135,15 @@ def course_document(course: Course) -> dict[str, Any]:
     return document
 
 
+def is_autograder_zip(path: Path) -> bool:
+    """Whether `path` is a zip with setup.sh and run_autograder at its root, as build_zip writes. Raises nothing."""
+    try:
+        with zipfile.ZipFile(path) as archive:
+            return {"setup.sh", "run_autograder"} <= set(archive.namelist())
+    except (OSError, ValueError, zipfile.BadZipFile):
+        return False
+
+
 def build_zip(output: Path, *, exercises: Path, course: Course, wheels: Sequence[Path], offline: bool) -> None:
     """Write the autograder zip: setup.sh and run_autograder at its root, the rest under cvgrader/.
 

@@ -18,6 +18,7 @@ from ..results import GradedSubmission
 T = TypeVar("T")
 
 STDOUT = "-"  # the destination that means standard output, for the text formats
+HEAD_BYTES = 65_536  # of an existing file: enough to tell whether a writer wrote it
 
 Destination = Path | str
 
@@ -38,6 +39,7 @@ class OutputOptions:
 
 
 WriteFunction = Callable[[GradedSubmission, TextIO, OutputOptions], None]
+Recogniser = Callable[[str], bool]  # the first HEAD_BYTES of a file, as text -> whether a writer wrote it
 
 
 @dataclass(frozen=True, slots=True)
@@ -50,6 +52,27 @@ class Writer:
     to_stdout: bool = True  # whether "-" (standard output) is a sensible destination
     # Whether output is added to the end of the file, for files other steps share ($GITHUB_OUTPUT).
     append: bool = False
+    # How the writer knows its own earlier output from the start of a file: a file it does not
+    # recognise may be a person's work, and is not replaced (or added to) unless forced. None (a
+    # course's own writer that declares no way): any file is written.
+    recognises: Recogniser | None = None
+    noun: str = ""  # what its output is called in a message: "report", "JUnit file"; default "<name> output"
+
+    def may_overwrite(self, path: Path) -> bool:
+        """Whether writing to `path` loses nothing a person wrote: it is missing or empty, is this
+        writer's own earlier output, or this writer declares no way to tell. Raises nothing."""
+        if self.recognises is None:
+            return True
+        try:
+            with path.open("rb") as stream:
+                head = stream.read(HEAD_BYTES)
+        except FileNotFoundError:
+            return True
+        except OSError:
+            return False
+        if len(head) == HEAD_BYTES:  # a longer file: its last line is cut, and left out
+            head = head[:head.rfind(b"\n") + 1] or head
+        return not head or self.recognises(head.decode("utf-8", "replace"))
 
     def write_to(self, graded: GradedSubmission, destination: Destination,
                  options: OutputOptions | None = None) -> None:
@@ -102,12 +125,14 @@ WRITERS: Registry[Writer] = Registry("output format")
 
 
 def writer(name: str, *, description: str = "", to_stdout: bool = True, append: bool = False,
+           recognises: Recogniser | None = None, noun: str = "",
            registry: Registry[Writer] = WRITERS) -> Callable[[WriteFunction], WriteFunction]:
-    """Register the decorated function as the writer of output format `name`."""
+    """Register the decorated function as the writer of output format `name`; `recognises` tells
+    its own earlier output from a file's start (see Writer). Returns the function unchanged."""
 
     def register(write: WriteFunction) -> WriteFunction:
         registry.add(name, Writer(name, write, description or (write.__doc__ or "").strip().splitlines()[0], to_stdout,
-                                  append))
+                                  append, recognises, noun or f"{name} output"))
         return write
 
     return register

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import base64
 import json
+import re
 from collections.abc import Callable, Mapping
 from typing import Any, TextIO
 
@@ -25,7 +26,12 @@ MAX_CELL = 400  # characters of feedback in one summary cell
 
 # --- the step summary -------------------------------------------------------------------------
 
-@writer("summary", append=True)
+_SUMMARY_HEADER = "\n| exercise | status | score | feedback |\n| --- | --- | ---: | --- |\n"  # summary_markdown's
+_COMMAND = re.compile(r"::(?:error|warning|notice)[ :]")
+_OUTPUT_LINE = re.compile(r"result=[A-Za-z0-9+/=]*")
+
+
+@writer("summary", append=True, recognises=lambda head: _SUMMARY_HEADER in head, noun="step summary")
 def write_summary(graded: GradedSubmission, out: TextIO, options: OutputOptions) -> None:
     """A Markdown table of the results added to a GitHub step summary (kept under its 1 MiB limit)."""
     out.write(summary_markdown(graded))
@@ -87,7 +93,8 @@ def annotation_kind(item: ItemResult) -> str | None:
     return "warning" if item.status is Status.PARTIAL else "error"
 
 
-@writer("annotations")
+@writer("annotations", recognises=lambda head: all(_COMMAND.match(line) for line in head.splitlines()),
+        noun="annotations file")
 def write_annotations(graded: GradedSubmission, out: TextIO, options: OutputOptions) -> None:
     """GitHub annotations at the answers file's lines for each answer not right (10 a type at most)."""
     for line in annotations(graded, options):
@@ -166,7 +173,8 @@ def output_line(name: str, result: Mapping[str, Any]) -> str:
     return f"{name}={encoded}\n"
 
 
-@writer("classroom", append=True)
+@writer("classroom", append=True, recognises=lambda head: all(_OUTPUT_LINE.fullmatch(line) for line in head.splitlines()),
+        noun="step output file")
 def write_classroom(graded: GradedSubmission, out: TextIO, options: OutputOptions) -> None:
     """The GitHub Classroom grader output, `result=<base64 JSON>`, a line added to $GITHUB_OUTPUT."""
     out.write(output_line("result", classroom_result(graded, options)))

@@ -7,6 +7,7 @@ hidden); Gradescope hides a student's total while any test is hidden from them.
 from __future__ import annotations
 
 import json
+import re
 from typing import Any, TextIO
 
 from ..course import VISIBILITIES
@@ -16,7 +17,11 @@ from .base import OutputOptions, writer
 from .feedback import WAITING, feedback_lines, markdown_text, score_text
 
 
-@writer("gradescope")
+# How results.json starts, as this writer and the autograder's failure results write it (the score first).
+_RESULTS = re.compile(r'\{\n  "score": -?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?,\n  "(?:execution_time|output)": ')
+
+
+@writer("gradescope", recognises=lambda head: _RESULTS.match(head) is not None, noun="Gradescope results file")
 def write_gradescope(graded: GradedSubmission, out: TextIO, options: OutputOptions) -> None:
     """Gradescope's results.json: the score, a test per exercise with its points and feedback."""
     out.write(json.dumps(gradescope_results(graded, options), indent=2, ensure_ascii=False, allow_nan=False) + "\n")

@@ -3,13 +3,20 @@
 from __future__ import annotations
 
 import json
+import re
 from typing import TextIO
 
 from ..results import GradedSubmission
 from .base import OutputOptions, writer
 
 
-@writer("json")
+_STRING = r'"(?:[^"\\\n]|\\.)*"'
+# How this writer's JSON starts, keys in GradedSubmission.as_dict's order and its indent: a file
+# that starts otherwise is not results JSON this writer wrote.
+_RESULTS = re.compile(rf'\{{\n  "student": (?:null|{_STRING}),\n  "assignment": {_STRING},\n  "title": ')
+
+
+@writer("json", recognises=lambda head: _RESULTS.match(head) is not None, noun="results file")
 def write_json(graded: GradedSubmission, out: TextIO, options: OutputOptions) -> None:
     """The graded submission as JSON (strict: no NaN or Infinity, which JSON does not have).
 

@@ -27,7 +27,10 @@ def xml_text(text: object) -> str:
     return _NOT_XML.sub("\ufffd", str(text))
 
 
-@writer("junit")
+_START = '<?xml version="1.0" encoding="UTF-8"?>\n<testsuites name="cvgrader" '  # how write_junit starts
+
+
+@writer("junit", recognises=lambda head: head.startswith(_START), noun="JUnit file")
 def write_junit(graded: GradedSubmission, out: TextIO, options: OutputOptions) -> None:
     """JUnit XML: one testcase per exercise, a failure with the feedback for each answer not fully right."""
     timings = options.extra.get("timings", {})

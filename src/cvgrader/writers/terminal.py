@@ -5,6 +5,7 @@ Student text (ids, answers quoted in feedback) is printed literally, never read 
 
 from __future__ import annotations
 
+import re
 from typing import TextIO
 
 from rich.console import Console
@@ -19,7 +20,11 @@ STYLES = {Status.CORRECT: "green", Status.PARTIAL: "yellow", Status.INCORRECT: "
           Status.INVALID: "red", Status.MANUAL: "cyan", Status.UNDECIDED: "cyan", Status.ERROR: "bold red"}
 
 
-@writer("table")
+# The table's header row, as print_results draws it (Rich's heavy box): how a saved table is known.
+_HEADER = re.compile(r"^┏━[━┳]*┓\n┃ id +┃ status +┃ +score ┃ feedback +┃$", re.MULTILINE)
+
+
+@writer("table", recognises=lambda head: _HEADER.search(head) is not None, noun="results table")
 def write_table(graded: GradedSubmission, out: TextIO, options: OutputOptions) -> None:
     """The terminal table and the total, wrapped to the terminal's width (80 columns in a log)."""
     print_results(graded, Console(file=out, highlight=False))
