@@ -459,7 +459,7 @@ def answers_schema(*, exercises: Path | None = None, config: Path | None = None)
 
     folder = exercises if exercises is not None else paths.assignment_dir()
     bank = load_assignment(exercises=folder, course=load_course(config))
-    return json.dumps(build(bank, assignment=folder.name), indent=2, ensure_ascii=False) + "\n"
+    return json.dumps(build(bank, assignment=folder.name), indent=2, ensure_ascii=False, allow_nan=False) + "\n"
 
 
 def check(*, directory: Path | None = None, solutions: Path | None = None, samples: int = 20,
@@ -494,7 +494,7 @@ def check_annotations(report: CheckReport, environ: Mapping[str, str]) -> list[s
 
 def codequality_json(report: CheckReport) -> str:
     """The findings as GitLab Code Quality JSON text."""
-    return json.dumps(codequality(report.findings), indent=2, ensure_ascii=False) + "\n"
+    return json.dumps(codequality(report.findings), indent=2, ensure_ascii=False, allow_nan=False) + "\n"
 
 
 def is_codequality_report(path: Path) -> bool:

@@ -66,7 +66,7 @@ def key(directory: Path | None, student: str | None, config: Path | None, as_jso
     except (api.SpecError, api.CourseConfigError, api.ExtensionError) as error:
         _fail(error, 1)
     if as_json:
-        click.echo(json.dumps([entry.as_dict() for entry in entries], indent=2, ensure_ascii=False))
+        click.echo(json.dumps([entry.as_dict() for entry in entries], indent=2, ensure_ascii=False, allow_nan=False))
         return
     for entry in entries:
         click.echo(f"{entry.exercise.id:>4}  {entry.exercise.title}")

@@ -253,4 +253,4 @@ def exercise_schema(kinds: Registry[Kind] = KINDS, answer_types: Registry[Answer
 
 def schema_json(kinds: Registry[Kind] = KINDS, answer_types: Registry[AnswerType] = ANSWER_TYPES) -> str:
     """The spec schema as the JSON text published in schema/exercise.schema.json."""
-    return json.dumps(exercise_schema(kinds, answer_types), indent=2, ensure_ascii=False) + "\n"
+    return json.dumps(exercise_schema(kinds, answer_types), indent=2, ensure_ascii=False, allow_nan=False) + "\n"

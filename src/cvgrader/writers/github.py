@@ -169,7 +169,7 @@ def classroom_failure(message: str, name: str = "answers.yaml") -> dict[str, Any
 
 def output_line(name: str, result: Mapping[str, Any]) -> str:
     """`name=<base64 of the JSON>`: a step output line for $GITHUB_OUTPUT (base64 has no newline to escape)."""
-    encoded = base64.b64encode(json.dumps(result, ensure_ascii=False).encode("utf-8")).decode("ascii")
+    encoded = base64.b64encode(json.dumps(result, ensure_ascii=False, allow_nan=False).encode("utf-8")).decode("ascii")
     return f"{name}={encoded}\n"
 
 
