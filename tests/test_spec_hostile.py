@@ -89,3 +89,55 @@ def test_a_mistake_formula_that_is_code_is_refused(tmp_path: Path) -> None:
                                              "feedback: x}\n", encoding="utf-8")
     result = CliRunner().invoke(main, ["validate", str(tmp_path)])
     assert result.exit_code == 1 and "2d.yaml:10: mistakes" in result.stderr and "Traceback" not in result.output
+
+
+@pytest.mark.parametrize("value, words", [(".inf", "expected a finite number"), (".nan", "expected a finite number"),
+                                          ("1e999", "too large"), ("'10^100000'", "too large"),
+                                          ("'9^9^9'", "too large")])
+def test_a_huge_or_non_finite_parameter_is_a_problem_at_its_line(tmp_path: Path, value: str, words: str) -> None:
+    (tmp_path / "2d.yaml").write_text(BASE.replace("angle: 45", f"angle: {value}"), encoding="utf-8")
+    result = CliRunner().invoke(main, ["validate", str(tmp_path)])
+    assert result.exit_code == 1 and "2d.yaml:7: params.angle" in result.stderr and words in result.stderr, result.output
+    assert "Traceback" not in result.output
+
+
+CHOICE = """\
+id: c1
+title: A choice
+topic: modeling transformations
+points: 1
+kind: conceptual
+prompt: Which one?
+answer:
+  type: choice
+  select: one
+  options:
+    - {id: a, text: "The first", correct: true, feedback: "Right."}
+    - {id: b, text: "The second", feedback: "Not that one."}
+"""
+
+
+def test_a_plain_choice_spec_validates(tmp_path: Path) -> None:
+    (tmp_path / "c1.yaml").write_text(CHOICE, encoding="utf-8")
+    result = CliRunner().invoke(main, ["validate", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+
+
+@pytest.mark.parametrize("old, new, where", [
+    ('feedback: "Not that one."', "feedback: \"{{ ''.__class__.__mro__ }}\"", "c1.yaml:12: answer.options.1.feedback"),
+    ('text: "The second"', 'text: "<script>alert(1)</script>"', "c1.yaml:12: answer.options.1.text"),
+    ('feedback: "Right."', 'feedback: "{% for x in y %}{% endfor %}"', "c1.yaml:11: answer.options.0.feedback"),
+], ids=["template expression in feedback", "script in text", "template block in feedback"])
+def test_markup_or_template_syntax_in_an_option_is_refused(tmp_path: Path, old: str, new: str, where: str) -> None:
+    assert old in CHOICE
+    (tmp_path / "c1.yaml").write_text(CHOICE.replace(old, new), encoding="utf-8")
+    result = CliRunner().invoke(main, ["validate", str(tmp_path)])
+    assert result.exit_code == 1 and where in result.stderr, result.output
+
+
+def test_markup_in_a_detectors_feedback_is_refused(tmp_path: Path) -> None:
+    spec = BASE + "detectors:\n  sign_flip: {credit: 0.5, feedback: \"{{ ''.__class__ }} <img src=x onerror=alert(1)>\"}\n"
+    (tmp_path / "2d.yaml").write_text(spec, encoding="utf-8")
+    result = CliRunner().invoke(main, ["validate", str(tmp_path)])
+    assert result.exit_code == 1 and "2d.yaml:10: detectors.sign_flip.feedback" in result.stderr, result.output
+    assert "raw HTML (<img" in result.stderr and "is not a placeholder" in result.stderr

@@ -98,6 +98,8 @@ def build_exercise(data: dict[str, Any], path: Path, kind: Kind, problems: Colle
             if kind.param(name) is None:
                 known = [param.name for param in kind.params]
                 problems.add(where, f"{{{{{name}}}}} names no parameter of the {kind.name} kind{did_you_mean(name, known)}")
+    # Options and detectors' feedback are shown as text too, with no placeholders filled in.
+    for where, text in texts + _option_and_detector_texts(data):
         for message in _markup_problems(text) if isinstance(text, str) else ():
             problems.add(where, message)
     detectors = data.get("detectors", {}) if ("detectors",) not in skip else {}
@@ -137,6 +139,26 @@ def _points(data: Mapping[str, Any], skip: Collection[tuple]) -> float:
 _HTML_TAG = re.compile(r"<\s*/?\s*(script|style|iframe|img|a|div|span|p|br|svg|object|embed|link|meta|form|input|"
                        r"button|table|html|body|head|base|textarea|video|audio|source|details|template)\b", re.I)
 _BRACES = re.compile(r"\{\{(.*?)\}\}|\{%.*?%\}", re.S)
+
+
+def _option_and_detector_texts(data: Mapping[str, Any]) -> list[tuple[tuple[Any, ...], Any]]:
+    """Each choice option's text and feedback and each detector's feedback, with its path in the spec."""
+    answer = data.get("answer")
+    answers = [(("answer",), answer)] if isinstance(answer, Mapping) else []
+    parts = answer.get("parts") if isinstance(answer, Mapping) else None
+    if isinstance(parts, Mapping):
+        answers += [(("answer", "parts", name), part) for name, part in parts.items() if isinstance(part, Mapping)]
+    found = []
+    for where, settings in answers:
+        options = settings.get("options")
+        for index, option in enumerate(options if isinstance(options, list) else []):
+            if isinstance(option, Mapping):
+                found += [((*where, "options", index, key), option.get(key)) for key in ("text", "feedback")]
+    detectors = data.get("detectors")
+    if isinstance(detectors, Mapping):
+        found += [(("detectors", name, "feedback"), setting.get("feedback")) for name, setting in detectors.items()
+                  if isinstance(setting, Mapping)]
+    return found
 
 
 def _markup_problems(text: str) -> list[str]:
