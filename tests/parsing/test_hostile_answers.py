@@ -16,6 +16,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from cvgrader.answers import ANSWER_TYPES as REGISTERED
 from cvgrader.api import load_assignment
 from cvgrader.engine import solve
 from cvgrader.grading import grade_exercise
@@ -310,8 +311,7 @@ def _answers(exercise, answer_type: str) -> st.SearchStrategy[object]:
                      _raw(_vocabulary(exercise, answer_type)))
 
 
-ANSWER_TYPES = ["number", "vector", "matrix", "homogeneous", "direction", "expression", "transform_product",
-                "choice", "dimensions", "text"]
+ANSWER_TYPES = sorted(REGISTERED)  # every answer type, a course's new one too
 ALLOWED = {Status.CORRECT, Status.PARTIAL, Status.INCORRECT, Status.MISSING, Status.INVALID, Status.MANUAL,
            Status.UNDECIDED}
 
