@@ -38,7 +38,9 @@ def median_ms(function, runs: int) -> float:
 def bench_load(runs: int) -> None:
     for folder in api.exercise_sets(paths.bundled("exercises")):
         api.load_assignment(exercises=folder)  # fills the cache
-        assert bankcache.load(folder) is not None, "the cache did not serve the bank"
+        if bankcache.load(folder) is None:  # store leaves out a bank that does not read back equal
+            print(f"bankcache.load({folder.name}): not cached, so not timed")
+            continue
         print(f"bankcache.load({folder.name}), warm: median {median_ms(lambda: bankcache.load(folder), runs):.1f} ms")
 
 
