@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from functools import lru_cache
 from typing import Any
 
 import sympy
@@ -21,13 +23,13 @@ def plain(value: Any) -> str:
     if isinstance(value, str):
         return value
     if isinstance(value, sympy.MatrixBase):
-        return "[" + ", ".join("[" + ", ".join(plain(entry) for entry in value.row(i)) + "]"
-                               for i in range(value.rows)) + "]"
+        entries = value.tolist()
+        return "[" + ", ".join("[" + ", ".join(plain(entry) for entry in row) + "]" for row in entries) + "]"
     if isinstance(value, tuple):
         return "[" + ", ".join(plain(entry) for entry in value) + "]"
     if isinstance(value, sympy.MatrixExpr):
         return _matrix_expression(value)
-    return sympy.sstr(value)
+    return _printed(sympy.sstr, value)
 
 
 def latex(value: Any) -> str:
@@ -39,8 +41,32 @@ def latex(value: Any) -> str:
     if isinstance(value, str):
         return _text(value)
     if isinstance(value, tuple):
-        return r"\left(" + ", ".join(sympy.latex(entry) for entry in value) + r"\right)"
+        return r"\left(" + ", ".join(_printed(sympy.latex, entry) for entry in value) + r"\right)"
+    if isinstance(value, sympy.MatrixBase):
+        return _matrix_latex(value)
     return sympy.latex(value)
+
+
+def _matrix_latex(matrix: sympy.MatrixBase) -> str:
+    """sympy.latex(matrix), made from its entries' LaTeX, each printed once (see _printed)."""
+    rows = [" & ".join(_printed(sympy.latex, entry) for entry in row) for row in matrix.tolist()]
+    environment = "matrix" if matrix.cols <= 10 else "array"  # as SymPy chooses
+    columns = "{" + "c" * matrix.cols + "}" if environment == "array" else ""
+    return rf"\left[\begin{{{environment}}}{columns}" + "\\\\".join(rows) + rf"\end{{{environment}}}\right]"
+
+
+# A class's matrices differ from student to student while their entries (0, 1, √2/2, the drawn
+# numbers) repeat. Structurally equal SymPy values print alike, except Floats, whose precision
+# (which equality ignores) shows in their digits: those are printed afresh.
+@lru_cache(maxsize=16384)
+def _printed_exactly(printer: Callable[[Any], str], entry: sympy.Basic) -> str:
+    return printer(entry)
+
+
+def _printed(printer: Callable[[Any], str], entry: Any) -> str:
+    if isinstance(entry, sympy.Basic) and not entry.has(sympy.Float):
+        return _printed_exactly(printer, entry)
+    return printer(entry)
 
 
 def decimal(value: Any) -> str | None:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import random
+from functools import lru_cache
 from typing import Any
 
 import sympy
@@ -77,9 +78,20 @@ def _trials(context: Context) -> list[dict[sympy.Basic, Any]]:
     Matrix symbols get exact random transforms of their kind; the exercise's scalar symbols (R(θ))
     get random numbers, as for expressions.
     """
-    symbols = sorted(_symbols_of(context.expected).values(), key=str)
-    scalars = sorted({symbol for symbol in context.exercise.symbols.values()}, key=str)
-    planar = isinstance(context.expected, Product)
+    return _trials_for(_trials_key(context))
+
+
+def _trials_key(context: Context) -> tuple[Any, ...]:
+    symbols = tuple(sorted(_symbols_of(context.expected).values(), key=str))
+    scalars = tuple(sorted({symbol for symbol in context.exercise.symbols.values()}, key=str))
+    return symbols, scalars, isinstance(context.expected, Product)
+
+
+# The trials depend only on which symbols there are; making them (exact random rotations) cost
+# more than comparing an answer, and every answer of a class asks for the same ones.
+@lru_cache(maxsize=256)
+def _trials_for(key: tuple[Any, ...]) -> list[dict[sympy.Basic, Any]]:
+    symbols, scalars, planar = key
     generator = random.Random(1214)
     trials = []
     for _ in range(TRIALS if symbols or scalars else 1):
@@ -87,6 +99,15 @@ def _trials(context: Context) -> list[dict[sympy.Basic, Any]]:
         values.update({symbol: generator.uniform(0.5, 1.5) for symbol in scalars})
         trials.append(values)
     return trials
+
+
+# The key's (and a mistake's) values on the trials: the same for every answer compared with it.
+@lru_cache(maxsize=1024)
+def _target_values(target: Any, key: tuple[Any, ...]) -> tuple[Any, ...] | evaluate.NotComputable:
+    try:
+        return tuple(_value(target, values) for values in _trials_for(key))
+    except evaluate.NotComputable as problem:
+        return problem.with_traceback(None)  # kept: not the frames it was raised in
 
 
 def _value(expression: Any, values: dict[sympy.Basic, Any]):
@@ -143,11 +164,14 @@ class TransformProductAnswer(AnswerType):
         target_expression = as_matrix_expression(target)
         if getattr(answer, "shape", None) != getattr(target_expression, "shape", None):
             return Match(False)
-        for values in _trials(context):
-            try:
-                e = _value(target_expression, values)
-            except evaluate.NotComputable as problem:
-                raise Undecided("the expected transform could not be computed") from problem
+        key = _trials_key(context)
+        try:
+            targets = _target_values(target_expression, key)
+        except TypeError:  # an unhashable (mutable) matrix: worked out afresh
+            targets = _target_values.__wrapped__(target_expression, key)
+        if isinstance(targets, evaluate.NotComputable):
+            raise Undecided("the expected transform could not be computed") from targets
+        for values, e in zip(_trials_for(key), targets):
             try:
                 a = _value(answer, values)
             except evaluate.Undefined:

@@ -61,6 +61,84 @@ def _write(element: Element, out: list[str]) -> None:
 @lru_cache(maxsize=8192)
 def latex_to_mathml(latex: str, *, display: bool = False) -> str:
     """A `<math>` element for `latex`; never raises: unreadable LaTeX comes back as escaped `<code>`."""
+    return _matrix_to_mathml(latex, display) or _tuple_to_mathml(latex, display) or _convert(latex, display)
+
+
+# SymPy writes a matrix as \left[\begin{matrix}a & b\\c & d\end{matrix}\right] (array, with a
+# column spec, past ten columns). With variants on, every student's matrices differ while their
+# entries (0, 1, √2/2, the drawn numbers) repeat: converting entries one at a time, each once,
+# gives the very markup the whole conversion gives (a test compares them) at a fraction of the cost.
+_MATRIX = re.compile(r"\\left\[\\begin\{(matrix|array)\}(\{c+\})?(.*)\\end\{\1\}\\right\]", re.DOTALL)
+_NOT_SPLITTABLE = re.compile(r"\\begin|\\end|\\&|\\text")
+_MATH_OPEN = '<math xmlns="http://www.w3.org/1998/Math/MathML" display="inline"><mrow>'
+_MATH_CLOSE = "</mrow></math>"
+_FENCE_OPEN = '<mrow><mrow><mo stretchy="true" fence="true" form="prefix">[</mo><mtable>'
+_FENCE_CLOSE = '</mtable><mo stretchy="true" fence="true" form="postfix">]</mo></mrow></mrow>'
+
+
+def _matrix_to_mathml(latex: str, display: bool) -> str | None:
+    """A whole matrix's MathML made from its entries' (see above), or None where that does not apply."""
+    found = _MATRIX.fullmatch(latex)
+    if found is None:
+        return None
+    environment, columns, body = found.groups()
+    if (environment == "array") != (columns is not None) or _NOT_SPLITTABLE.search(body):
+        return None
+    rows = [row.split(" & ") for row in body.split("\\\\")] if body else []
+    if any("&" in entry for row in rows for entry in row) or (columns and any(len(row) != len(columns) - 2 for row in rows)):
+        return None
+    cell = '<mtd columnalign="center">' if environment == "array" else "<mtd>"
+    out = ['<math xmlns="http://www.w3.org/1998/Math/MathML" display="%s">' % ("block" if display else "inline"),
+           _FENCE_OPEN]
+    for row in rows:
+        out.append("<mtr>")
+        for entry in row:
+            inner = _entry_mathml(entry.strip())
+            if inner is None:
+                return None
+            out += [cell, inner, "</mtd>"]
+        out.append("</mtr>")
+    out += [_FENCE_CLOSE, "</math>"]
+    return "".join(out)
+
+
+# A point or vector, \left(a, b\right) (formatting.latex), is converted entry by entry the same way.
+_TUPLE = re.compile(r"\\left\((.*)\\right\)", re.DOTALL)
+_NOT_A_PLAIN_ENTRY = re.compile(r"\\left|\\right|\\begin|\\end|\\&|\\text|[()\[\],]")
+_PAREN_OPEN = '<mrow><mrow><mo stretchy="true" fence="true" form="prefix">&#x00028;</mo>'
+_PAREN_CLOSE = '<mo stretchy="true" fence="true" form="postfix">&#x00029;</mo></mrow></mrow>'
+
+
+def _tuple_to_mathml(latex: str, display: bool) -> str | None:
+    """A whole tuple's MathML made from its entries', or None where that does not apply."""
+    found = _TUPLE.fullmatch(latex)
+    if found is None or not found.group(1).strip():
+        return None
+    inner = []
+    for entry in found.group(1).split(", "):
+        if _NOT_A_PLAIN_ENTRY.search(entry) or entry.count("{") != entry.count("}"):
+            return None
+        made = _entry_mathml(entry.strip())
+        if made is None:
+            return None
+        inner.append(made)
+    return ('<math xmlns="http://www.w3.org/1998/Math/MathML" display="%s">' % ("block" if display else "inline")
+            + _PAREN_OPEN + "<mo>&#x0002C;</mo>".join(inner) + _PAREN_CLOSE + "</math>")
+
+
+@lru_cache(maxsize=8192)
+def _entry_mathml(latex: str) -> str | None:
+    """The inside of a matrix cell for one entry, or None for one the converter writes otherwise."""
+    if not latex:
+        return None
+    whole = _convert(latex, False)
+    if not (whole.startswith(_MATH_OPEN) and whole.endswith(_MATH_CLOSE)):
+        return None
+    return whole[len(_MATH_OPEN):-len(_MATH_CLOSE)]
+
+
+def _convert(latex: str, display: bool) -> str:
+    """The whole conversion: latex2mathml's element tree written through the allow-list."""
     try:
         tree = convert_to_element(latex, display="block" if display else "inline")
         out: list[str] = []

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import json
-from typing import TextIO
+from typing import Any, TextIO
 
 from ..results import GradedSubmission
 from .base import OutputOptions, writer
@@ -12,4 +12,22 @@ from .base import OutputOptions, writer
 @writer("json")
 def write_json(graded: GradedSubmission, out: TextIO, options: OutputOptions) -> None:
     """The graded submission as JSON (strict: no NaN or Infinity, which JSON does not have)."""
-    out.write(json.dumps(graded.as_dict(), indent=2, ensure_ascii=False, allow_nan=False) + "\n")
+    out.write(readable_json(graded.as_dict()))
+
+
+def _compact(value: Any) -> str:
+    return json.dumps(value, ensure_ascii=False, allow_nan=False)
+
+
+def readable_json(data: dict[str, Any]) -> str:
+    """`data` as JSON with a line per top-level key and per entry of a top-level list of objects
+    (a submission's items). json's indent= would say the same, but it falls back to json's
+    pure-Python encoder, which cost a class's batch as much as writing every report page."""
+    lines = []
+    for key, value in data.items():
+        if isinstance(value, list) and value and all(isinstance(entry, dict) for entry in value):
+            entries = ",\n".join("    " + _compact(entry) for entry in value)
+            lines.append(f"  {_compact(key)}: [\n{entries}\n  ]")
+        else:
+            lines.append(f"  {_compact(key)}: {_compact(value)}")
+    return "{\n" + ",\n".join(lines) + "\n}\n" if lines else "{}\n"
