@@ -22,7 +22,9 @@ from cvgrader.model import AnswerSettings, Tolerance
 KEY = paths.bundled("solutions") / "assignment-1.yaml"
 
 
-def test_the_class_index_marks_what_checking_every_classmate_marks(variant_course, tmp_path):
+# With workers, the exact checks run in forked processes: they must mark what one process marks.
+@pytest.mark.parametrize("workers", [1, 2])
+def test_the_class_index_marks_what_checking_every_classmate_marks(variant_course, tmp_path, workers):
     config, generated = variant_course
     submissions = Path(shutil.copytree(generated, tmp_path / "submissions"))
     course = load_course(config)
@@ -34,7 +36,7 @@ def test_the_class_index_marks_what_checking_every_classmate_marks(variant_cours
         lines = [f"  {exercise}: {json.dumps(_written(keys[exercise].expected))}" for exercise in ("1a", "2c", "2k")]
         head, _, _ = text.partition("answers:")
         path.write_text(head + "answers:\n" + "\n".join(lines) + "\n")
-    api.grade(submissions=[submissions], out=tmp_path / "out", config=config)
+    api.grade(submissions=[submissions], out=tmp_path / "out", config=config, workers=workers)
     bank = api.load_assignment()
     for path in sorted(submissions.glob("*.yaml")):
         try:

@@ -10,7 +10,7 @@ import multiprocessing
 import sys
 import threading
 from collections import deque
-from collections.abc import Callable, Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -182,7 +182,7 @@ def grade_class(*, submissions: Sequence[Path], out: Path, exercises: Path, db: 
             done += len(batch)
             if progress:
                 progress(done, len(todo))
-        marked = check_copies(book, grader, policy)
+        marked = check_copies(book, grader, policy, workers=1 if dask else workers)
         refreshed = []
         for attempt in book.counted(policy).values():
             if attempt.status != GRADED:
@@ -303,13 +303,71 @@ def class_index(book: Gradebook, grader: Grader) -> copyindex.ClassIndex:
     return index
 
 
-def check_copies(book: Gradebook, grader: Grader, policy: str) -> set[int]:
+@dataclass(frozen=True, slots=True)
+class _CopyWork:
+    """One counted attempt's wrong answers to varying exercises, as the gradebook holds them."""
+
+    attempt: int
+    drawn_for: str
+    items: tuple[tuple[str, Any, str], ...]  # (exercise, raw answer, matches stored before)
+    probes: Mapping[str, Mapping[str, Any]]  # exercise -> part -> the answer's cell ranges
+
+
+def check_copies(book: Gradebook, grader: Grader, policy: str, *, workers: int = 1) -> set[int]:
     """Mark each counted wrong answer that is right for a classmate's numbers. Returns the attempts
-    whose marks changed. Exercises whose answers have no numbers (products, formulas) are not checked."""
+    whose marks changed. Exercises whose answers have no numbers (products, formulas) are not checked.
+
+    With `workers` > 1 (where processes fork), the exact checks of the index's candidates, which
+    cost as much as a tenth of the class's grading, run in that many processes."""
     if not grader.secret:
         return set()
     index = class_index(book, grader)
     specs = {exercise.id: exercise for exercise in grader.bank if varies(exercise)}
+    work = [found for attempt in book.counted(policy).values() if attempt.status == GRADED
+            for found in [_copy_work(book, attempt, specs)] if found.items]
+    found: list[tuple[str, int, str]] = []
+    if workers > 1 and len(work) > workers and "fork" in multiprocessing.get_all_start_methods() \
+            and sys.platform != "darwin":
+        global _COPY_CHECK
+        _COPY_CHECK = (grader, index, specs)  # inherited by the forked workers, not pickled
+        try:
+            with multiprocessing.get_context("fork").Pool(workers) as pool:
+                for updates in pool.imap(_copy_updates_of, chunked(work, max(1, len(work) // (workers * 4)))):
+                    found += updates
+        finally:
+            _COPY_CHECK = None
+    else:
+        found = _copy_updates(grader, index, specs, work)
+    if found:
+        with book.transaction() as db:
+            db.executemany("UPDATE items SET matches = ? WHERE attempt = ? AND exercise = ?", found)
+    return {attempt_id for _, attempt_id, _ in found}
+
+
+_COPY_CHECK: tuple[Grader, copyindex.ClassIndex, dict[str, Any]] | None = None
+
+
+def _copy_work(book: Gradebook, attempt: Attempt, specs: Mapping[str, Any]) -> _CopyWork:
+    probes: dict[str, dict[str, Any]] = {}
+    for exercise, part, probe in book.db.execute("SELECT exercise, part, probe FROM parts WHERE attempt = ?",
+                                                 (attempt.id,)):
+        if exercise in specs:
+            probes.setdefault(exercise, {})[part] = None if probe is None else tuple(map(tuple, json.loads(probe)))
+    items = tuple((exercise, json.loads(raw) if status != Status.CORRECT.value else None, old)
+                  for exercise, raw, status, old in book.db.execute(
+                      "SELECT exercise, raw, status, matches FROM items WHERE attempt = ?", (attempt.id,)).fetchall()
+                  if exercise in specs)
+    return _CopyWork(attempt.id, attempt.drawn_for, items, probes)
+
+
+def _copy_updates_of(work: list[_CopyWork]) -> list[tuple[str, int, str]]:
+    assert _COPY_CHECK is not None
+    return _copy_updates(*_COPY_CHECK, work)
+
+
+def _copy_updates(grader: Grader, index: copyindex.ClassIndex, specs: Mapping[str, Any],
+                  work: Iterable[_CopyWork]) -> list[tuple[str, int, str]]:
+    """(matches as JSON, attempt, exercise) for each item whose classmates' matches changed."""
     theirs: dict[tuple[str, str], Any] = {}
 
     def variant_of(student: str, exercise: str) -> Any:
@@ -318,32 +376,18 @@ def check_copies(book: Gradebook, grader: Grader, policy: str) -> set[int]:
         return theirs[student, exercise]
 
     updates = []
-    for attempt in book.counted(policy).values():
-        if attempt.status != GRADED:
-            continue
-        probes: dict[str, dict[str, Any]] = {}
-        for exercise, part, probe in book.db.execute(
-                "SELECT exercise, part, probe FROM parts WHERE attempt = ?", (attempt.id,)):
-            if exercise in specs:
-                probes.setdefault(exercise, {})[part] = None if probe is None else tuple(map(tuple, json.loads(probe)))
-        for exercise, raw, status, old in book.db.execute(
-                "SELECT exercise, raw, status, matches FROM items WHERE attempt = ?", (attempt.id,)).fetchall():
-            if exercise not in specs:
-                continue
+    for attempt in work:
+        for exercise, answer, old in attempt.items:
             matched: tuple[str, ...] = ()
-            answer = json.loads(raw)
-            if status != Status.CORRECT.value and answer is not None:
-                candidates = index.candidates(exercise, probes.get(exercise, {}))
+            if answer is not None:  # a right answer, or none, is nobody's copy
+                candidates = index.candidates(exercise, attempt.probes.get(exercise, {}))
                 if candidates:
                     matched = tuple(sorted(other for other in candidates - {attempt.drawn_for}
                                            if right_for(variant_of(other, exercise).exercise, answer,
                                                         variant_of(other, exercise).solution, grader.answer_types)))
             if list(matched) != json.loads(old):
-                updates.append((json.dumps(list(matched)), attempt.id, exercise))
-    if updates:
-        with book.transaction() as db:
-            db.executemany("UPDATE items SET matches = ? WHERE attempt = ? AND exercise = ?", updates)
-    return {attempt_id for _, attempt_id, _ in updates}
+                updates.append((json.dumps(list(matched)), attempt.attempt, exercise))
+    return updates
 
 
 # --- the closing summary ----------------------------------------------------------------------------
