@@ -11,6 +11,7 @@ import mpmath
 import sympy
 
 from . import evaluate
+from .angles import RADIANS_READING, AngleReading, AngleUnit, convert
 from .evaluate import MAX_TRIG_ARGUMENT
 from .failure import FormatFailure, Refused
 from .held import Held
@@ -31,6 +32,7 @@ FUNCTIONS = MappingProxyType({
 CONSTANTS = MappingProxyType({"pi": sympy.pi, "π": sympy.pi})
 _UNDEFINED = (sympy.zoo, sympy.nan, sympy.oo, -sympy.oo)
 _TRIGONOMETRY = frozenset({"sin", "cos", "tan"})
+_INVERSE_TRIGONOMETRY = frozenset({"asin", "acos", "atan", "arcsin", "arccos", "arctan"})
 MAX_ROOT_ORDER = 1000  # the largest q of a fractional power p/q, so SymPy's exact roots stay cheap
 _NOT_REAL_EXAMPLE = ("A square root or log of a negative number, or a fractional power of one such as "
                      "(-8)^(1/3) (read as the principal, complex root), is not real. For the real cube root "
@@ -44,11 +46,17 @@ class ScalarAlgebra:
 
     transpose_by_caret = False
 
-    def __init__(self, text: str, symbols: Mapping[str, sympy.Symbol], limits: Limits) -> None:
+    def __init__(self, text: str, symbols: Mapping[str, sympy.Symbol], limits: Limits,
+                 angles: AngleReading = RADIANS_READING) -> None:
         self.text = text
         self.symbols = symbols
         self.limits = limits
+        self.angles = angles
         self.memo = evaluate.Memo()  # constants checked so far, so each subtree is evaluated once
+        # Where the latest angle with a unit (45°, 0.8 rad, asin(x)) starts. Operands are built
+        # innermost first, so one inside a function's argument starts at or after the argument.
+        self.latest_angle_start = -1
+        self.bare_in_degrees: list[str] = []  # arguments of sin, cos and tan read in degrees, as written
 
     def fail(self, message: str, offset: int | None, example: str | None = None) -> Refused:
         return Refused(FormatFailure(message, self.text, offset, example))
@@ -95,7 +103,24 @@ class ScalarAlgebra:
             if abs(size) > MAX_TRIG_ARGUMENT:
                 raise self.fail(f"The angle {self.quote(args[0])} is too large to check: simplify it to "
                                 f"one between -{MAX_TRIG_ARGUMENT:,} and {MAX_TRIG_ARGUMENT:,}.", args[0].start)
-        return self.checked(sympy_call(self, FUNCTIONS[name], argument), start, end)
+        if name in _TRIGONOMETRY:
+            argument = self.in_radians(argument, args[0])
+        value = self.checked(sympy_call(self, FUNCTIONS[name], argument), start, end)
+        if name in _INVERSE_TRIGONOMETRY:
+            value = convert(value, AngleUnit.RADIANS, self.angles.answer)
+            self.latest_angle_start = start
+        return value
+
+    def in_radians(self, argument: sympy.Expr, where: Operand) -> sympy.Expr:
+        """A trigonometric function's argument in radians: with a unit, in the answer's angle unit;
+        a bare rational number, in the reading's trig unit; anything else (pi/4, a symbol) as written."""
+        if self.latest_angle_start >= where.start:
+            return convert(argument, self.angles.answer, AngleUnit.RADIANS)
+        if argument.is_Rational and self.angles.trig is AngleUnit.DEGREES:
+            if argument != 0:  # 0 is the same angle in every unit
+                self.bare_in_degrees.append(self.quote(where))
+            return convert(argument, AngleUnit.DEGREES, AngleUnit.RADIANS)
+        return argument
 
     def negate(self, operand: Operand) -> object:
         return -self.scalar(operand, "negate")
@@ -168,7 +193,14 @@ class ScalarAlgebra:
         raise self.fail("You wrote a transpose, which only makes sense for matrices.", operand.end)
 
     def degrees(self, operand: Operand) -> object:
-        return self.scalar(operand, "convert to degrees") * sympy.pi / 180
+        value = convert(self.scalar(operand, "convert to degrees"), AngleUnit.DEGREES, self.angles.answer)
+        self.latest_angle_start = operand.start
+        return value
+
+    def radians(self, operand: Operand) -> object:
+        value = convert(self.scalar(operand, "put a unit after"), AngleUnit.RADIANS, self.angles.answer)
+        self.latest_angle_start = operand.start
+        return value
 
     def group(self, items: list[Operand], bracket: str, start: int, end: int) -> object:
         if bracket == "(" and len(items) == 1:
@@ -322,10 +354,13 @@ def check_computable(algebra: ScalarAlgebra, entry: sympy.Expr) -> None:
         pass
 
 
-def _parse_text(text: str, symbols: Mapping[str, sympy.Symbol], limits: Limits) -> Value:
-    algebra = ScalarAlgebra(text, symbols, limits)
+def _parse_text(text: str, symbols: Mapping[str, sympy.Symbol], limits: Limits,
+                angles: AngleReading = RADIANS_READING, noted: list[str] | None = None) -> Value:
+    algebra = ScalarAlgebra(text, symbols, limits, angles)
     value = parse(text, algebra, limits).value
     check_defined(algebra, value)
+    if noted is not None:
+        noted.extend(algebra.bare_in_degrees)
     return value
 
 
@@ -353,7 +388,22 @@ def parse_value(raw: object, *, symbols: Mapping[str, sympy.Symbol] = NO_SYMBOLS
         return refused.failure
 
 
-def _from_yaml(raw: object, symbols: Mapping[str, sympy.Symbol], limits: Limits, depth: int) -> Value:
+def parse_with_angles(raw: object, *, angles: AngleReading, symbols: Mapping[str, sympy.Symbol] = NO_SYMBOLS,
+                      limits: Limits = DEFAULT_LIMITS) -> tuple[Value | FormatFailure, tuple[str, ...]]:
+    """Read an answer as parse_value does, its angles as `angles` says.
+
+    Returns the value (or why it cannot be read) and the arguments of sin, cos and tan that were
+    bare numbers read in degrees, as the student wrote them (none where the value is a failure).
+    """
+    noted: list[str] = []
+    try:
+        return _from_yaml(raw, symbols, limits, depth=0, angles=angles, noted=noted), tuple(noted)
+    except Refused as refused:
+        return refused.failure, ()
+
+
+def _from_yaml(raw: object, symbols: Mapping[str, sympy.Symbol], limits: Limits, depth: int,
+               angles: AngleReading = RADIANS_READING, noted: list[str] | None = None) -> Value:
     shown = describe_raw(raw)
     if isinstance(raw, bool):  # before int: bool is a subclass of int
         raise Refused(FormatFailure(
@@ -372,9 +422,9 @@ def _from_yaml(raw: object, symbols: Mapping[str, sympy.Symbol], limits: Limits,
                                         "Write a finite value, e.g. 3/4."))
         return _parse_text(repr(raw), symbols, limits)  # the shortest repr is exactly what was typed
     if isinstance(raw, str):
-        return _parse_text(raw, symbols, limits)
+        return _parse_text(raw, symbols, limits, angles, noted)
     if isinstance(raw, (list, tuple)):
-        return _from_yaml_list(raw, symbols, limits, depth)
+        return _from_yaml_list(raw, symbols, limits, depth, angles, noted)
     if isinstance(raw, dict):
         raise Refused(FormatFailure("Your answer has named parts where a single value was expected.",
                                     shown, None, "Write just the value, e.g. 3/4."))
@@ -383,7 +433,7 @@ def _from_yaml(raw: object, symbols: Mapping[str, sympy.Symbol], limits: Limits,
 
 
 def _from_yaml_list(raw: list | tuple, symbols: Mapping[str, sympy.Symbol], limits: Limits,
-                    depth: int) -> tuple:
+                    depth: int, angles: AngleReading = RADIANS_READING, noted: list[str] | None = None) -> tuple:
     shown = describe_raw(raw)
     if depth >= 2:  # checked before looking inside, so a 10,000-deep list costs nothing
         raise Refused(FormatFailure("Your lists are nested too deeply; a matrix is a list of rows.",
@@ -402,7 +452,7 @@ def _from_yaml_list(raw: list | tuple, symbols: Mapping[str, sympy.Symbol], limi
     entries = []
     for number, item in enumerate(raw, start=1):
         try:
-            entries.append(_from_yaml(item, symbols, limits, depth + 1))
+            entries.append(_from_yaml(item, symbols, limits, depth + 1, angles, noted))
         except Refused as refused:
             inner = refused.failure
             place = "row" if depth == 0 and isinstance(item, (list, tuple)) else "entry"

@@ -59,6 +59,11 @@ class FactorAlgebra(ScalarAlgebra):
             values = [degrees_argument(value) for value in values]
         return Factor(name, tuple(values))
 
+    def radians(self, operand: Operand) -> object:
+        # R(...) takes degrees, and 45° is read back as 45; an angle in radians would be misread.
+        raise self.fail("You wrote an angle in radians, but the angles of transforms are in degrees.", operand.end,
+                        _EXAMPLE)
+
     def binary(self, op: str, left: Operand, right: Operand, op_offset: int) -> object:
         transforms = (Factor, Product)
         if not isinstance(left.value, transforms) and not isinstance(right.value, transforms):

@@ -15,6 +15,8 @@ from .limits import Limits
 # Binding powers: higher binds tighter. Unary minus sits below power so that -2^2 == -4.
 _ADD, _MUL, _UNARY, _POW, _TIGHT, _POSTFIX = 10, 20, 30, 40, 45, 50
 DEGREE_WORDS = frozenset({"deg", "degree", "degrees"})
+RADIAN_WORDS = frozenset({"rad", "rads", "radian", "radians"})
+_UNIT_WORDS = DEGREE_WORDS | RADIAN_WORDS
 _MAX_SPLIT_LENGTH = 64  # longer unknown names are not worth trying to split into known ones
 
 
@@ -48,6 +50,7 @@ class Algebra(Protocol):
     def power(self, base: Operand, exponent: Operand) -> object: ...
     def transpose(self, operand: Operand) -> object: ...
     def degrees(self, operand: Operand) -> object: ...
+    def radians(self, operand: Operand) -> object: ...
     def group(self, items: list[Operand], bracket: str, start: int, end: int) -> object: ...
 
 
@@ -88,12 +91,12 @@ class _Parser:
     def is_op(self, token: Token, *ops: str) -> bool:
         return token.type is TokenType.OP and token.text in ops
 
-    def is_degree_word(self, token: Token) -> bool:
-        return token.type is TokenType.NAME and token.text in DEGREE_WORDS and self.algebra.role(token.text) is None
+    def is_unit_word(self, token: Token) -> bool:
+        return token.type is TokenType.NAME and token.text in _UNIT_WORDS and self.algebra.role(token.text) is None
 
     def starts_operand(self, token: Token) -> bool:
         if token.type is TokenType.NAME:
-            return not self.is_degree_word(token)
+            return not self.is_unit_word(token)
         return token.type in (TokenType.NUMBER, TokenType.SQRT) or self.is_op(token, "(", "[")
 
     def enter(self, token: Token) -> None:
@@ -138,7 +141,7 @@ class _Parser:
                 bp = _MUL
             elif self.is_op(token, "^"):
                 bp = _POW
-            elif token.type in (TokenType.DEGREE, TokenType.SUPERSCRIPT, TokenType.TRANSPOSE) or self.is_degree_word(token):
+            elif token.type in (TokenType.DEGREE, TokenType.SUPERSCRIPT, TokenType.TRANSPOSE) or self.is_unit_word(token):
                 bp = _POSTFIX
             elif self.starts_operand(token):
                 bp = _MUL  # juxtaposition: 2pi, (1+2)(3+4), k_u k_v
@@ -157,6 +160,8 @@ class _Parser:
                 value = algebra.power(left, exponent)
             elif token.type is TokenType.TRANSPOSE:
                 value = algebra.transpose(left)
+            elif token.text in RADIAN_WORDS:
+                value = algebra.radians(left)
             else:
                 value = algebra.degrees(left)
             return Operand(value, left.start, token.end)
@@ -209,8 +214,9 @@ class _Parser:
     def name(self, token: Token) -> Operand:
         role = self.algebra.role(token.text)
         if role is None:
-            if token.text in DEGREE_WORDS:
-                raise self.fail(f"You wrote '{token.text}' without an angle before it.", token.start, "45°")
+            if token.text in _UNIT_WORDS:
+                raise self.fail(f"You wrote '{token.text}' without an angle before it.", token.start,
+                                "45°" if token.text in DEGREE_WORDS else "0.785 rad")
             pieces = self.split(token)
             if pieces is None:
                 raise Refused(self.algebra.unknown_name(token.text, token.start))

@@ -313,6 +313,11 @@ class MatrixAlgebra(ScalarAlgebra):
             raise self.fail(f"You put a degree sign after the matrix {self.quote(operand)}.", operand.end)
         return super().degrees(operand)
 
+    def radians(self, operand: Operand) -> object:
+        # Transforms and formulas take their angles in degrees (R(45), sin(θ)), so radians would be misread.
+        raise self.fail("You wrote an angle in radians, but angles here are in degrees.", operand.end,
+                        "Write the angle in degrees, e.g. R(45) or R(45°).")
+
     def group(self, items: list[Operand], bracket: str, start: int, end: int) -> object:
         if bracket == "(" and len(items) == 1:
             return items[0].value
