@@ -15,7 +15,7 @@ params:
   gamma: 3
 answer:
   parts:
-    small_angle: {type: matrix, label: the small-angle rotation}
+    small_angle: {type: matrix, unit: radians, label: the small-angle rotation}
 mistakes:
   - name: angles_left_in_degrees
     part: small_angle

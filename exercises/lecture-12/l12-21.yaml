@@ -28,8 +28,8 @@ answer:
   parts:
     centre: {type: vector, label: the camera position (feet)}
     height: {type: number, label: height above sea level (feet)}
-    heading: {type: number, label: heading (degrees from east)}
-    tilt: {type: number, label: tilt (degrees)}
+    heading: {type: number, unit: degrees, label: heading (degrees from east)}
+    tilt: {type: number, unit: degrees, label: tilt (degrees)}
 mistakes:
   - name: normal_taken_backwards
     part: heading

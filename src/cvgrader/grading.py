@@ -136,14 +136,20 @@ def _grade_part(exercise: Exercise, name: str | None, raw: Any, solution: Soluti
         read_answers[name] = reading.value
     if reading.undecided is not None:
         return PartResult(name, settings, raw, answer_type.show(reading.value, context), shown_expected,
-                          undecided_verdict(reading.undecided), 0.0, points)
+                          _with_notes(undecided_verdict(reading.undecided), reading.notes), 0.0, points)
     verdict = answer_type.grade(reading.value, context, reading.match)
     if verdict.status is Status.CORRECT:
         verdict = _in_form(verdict, raw, reading.value, context)
+    verdict = _with_notes(verdict, reading.notes)
     if exercise.reveal is Reveal.VERDICT:
         verdict = Verdict(verdict.status, verdict.credit, "", None, verdict.entries)
     return PartResult(name, settings, raw, answer_type.show(reading.value, context), shown_expected, verdict,
                       verdict.credit * points, points)
+
+
+def _with_notes(verdict: Verdict, notes: tuple[str, ...]) -> Verdict:
+    """The verdict with what the student should know of how their answer was read after its feedback."""
+    return dataclasses.replace(verdict, feedback=" ".join((verdict.feedback, *notes))) if notes else verdict
 
 
 def _in_form(verdict: Verdict, raw: Any, value: Any, context: Context) -> Verdict:

@@ -10,6 +10,8 @@ from typing import Any
 
 import sympy
 
+from .parsing.angles import AngleUnit
+
 
 # --- exercise kinds: what a spec's `kind:` names --------------------------------------------
 
@@ -156,6 +158,8 @@ class AnswerSettings:
     # Settings of an answer type a course registered, as its own schema fragment declares them.
     extra: Mapping[str, Any] = field(default_factory=dict)
     form: tuple[str, ...] = ()  # forms a right answer must be written in (answers.forms), e.g. elementary_factors
+    angles: AngleUnit | None = None  # a bare number under sin, cos and tan is in this unit; None: the exercise's
+    unit: AngleUnit | None = None  # the unit of the angle this answer is, where it is one: 45° is then 45 or pi/4
     # The key written in the spec itself (a choice's right options, a model answer), where no kind
     # computes one; set by the spec loader from the answer type.
     key: Any = None
@@ -218,6 +222,7 @@ class Exercise:
     # A spec's own feedback and credit for generic detectors: name -> (credit or None, feedback or None).
     detectors: Mapping[str, tuple[float | None, str | None]] = field(default_factory=dict)
     detectors_off: frozenset[str] = frozenset()  # generic detectors the spec switches off
+    angles: AngleUnit | None = None  # a bare number under sin, cos and tan is in this unit; None: as the kind's angles
 
     @property
     def has_parts(self) -> bool:

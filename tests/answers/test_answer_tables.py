@@ -6,6 +6,8 @@ Assignment 1 bank.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from cvgrader.api import load_assignment
@@ -16,6 +18,11 @@ from cvgrader.results import Status
 from budget import call_budget, linear_bound
 
 BANK = {exercise.id: exercise for exercise in load_assignment()}
+# The angle rows also grade lecture 12's angles and fixtures that set `angles` and `unit`.
+_ROOT = Path(__file__).resolve().parents[2]
+BANK |= {exercise.id: exercise for exercise in load_assignment(exercises=_ROOT / "exercises" / "lecture-12")
+         if exercise.id in ("l12-03", "l12-08", "l12-21")}
+BANK |= {exercise.id: exercise for exercise in load_assignment(exercises=_ROOT / "tests" / "fixtures" / "angles")}
 SOLUTIONS = {exercise_id: solve(exercise) for exercise_id, exercise in BANK.items()}
 
 C, P, I, V, M = Status.CORRECT, Status.PARTIAL, Status.INCORRECT, Status.INVALID, Status.MANUAL
@@ -55,7 +62,6 @@ ROWS = [
     ("2k", [1.2, 2.9], P, "rounded_too_coarsely", "1.2 is not 34/29"),
     ("2k", ["17/sqrt(29)*2/sqrt(29)", "17/29*5"], C, None, "worked but equal"),
     ("2k", ["34/sqrt(29)", "85/sqrt(29)"], P, "divided_by_length_once", "spec mistake"),
-    ("2c", ["cos(45) - sin(45)", "sin(45) + cos(45)"], P, "degrees_as_radians", "calculator in radians"),
     ("2c", [0, "-sqrt(2)"], I, None, "wrong sign on one entry only is not a sign flip"),
     ("2c", ["sqrt(2)", 0], P, "clockwise", "spec mistake: rotated clockwise"),
     ("2d", [0, "sqrt(2)"], I, "rotated_about_origin", "spec mistake: forgot the centre"),
@@ -148,6 +154,48 @@ ROWS = [
     ("1c", "bigger", V, None, "a single value for a multi-part question"),
 ]
 
+_COS30 = [["cos 30", "-sin 30", 0, 0], ["sin 30", "cos 30", 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]
+_L12_21 = {"centre": [1200, -300, 430], "height": 430, "tilt": "-8.171°"}
+_SMALL = [[1, "-3°", "2°"], ["3°", 1, "-1°"], ["-2°", "1°", 1]]
+# Angles read as the student meant them: (exercise, raw answer, status, diagnosis, whether the feedback
+# suggests the degree sign, note). Each row is in ROWS too.
+DEGREES_READ = [
+    # where the exercise's angles are in degrees, a bare number under sin, cos and tan is in degrees
+    ("2c", ["cos 45 - sin 45", "sin 45 + cos 45"], C, None, True, "the seed student's bare 45 is 45°"),
+    ("2c", ["cos(45) - sin(45)", "sin(45) + cos(45)"], C, None, True, "in parentheses, the same"),
+    ("2c", ["cos 45° - sin 45°", "sin 45° + cos 45°"], C, None, False, "the degree sign: nothing to suggest"),
+    ("2c", ["cos 45deg - sin 45deg", "sin(45 deg) + cos(45 deg)"], C, None, False, "deg is a degree sign"),
+    ("2c", ["cos(pi/4) - sin(pi/4)", "sin(pi/4) + cos(pi/4)"], C, None, False, "pi/4 is radians, as written"),
+    ("2c", ["cos(pi/4) - sin 45", "sin(pi/4) + cos 45"], C, None, True, "mixed: each argument is read on its own"),
+    ("2c", ["cos 45 + sin 45", "sin 45 + cos 45"], I, None, True, "a wrong answer is told how it was read too"),
+    ("2c", ["cos(45 rad) - sin(45 rad)", "sin(45 rad) + cos(45 rad)"], P, "degrees_as_radians", False,
+     "45 rad is radians: the detector still fires"),
+    ("2c", [-0.3256, 1.3762], P, "degrees_as_radians", False, "a calculator left in radians"),
+    ("2c-radians", ["cos 45 - sin 45", "sin 45 + cos 45"], P, "degrees_as_radians", False,
+     "angles: radians: a bare 45 is radians, no note"),
+    ("2c-radians", ["cos 45° - sin 45°", "sin 45° + cos 45°"], C, None, False, "45° is degrees everywhere"),
+    ("2d", ["2 + (1 - 2) cos 45 - (1 - 2) sin 45", "2 + (1 - 2) sin 45 + (1 - 2) cos 45"], C, None, True,
+     "the seed student's worked form"),
+    ("l12-03", {"matrix": _COS30, "inverse": [list(row) for row in zip(*_COS30)]}, C, None, True,
+     "matrix entries cos 30 and sin 30"),
+    # where a part asks for an angle, its unit: a bare number, 45°, 0.8 rad and atan(x) are in it
+    ("heading-degrees", "-157.38°", C, None, False, "the degree sign on a degrees part"),
+    ("heading-degrees", "-157.38 deg", C, None, False, "deg on a degrees part"),
+    ("heading-degrees", "−157.38°", C, None, False, "a Unicode minus"),
+    ("heading-degrees", "-157.38", C, None, False, "a bare number is in the part's unit"),
+    ("heading-degrees", -157.38, C, None, False, "a YAML number"),
+    ("heading-degrees", "-2.7468 rad", C, None, False, "radians, said so, are converted"),
+    ("heading-degrees", "atan(5/12) - 180", C, None, False, "atan gives degrees on a degrees part"),
+    ("heading-degrees", "-2.7468", I, None, False, "radians unsaid: wrong, told to convert"),
+    ("heading-radians", "-2.7468", C, None, False, "a bare number on a radians part"),
+    ("heading-radians", "-157.38°", C, None, False, "degrees, said so, are converted"),
+    ("heading-radians", "-157.38", I, None, False, "degrees unsaid: wrong, told to convert"),
+    ("l12-21", {**_L12_21, "heading": "157.38°"}, C, None, False, "lecture 12's heading, with the sign"),
+    ("l12-21", {**_L12_21, "heading": "2.7468 rad"}, C, None, False, "lecture 12's heading in radians, said so"),
+    ("l12-08", {"small_angle": _SMALL}, C, None, False, "a radians part: 3° is pi/60"),
+]
+ROWS += [(*row[:4], row[5]) for row in DEGREES_READ]
+
 
 @pytest.mark.parametrize(("exercise_id", "raw", "status", "diagnosis", "note"), ROWS,
                          ids=[f"{row[0]}-{row[4]}" for row in ROWS])
@@ -162,6 +210,27 @@ def test_answer_table(exercise_id, raw, status, diagnosis, note):
         assert result.score == 0
     else:
         assert 0 < result.score < result.max_score
+
+
+@pytest.mark.parametrize(("exercise_id", "raw", "status", "diagnosis", "suggested", "note"), DEGREES_READ,
+                         ids=[f"{row[0]}-{row[5]}" for row in DEGREES_READ])
+def test_a_bare_angle_read_in_degrees_suggests_the_degree_sign(exercise_id, raw, status, diagnosis, suggested, note):
+    feedback = " ".join(part.verdict.feedback for part in grade(exercise_id, raw).parts)
+    assert ("to be unambiguous" in feedback) is suggested, (note, feedback)
+
+
+def test_the_degree_note_names_the_angle_written():
+    [part] = grade("2c", ["cos(30 + 15) - sin 45", "sin 45 + cos 45"]).parts
+    assert "the angles 30 + 15 and 45 without a unit" in part.verdict.feedback
+    assert "write (30 + 15)° (or (30 + 15)deg)" in part.verdict.feedback
+
+
+@pytest.mark.parametrize(("exercise_id", "raw", "asked", "given"), [
+    ("heading-degrees", "-2.7468", "degrees", "radians"), ("heading-radians", "-157.38", "radians", "degrees")])
+def test_an_angle_in_the_other_unit_is_told_to_convert(exercise_id, raw, asked, given):
+    [part] = grade(exercise_id, raw).parts
+    assert part.verdict.status is Status.INCORRECT
+    assert f"Your number is the angle in {given}, but this question asks for {asked}: convert it" in part.verdict.feedback
 
 
 def test_matrix_verdict_marks_the_wrong_entry():

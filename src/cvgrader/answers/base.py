@@ -8,7 +8,7 @@ from typing import Any, ClassVar
 
 from .. import formatting
 from ..model import AnswerSettings, Exercise, LiteralAnswer, Mistake, Tolerance
-from ..parsing import FormatFailure
+from ..parsing import AngleReading, AngleUnit, FormatFailure
 from ..registry import Registry
 from ..results import EntryVerdict, Shown, Status, Verdict
 from .bounds import UNDECIDED_FEEDBACK, Undecided
@@ -34,6 +34,19 @@ class Context:
         settings = exercise.answer_settings()[part]
         return cls(exercise=exercise, settings=settings, part=part, expected=expected,
                    tolerance=settings.tolerance or exercise.tolerance, **more)
+
+    @property
+    def angles(self) -> AngleReading:
+        """How this part's answers read angles: in the unit the part asks for (`unit`, else radians),
+        and a bare number under sin, cos and tan in the unit the part or exercise says (`angles`),
+        else in degrees where the exercise's angles or this part are, else in radians."""
+        settings, exercise = self.settings, self.exercise
+        answer = settings.unit or AngleUnit.RADIANS
+        trig = settings.angles or exercise.angles
+        if trig is None:
+            in_degrees = answer is AngleUnit.DEGREES or any(param.unit == "degrees" for param in exercise.kind.params)
+            trig = AngleUnit.DEGREES if in_degrees else AngleUnit.RADIANS
+        return AngleReading(trig=trig, answer=answer)
 
 
 @dataclass(frozen=True, slots=True)
@@ -64,10 +77,24 @@ class Reading:
     failure: FormatFailure | None = None
     match: Match | None = None
     undecided: Undecided | None = None  # the comparison could not be decided within its bounds
+    notes: tuple[str, ...] = ()  # for the student: how the answer was read (a bare angle taken in degrees)
 
     @property
     def equal(self) -> bool:
         return self.match is not None and self.match.equal
+
+
+@dataclass(frozen=True, slots=True)
+class Noted:
+    """What a reader read, with sentences for the student on how it was read; read_and_match unwraps it."""
+
+    value: Any
+    notes: tuple[str, ...]
+
+
+def noted(value: Any, notes: tuple[str, ...]) -> Any:
+    """The value a reader returns: wrapped in Noted when there is something to tell, else the value itself."""
+    return Noted(value, notes) if notes and not isinstance(value, FormatFailure) else value
 
 
 class AnswerType:
@@ -125,6 +152,7 @@ class AnswerType:
         return value
 
     def read(self, raw: Any, context: Context) -> Any | FormatFailure:
+        """The answer read (a Noted one where the student should hear how it was read), or why it cannot be."""
         raise NotImplementedError
 
     def match(self, answer: Any, target: Any, context: Context) -> Match:
@@ -214,26 +242,28 @@ def read_and_match(answer_type: AnswerType, answer: Any, target: Any, context: C
 
     Either side is an exact value (a key, a mistake, an answer already read) or a LiteralAnswer:
     text as a student writes it, read by the type's reader. Returns a Reading whose failure says
-    why a LiteralAnswer could not be read (a failed target reads as no match), and whose
-    `undecided` says the comparison could not be decided within its bounds. Raises ShapeError
+    why a LiteralAnswer could not be read (a failed target reads as no match), whose `undecided`
+    says the comparison could not be decided within its bounds, and whose `notes` tell the student
+    how `answer` was read (a bare angle taken in degrees, say). Raises ShapeError
     for an exact value of the wrong shape, which a loaded spec never holds.
     """
-    value = _resolve(answer_type, answer, context)
+    value, notes = _resolve(answer_type, answer, context)
     if isinstance(value, FormatFailure):
         return Reading(failure=value)
-    target_value = _resolve(answer_type, target, context)
+    target_value, _ = _resolve(answer_type, target, context)
     if isinstance(target_value, FormatFailure):
-        return Reading(value, match=Match(False))
+        return Reading(value, match=Match(False), notes=notes)
     try:
-        return Reading(value, match=answer_type.match(value, target_value, context))
+        return Reading(value, match=answer_type.match(value, target_value, context), notes=notes)
     except Undecided as undecided:
-        return Reading(value, undecided=undecided)
+        return Reading(value, undecided=undecided, notes=notes)
 
 
-def _resolve(answer_type: AnswerType, value: Any, context: Context) -> Any:
+def _resolve(answer_type: AnswerType, value: Any, context: Context) -> tuple[Any, tuple[str, ...]]:
     if isinstance(value, LiteralAnswer):
-        return answer_type.read(value.raw, context)
-    return answer_type.conform(value, context)
+        read = answer_type.read(value.raw, context)
+        return (read.value, read.notes) if isinstance(read, Noted) else (read, ())
+    return answer_type.conform(value, context), ()
 
 
 def _plain_and_latex(value: Any) -> tuple[str, str]:
@@ -295,5 +325,5 @@ def invalid(failure: FormatFailure) -> Verdict:
     return Verdict(Status.INVALID, 0.0, feedback, failure=failure)
 
 
-__all__ = ["ANSWER_TYPES", "AnswerType", "Context", "Diagnosis", "GENERIC", "Match", "RIGHT", "Reading", "ShapeError",
-           "Undecided", "answer_type", "applies", "invalid", "read_and_match", "undecided_verdict"]
+__all__ = ["ANSWER_TYPES", "AnswerType", "Context", "Diagnosis", "GENERIC", "Match", "Noted", "RIGHT", "Reading",
+           "ShapeError", "Undecided", "answer_type", "applies", "invalid", "noted", "read_and_match", "undecided_verdict"]

@@ -6,10 +6,10 @@ from collections.abc import Collection
 from typing import Any
 
 from ..results import Status, Verdict
-from .base import AnswerType, Context, Match, answer_type
+from .base import AnswerType, Context, Match, answer_type, noted
 from ..model import AnswerSettings
 from ..results import Status, Verdict
-from .numeric import VECTOR_SCHEMA, conform_vector, read_shaped, same, scale_between
+from .numeric import ANGLES_SETTING, VECTOR_SCHEMA, conform_vector, read_with_notes, same, scale_between
 
 
 class _UpToScale(AnswerType):
@@ -22,7 +22,7 @@ class _UpToScale(AnswerType):
         return VECTOR_SCHEMA
 
     def read(self, raw: Any, context: Context) -> Any:
-        return read_shaped(raw, context, "vector", f"a {self.what}", self.example)
+        return noted(*read_with_notes(raw, context, "vector", f"a {self.what}", self.example))
 
     def match(self, answer: Any, target: Any, context: Context) -> Match:
         return Match(isinstance(target, tuple) and scale_between(answer, target, context.tolerance) is not None)
@@ -44,7 +44,8 @@ class HomogeneousAnswer(_UpToScale):
     hint = "homogeneous coordinates, e.g. [2, 4, 2]"
     grades = frozenset({"homogeneous", "vector"})
     settings_schema = {"distinct_from": {"type": "string",
-                                         "description": "the part this one must be another representative of"}}
+                                         "description": "the part this one must be another representative of"},
+                       **ANGLES_SETTING}
 
     def check_settings(self, settings: AnswerSettings, *, computed: bool, parts: Collection[str] = ()):
         if settings.distinct_from is not None and settings.distinct_from not in parts:
@@ -69,7 +70,8 @@ class DirectionAnswer(_UpToScale):
     hint = "a direction, e.g. [-3, 1]"
     grades = frozenset({"direction", "vector"})
     settings_schema = {"oriented": {"type": "boolean", "description": "which way it points is asked: only positive "
-                                                                      "multiples are right, the opposite is not"}}
+                                                                      "multiples are right, the opposite is not"},
+                       **ANGLES_SETTING}
 
     def template_hint(self, settings: AnswerSettings) -> str:
         return "a direction pointing the way asked, e.g. [-3, 1]" if settings.extra.get("oriented") else self.hint

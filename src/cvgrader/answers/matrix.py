@@ -9,9 +9,10 @@ import sympy
 from ..parsing import FormatFailure
 from ..results import EntryVerdict, Shown
 from ..model import AnswerSettings
-from .base import GENERIC, AnswerType, Context, Match, ShapeError, answer_type
+from .base import GENERIC, AnswerType, Context, Match, ShapeError, answer_type, noted
 from .hints import entries_feedback
-from .numeric import MATRIX_SCHEMA, common_detectors, flat, read_shaped, same, scale_between
+from .numeric import (ANGLES_SETTING, MATRIX_SCHEMA, UNIT_SETTING, common_detectors, flat, read_with_notes, same,
+                      scale_between)
 
 
 def _rows(value: Any) -> list[tuple]:
@@ -26,7 +27,8 @@ class MatrixAnswer(AnswerType):
     example = "Write the matrix as a list of rows, e.g. [[1, 0, 0], [0, 1, 0], [0, 0, 1]]."
     hint = "a list of rows, e.g. [[1, 0], [0, 1]]"
     display = "entries"
-    settings_schema = {"up_to_scale": {"type": "boolean", "description": "any nonzero multiple is right"}}
+    settings_schema = {"up_to_scale": {"type": "boolean", "description": "any nonzero multiple is right"},
+                       **ANGLES_SETTING, **UNIT_SETTING}
     generic = ("transposed", "sign_flip", "rounded_too_coarsely", "up_to_scale", "degrees_as_radians")
 
     def conform(self, value: Any, context: Context) -> Any:
@@ -41,8 +43,9 @@ class MatrixAnswer(AnswerType):
         return MATRIX_SCHEMA
 
     def read(self, raw: Any, context: Context) -> Any:
-        value = read_shaped(raw, context, "matrix", "a matrix", self.example)
-        return value if isinstance(value, FormatFailure) else sympy.ImmutableMatrix([list(row) for row in value])
+        value, notes = read_with_notes(raw, context, "matrix", "a matrix", self.example)
+        return value if isinstance(value, FormatFailure) else noted(
+            sympy.ImmutableMatrix([list(row) for row in value]), notes)
 
     def match(self, answer: Any, target: Any, context: Context) -> Match:
         target = sympy.ImmutableMatrix(target)

@@ -4,9 +4,11 @@ from __future__ import annotations
 
 from typing import Any
 
-from .base import AnswerType, Context, Match, answer_type
+from .base import AnswerType, Context, Match, answer_type, noted
 from ..model import AnswerSettings
-from .numeric import SCALAR_SCHEMA, common_detectors, conform_scalar, read_shaped, same
+from ..parsing import AngleUnit
+from ..parsing.angles import convert
+from .numeric import ANGLES_SETTING, SCALAR_SCHEMA, UNIT_SETTING, common_detectors, conform_scalar, read_with_notes, same
 
 
 @answer_type
@@ -15,6 +17,7 @@ class NumberAnswer(AnswerType):
     example = "Write a number, e.g. 0.177 or 34/29."
     hint = "a number, e.g. 0.177 or 34/29"
     generic = ("sign_flip", "rounded_too_coarsely", "degrees_as_radians")
+    settings_schema = {**ANGLES_SETTING, **UNIT_SETTING}
     wanted = "one number"
 
     def conform(self, value: Any, context: Context) -> Any:
@@ -23,12 +26,29 @@ class NumberAnswer(AnswerType):
     def answer_schema(self, settings: AnswerSettings) -> dict[str, Any]:
         return SCALAR_SCHEMA
 
+    def template_hint(self, settings: AnswerSettings) -> str:
+        if settings.unit is AngleUnit.DEGREES:
+            return "an angle in degrees, e.g. 35.5 or 35.5°"
+        if settings.unit is AngleUnit.RADIANS:
+            return "an angle in radians, e.g. 0.62 or pi/5"
+        return self.hint
+
     def read(self, raw: Any, context: Context) -> Any:
-        return read_shaped(raw, context, "scalar", self.wanted, self.example)
+        return noted(*read_with_notes(raw, context, "scalar", self.wanted, self.example))
 
     def match(self, answer: Any, target: Any, context: Context) -> Match:
         # tolerance.equivalent compares constants within tolerance and expressions at random points
         return Match(same(answer, target, context.tolerance))
+
+    def mismatch_feedback(self, answer: Any, match: Match, context: Context) -> str:
+        unit = context.settings.unit
+        if unit is not None and answer.is_number:
+            other = AngleUnit.RADIANS if unit is AngleUnit.DEGREES else AngleUnit.DEGREES
+            if same(convert(answer, other, unit), context.expected, context.tolerance):
+                example = "0.62 rad" if other is AngleUnit.RADIANS else "45°"
+                return (f"Your number is the angle in {other.value}, but this question asks for {unit.value}: "
+                        f"convert it, or write its unit after it (e.g. {example}).")
+        return super().mismatch_feedback(answer, match, context)
 
     def detectors(self, answer: Any, context: Context):
         yield from common_detectors((answer,), (context.expected,), context)

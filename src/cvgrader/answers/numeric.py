@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import random
+import re
 from typing import Any
 
 import mpmath
 import sympy
 
 from ..model import Tolerance
-from ..parsing import DEFAULT_LIMITS, FormatFailure, describe_raw, evaluate, parse_value
+from ..parsing import DEFAULT_LIMITS, AngleUnit, FormatFailure, describe_raw, evaluate, parse_with_angles
 from ..results import EntryVerdict
 from . import tolerance as tol
 from .base import GENERIC, Context, ShapeError
@@ -52,16 +53,48 @@ def _shape_name(value: Any) -> str:
     return "a single value" if isinstance(value, (sympy.Expr, int)) else type(value).__name__
 
 
+# The settings of numeric answers (and parts) about angles, as JSON Schema properties.
+_UNITS = [unit.value for unit in AngleUnit]
+ANGLES_SETTING: dict[str, Any] = {"angles": {
+    "enum": _UNITS, "description": "the unit of a bare number under sin, cos and tan in an answer: cos 45 is cos 45° "
+    "in degrees (the default where the exercise's angles are in degrees), cos 45 rad in radians"}}
+UNIT_SETTING: dict[str, Any] = {"unit": {
+    "enum": _UNITS, "description": "the unit the answer is in, where it is an angle: 90° is then 90 (degrees) or "
+    "pi/2 (radians), and 1.5708 rad is 90 (degrees)"}}
+
+
 def read_value(raw: Any, context: Context) -> Any:
-    return parse_value(raw, symbols=context.exercise.symbols)
+    """The raw answer read as the context's angles say, or a FormatFailure."""
+    return parse_with_angles(raw, angles=context.angles, symbols=context.exercise.symbols)[0]
 
 
 def read_shaped(raw: Any, context: Context, shape: str, wanted: str, example: str) -> Any:
     """A parsed value of the given shape (scalar, vector or matrix), or a failure naming what was expected."""
-    value = read_value(raw, context)
-    if isinstance(value, FormatFailure) or shape_of(value) == shape:
-        return value
-    return FormatFailure(f"You wrote a {shape_of(value)}, but {wanted} is expected.", describe_raw(raw), None, example)
+    return read_with_notes(raw, context, shape, wanted, example)[0]
+
+
+def read_with_notes(raw: Any, context: Context, shape: str, wanted: str, example: str) -> tuple[Any, tuple[str, ...]]:
+    """read_shaped's value or failure, and sentences telling the student how it was read (base.noted wraps them)."""
+    value, in_degrees = parse_with_angles(raw, angles=context.angles, symbols=context.exercise.symbols)
+    if isinstance(value, FormatFailure):
+        return value, ()
+    if shape_of(value) != shape:
+        return FormatFailure(f"You wrote a {shape_of(value)}, but {wanted} is expected.", describe_raw(raw), None,
+                             example), ()
+    return value, (degrees_note(in_degrees),) if in_degrees else ()
+
+
+_PLAIN_NUMBER = re.compile(r"[-+−]?\d+(\.\d*)?")
+
+
+def degrees_note(arguments: tuple[str, ...]) -> str:
+    """What a student is told whose bare angles (arguments of sin, cos and tan, as written) were read in degrees."""
+    distinct = list(dict.fromkeys(arguments))
+    shown = " and ".join(distinct[:3]) if len(distinct) <= 3 else ", ".join(distinct[:3]) + " and others"
+    first = distinct[0] if _PLAIN_NUMBER.fullmatch(distinct[0]) else f"({distinct[0]})"
+    one = len(distinct) == 1
+    return (f"You wrote {'the angle' if one else 'the angles'} {shown} without a unit, so {'it was' if one else 'they were'} "
+            f"read in degrees, as this question's angles are: write {first}° (or {first}deg) to be unambiguous.")
 
 
 def shape_of(value: Any) -> str:

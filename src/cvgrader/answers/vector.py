@@ -5,10 +5,10 @@ from __future__ import annotations
 from typing import Any
 
 from ..model import AnswerSettings
-from .base import GENERIC, AnswerType, Context, Match, answer_type
+from .base import GENERIC, AnswerType, Context, Match, answer_type, noted
 from .hints import entries_feedback
-from .numeric import (VECTOR_SCHEMA, common_detectors, conform_vector, entrywise, read_shaped, same,
-                      scale_between)
+from .numeric import (ANGLES_SETTING, UNIT_SETTING, VECTOR_SCHEMA, common_detectors, conform_vector, entrywise,
+                      read_with_notes, same, scale_between)
 
 
 @answer_type
@@ -17,7 +17,8 @@ class VectorAnswer(AnswerType):
     example = "Write the point as [x, y], e.g. [3, 4]."
     hint = "a vector, e.g. [3, 4]"
     display = "entries"
-    settings_schema = {"up_to_scale": {"type": "boolean", "description": "any nonzero multiple is right"}}
+    settings_schema = {"up_to_scale": {"type": "boolean", "description": "any nonzero multiple is right"},
+                       **ANGLES_SETTING, **UNIT_SETTING}
     generic = ("not_dehomogenised", "swapped_coordinates", "sign_flip", "rounded_too_coarsely", "up_to_scale",
                "degrees_as_radians")
 
@@ -28,7 +29,7 @@ class VectorAnswer(AnswerType):
         return VECTOR_SCHEMA
 
     def read(self, raw: Any, context: Context) -> Any:
-        return read_shaped(raw, context, "vector", "a vector", _example(context))
+        return noted(*read_with_notes(raw, context, "vector", "a vector", _example(context)))
 
     def match(self, answer: Any, target: Any, context: Context) -> Match:
         if not isinstance(target, tuple) or len(answer) != len(target):

@@ -18,6 +18,7 @@ from ..kinds.formula import FORMULA
 from ..model import (AnswerSettings, ChoiceOption, Exercise, Kind, Mistake, Param, ParamType, Reveal, Tolerance,
                      ToleranceMode, VariantRules)
 from ..parameters import convert_params
+from ..parsing import AngleUnit
 from ..prompts import placeholders
 from ..registry import Registry
 from ..variants.distributions import check_distribution, drawn_shape
@@ -124,7 +125,12 @@ def build_exercise(data: dict[str, Any], path: Path, kind: Kind, problems: Colle
         detectors={name: (setting.get("credit"), setting.get("feedback")) for name, setting in detectors.items()
                    if isinstance(setting, Mapping)},
         detectors_off=frozenset(name for name, setting in detectors.items() if not isinstance(setting, Mapping)),
+        angles=_unit(data.get("angles")) if ("angles",) not in skip else None,
     )
+
+
+def _unit(raw: Any) -> AngleUnit | None:
+    return AngleUnit(raw) if raw in {unit.value for unit in AngleUnit} else None
 
 
 def _points(data: Mapping[str, Any], skip: Collection[tuple]) -> float:
@@ -266,12 +272,12 @@ def _answer_settings(raw: dict[str, Any], where: tuple, kind: Kind, computed: st
             owners = [name for name, other in answer_types.items() if key in other.settings_schema]
             problems.add((*where, key), f"only a {' or '.join(owners) or 'different'} answer has {key}, not a {type_name}")
     options = tuple(ChoiceOption(o["id"], o["text"], o.get("correct"), o.get("feedback")) for o in raw.get("options", []))
-    known = {"options", "select", "model", "up_to_scale", "distinct_from"}
+    known = {"options", "select", "model", "up_to_scale", "distinct_from", "angles", "unit"}
     settings = AnswerSettings(
         type=type_name, label=raw.get("label"), options=options, select=raw.get("select", "one"),
         model=raw.get("model"), up_to_scale=bool(raw.get("up_to_scale", False)),
         distinct_from=raw.get("distinct_from"), tolerance=_tolerance(raw.get("tolerance")),
-        form=tuple(raw.get("form", ())),
+        form=tuple(raw.get("form", ())), angles=_unit(raw.get("angles")), unit=_unit(raw.get("unit")),
         extra={key: value for key, value in raw.items() if key in own and key not in known},
     )
     found = list(answer_type.check_settings(settings, computed=computed is not None, parts=parts))

@@ -11,6 +11,7 @@ from ..answers.forms import FORMS
 from ..kinds import KINDS
 from ..kinds.formula import FORMULA
 from ..model import Kind, Param, ParamType, Reveal, ToleranceMode
+from ..parsing import AngleUnit
 from ..registry import Registry
 
 SCHEMA_ID = "https://cvgrader.invalid/schema/exercise.schema.json"
@@ -197,6 +198,9 @@ def exercise_schema(kinds: Registry[Kind] = KINDS, answer_types: Registry[Answer
             "answer": {"$ref": "#/$defs/answer"},
             "tolerance": {"$ref": "#/$defs/tolerance"},
             "reveal": {"enum": [reveal.value for reveal in Reveal]},
+            "angles": {"enum": [unit.value for unit in AngleUnit],
+                       "description": "the unit of a bare number under sin, cos and tan in this exercise's answers "
+                                      "(default: degrees where its kind's angles are in degrees, else radians)"},
             "mistakes": {"type": "array", "items": mistake},
             "detectors": {
                 "type": "object",
