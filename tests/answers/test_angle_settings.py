@@ -52,7 +52,7 @@ def test_an_unknown_unit_is_refused_at_its_line(tmp_path):
 def test_unit_is_a_setting_of_numeric_answers_only(tmp_path):
     text = ROTATE.replace("  type: vector\n", "  type: vector\n  unit: degrees\n")
     assert load_exercise(spec(tmp_path, text)).answer.unit is AngleUnit.DEGREES
-    choice = (Path(__file__).resolve().parents[2] / "exercises" / "assignment-1" / "4e.yaml").read_text(encoding="utf-8")
+    choice = (Path(__file__).resolve().parents[2] / "exercises" / "assignment-1" / "4e.yaml").read_text("utf-8")
     path = tmp_path / "4e.yaml"
     path.write_text(choice.replace("  type: choice\n", "  type: choice\n  unit: degrees\n", 1), encoding="utf-8")
     with pytest.raises(SpecError) as caught:

@@ -230,7 +230,8 @@ def test_the_degree_note_names_the_angle_written():
 def test_an_angle_in_the_other_unit_is_told_to_convert(exercise_id, raw, asked, given):
     [part] = grade(exercise_id, raw).parts
     assert part.verdict.status is Status.INCORRECT
-    assert f"Your number is the angle in {given}, but this question asks for {asked}: convert it" in part.verdict.feedback
+    told = f"Your number is the angle in {given}, but this question asks for {asked}: convert it"
+    assert told in part.verdict.feedback
 
 
 def test_matrix_verdict_marks_the_wrong_entry():

@@ -65,7 +65,8 @@ ROWS = [
     ("2e", "R T", I, "reversed_order", "reversed"),
     # degrees_as_radians: the numbers of a calculator left in radians
     ("2c", [-0.3256, 1.3762], P, "degrees_as_radians", "calculator in radians"),
-    ("2c", ["cos(45 rad) - sin(45 rad)", "sin(45 rad) + cos(45 rad)"], P, "degrees_as_radians", "45 written in radians"),
+    ("2c", ["cos(45 rad) - sin(45 rad)", "sin(45 rad) + cos(45 rad)"], P, "degrees_as_radians",
+     "45 written in radians"),
     ("2c", ["cos 45 - sin 45", "sin 45 + cos 45"], C, None, "a bare 45 is read in degrees here: no such mistake"),
 ]
 ROWS = [row for row in ROWS if row[1] is not None]

@@ -50,7 +50,8 @@ READ = [
 ]
 
 
-@pytest.mark.parametrize(("raw", "reading", "value", "in_degrees"), READ, ids=[f"{r[0]}-{i}" for i, r in enumerate(READ)])
+@pytest.mark.parametrize(("raw", "reading", "value", "in_degrees"), READ,
+                         ids=[f"{row[0]}-{index}" for index, row in enumerate(READ)])
 def test_angles_are_read_in_the_unit_the_reading_says(raw, reading, value, in_degrees):
     found, noted = parse_with_angles(raw, angles=reading, symbols={"alpha": alpha})
     assert not isinstance(found, FormatFailure), found

@@ -326,4 +326,5 @@ def invalid(failure: FormatFailure) -> Verdict:
 
 
 __all__ = ["ANSWER_TYPES", "AnswerType", "Context", "Diagnosis", "GENERIC", "Match", "Noted", "RIGHT", "Reading",
-           "ShapeError", "Undecided", "answer_type", "applies", "invalid", "noted", "read_and_match", "undecided_verdict"]
+           "ShapeError", "Undecided", "answer_type", "applies", "invalid", "noted", "read_and_match",
+           "undecided_verdict"]

@@ -8,7 +8,8 @@ from .base import AnswerType, Context, Match, answer_type, noted
 from ..model import AnswerSettings
 from ..parsing import AngleUnit
 from ..parsing.angles import convert
-from .numeric import ANGLES_SETTING, SCALAR_SCHEMA, UNIT_SETTING, common_detectors, conform_scalar, read_with_notes, same
+from .numeric import (ANGLES_SETTING, SCALAR_SCHEMA, UNIT_SETTING, common_detectors, conform_scalar, read_with_notes,
+                      same)
 
 
 @answer_type

@@ -92,9 +92,9 @@ def degrees_note(arguments: tuple[str, ...]) -> str:
     distinct = list(dict.fromkeys(arguments))
     shown = " and ".join(distinct[:3]) if len(distinct) <= 3 else ", ".join(distinct[:3]) + " and others"
     first = distinct[0] if _PLAIN_NUMBER.fullmatch(distinct[0]) else f"({distinct[0]})"
-    one = len(distinct) == 1
-    return (f"You wrote {'the angle' if one else 'the angles'} {shown} without a unit, so {'it was' if one else 'they were'} "
-            f"read in degrees, as this question's angles are: write {first}° (or {first}deg) to be unambiguous.")
+    what, read = ("the angle", "it was") if len(distinct) == 1 else ("the angles", "they were")
+    return (f"You wrote {what} {shown} without a unit, so {read} read in degrees, as this question's angles are: "
+            f"write {first}° (or {first}deg) to be unambiguous.")
 
 
 def shape_of(value: Any) -> str:

@@ -141,7 +141,8 @@ class _Parser:
                 bp = _MUL
             elif self.is_op(token, "^"):
                 bp = _POW
-            elif token.type in (TokenType.DEGREE, TokenType.SUPERSCRIPT, TokenType.TRANSPOSE) or self.is_unit_word(token):
+            elif (token.type in (TokenType.DEGREE, TokenType.SUPERSCRIPT, TokenType.TRANSPOSE)
+                  or self.is_unit_word(token)):
                 bp = _POSTFIX
             elif self.starts_operand(token):
                 bp = _MUL  # juxtaposition: 2pi, (1+2)(3+4), k_u k_v
