@@ -30,6 +30,9 @@ class EquationsAnswer(MatrixAnswer):
     # A negated or rescaled row is right, so sign_flip, up_to_scale and rounding-by-entries say nothing true.
     generic = ("transposed",)
 
+    def form_example(self, context: Context) -> str:
+        return self.example
+
     def match(self, answer: Any, target: Any, context: Context) -> Match:
         target = sympy.ImmutableMatrix(target)
         if answer.shape != target.shape:

@@ -61,7 +61,7 @@ _OPERATORS = frozenset("+-*/^")
 def _operations(text: str) -> int | None:
     """Operators and function calls in `text`: how much arithmetic is left undone."""
     try:
-        tokens = tokenize(text, DEFAULT_LIMITS)
+        tokens = tokenize(text, DEFAULT_LIMITS, primes=True)
     except Refused:
         return None
     count = 0
@@ -69,7 +69,7 @@ def _operations(text: str) -> int | None:
         if token.type is TokenType.OP and token.text in _OPERATORS:
             # A leading minus, or one after an opening bracket or comma, is a sign, not an operation.
             before = tokens[index - 1] if index else None
-            if token.text == "-" and (before is None or before.type is TokenType.OP and before.text in "(,["):
+            if token.text == "-" and (before is None or before.type is TokenType.OP and before.text in "(,[;"):
                 continue
             count += 1
         elif token.type in (TokenType.SQRT, TokenType.SUPERSCRIPT):

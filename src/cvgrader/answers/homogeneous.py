@@ -9,11 +9,20 @@ from ..results import Status, Verdict
 from .base import AnswerType, Context, Match, answer_type
 from ..model import AnswerSettings
 from ..results import Status, Verdict
-from .numeric import VECTOR_SCHEMA, conform_vector, read_shaped, same, scale_between
+from .numeric import VECTOR_SCHEMA, conform_vector, example_numbers, read_shaped, same, scale_between
 
 
 class _UpToScale(AnswerType):
     what = ""
+    names = ("x", "y", "w")  # what the example calls the entries
+    after = ""  # what the example says after its numbers
+
+    def form_example(self, context: Context) -> str:
+        """How to write one, with numbers that are no multiple of the key."""
+        n = len(context.expected) if isinstance(context.expected, tuple) else len(self.names)
+        names = self.names if n == len(self.names) else tuple(f"v{i + 1}" for i in range(n))
+        numbers = example_numbers(context, n, up_to_scale=True)
+        return f"Write the {self.what} as [{', '.join(names)}], e.g. [{', '.join(map(str, numbers))}]{self.after}."
 
     def conform(self, value: Any, context: Context) -> Any:
         return conform_vector(value)
@@ -22,7 +31,7 @@ class _UpToScale(AnswerType):
         return VECTOR_SCHEMA
 
     def read(self, raw: Any, context: Context) -> Any:
-        return read_shaped(raw, context, "vector", f"a {self.what}", self.example)
+        return read_shaped(raw, context, "vector", f"a {self.what}", self.form_example(context))
 
     def match(self, answer: Any, target: Any, context: Context) -> Match:
         return Match(isinstance(target, tuple) and scale_between(answer, target, context.tolerance) is not None)
@@ -30,7 +39,8 @@ class _UpToScale(AnswerType):
     def mismatch_feedback(self, answer: Any, match: Match, context: Context) -> str:
         expected = context.expected
         if len(answer) != len(expected):
-            return f"Your {self.what} has {len(answer)} entries; {len(expected)} are expected."
+            entries = "1 entry" if len(answer) == 1 else f"{len(answer)} entries"
+            return f"Your {self.what} has {entries}; {len(expected)} are expected."
         if all(entry == 0 for entry in answer):  # exactly: a tiny multiple is still a multiple
             return f"The zero vector is not a {self.what}: at least one entry must be nonzero."
         return f"Your {self.what} is not a multiple of the expected one: the ratios of its entries differ."
@@ -65,6 +75,8 @@ class HomogeneousAnswer(_UpToScale):
 class DirectionAnswer(_UpToScale):
     name = "direction"
     what = "direction"
+    names = ("x", "y")
+    after = "; any nonzero multiple is accepted"
     example = "Write the direction as [x, y], e.g. [-3, 1]; any nonzero multiple is accepted."
     hint = "a direction, e.g. [-3, 1]"
     grades = frozenset({"direction", "vector"})

@@ -11,7 +11,7 @@ from ..results import EntryVerdict, Shown
 from ..model import AnswerSettings
 from .base import GENERIC, AnswerType, Context, Match, ShapeError, answer_type
 from .hints import entries_feedback
-from .numeric import MATRIX_SCHEMA, common_detectors, flat, read_shaped, same, scale_between
+from .numeric import MATRIX_SCHEMA, common_detectors, example_numbers, flat, read_shaped, same, scale_between
 
 
 def _rows(value: Any) -> list[tuple]:
@@ -41,8 +41,17 @@ class MatrixAnswer(AnswerType):
         return MATRIX_SCHEMA
 
     def read(self, raw: Any, context: Context) -> Any:
-        value = read_shaped(raw, context, "matrix", "a matrix", self.example)
+        value = read_shaped(raw, context, "matrix", "a matrix", self.form_example(context))
         return value if isinstance(value, FormatFailure) else sympy.ImmutableMatrix([list(row) for row in value])
+
+    def form_example(self, context: Context) -> str:
+        """How to write one of the key's shape, with numbers that are not the key."""
+        rows, cols = sympy.ImmutableMatrix(context.expected).shape if context.expected is not None else (2, 2)
+        numbers = example_numbers(context, rows * cols, up_to_scale=bool(context.settings.up_to_scale))
+        listed = [numbers[i * cols : (i + 1) * cols] for i in range(rows)]
+        by_rows = "[" + ", ".join("[" + ", ".join(map(str, row)) + "]" for row in listed) + "]"
+        matlab = "[" + "; ".join(" ".join(map(str, row)) for row in listed) + "]"
+        return f"Write the matrix as a list of rows, e.g. {by_rows}, or as {matlab}."
 
     def match(self, answer: Any, target: Any, context: Context) -> Match:
         target = sympy.ImmutableMatrix(target)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import random
 from typing import Any
 
@@ -9,10 +10,10 @@ import mpmath
 import sympy
 
 from ..model import Tolerance
-from ..parsing import DEFAULT_LIMITS, FormatFailure, describe_raw, evaluate, parse_value
+from ..parsing import DEFAULT_LIMITS, Expecting, FormatFailure, describe_raw, evaluate, parse_value
 from ..results import EntryVerdict
 from . import tolerance as tol
-from .base import GENERIC, Context, ShapeError
+from .base import GENERIC, Context, ShapeError, Undecided
 
 
 # What an editor can check of an answer before cvgrader reads it: the YAML shapes parse_value takes.
@@ -52,16 +53,51 @@ def _shape_name(value: Any) -> str:
     return "a single value" if isinstance(value, (sympy.Expr, int)) else type(value).__name__
 
 
-def read_value(raw: Any, context: Context) -> Any:
-    return parse_value(raw, symbols=context.exercise.symbols)
+def read_value(raw: Any, context: Context, expecting: Expecting | None = None) -> Any:
+    return parse_value(raw, symbols=context.exercise.symbols, expecting=expecting)
 
 
 def read_shaped(raw: Any, context: Context, shape: str, wanted: str, example: str) -> Any:
-    """A parsed value of the given shape (scalar, vector or matrix), or a failure naming what was expected."""
-    value = read_value(raw, context)
-    if isinstance(value, FormatFailure) or shape_of(value) == shape:
+    """A parsed value of the given shape (scalar, vector or matrix), or a failure naming what was expected.
+
+    The parser is told the shape, so it reads MATLAB's [1 0; 0 1] where a matrix or vector is
+    asked and suggests the fix that gives this shape; a vector may be written as a column
+    ([30; 20], [30 20]'). A failure without an example of its own gets `example`.
+    """
+    length = len(context.expected) if shape == "vector" and isinstance(context.expected, tuple) else None
+    value = read_value(raw, context, Expecting(shape, length))  # type: ignore[arg-type]
+    if isinstance(value, FormatFailure):
+        return value if value.example else dataclasses.replace(value, example=example)
+    if shape == "vector" and shape_of(value) == "matrix" and all(len(row) == 1 for row in value):
+        value = tuple(row[0] for row in value)
+    if shape_of(value) == shape:
         return value
     return FormatFailure(f"You wrote a {shape_of(value)}, but {wanted} is expected.", describe_raw(raw), None, example)
+
+
+def example_numbers(context: Context, count: int, *, up_to_scale: bool = False) -> tuple[int, ...]:
+    """`count` small integers for an example of an answer's form that are not the key's entries.
+
+    Where any multiple is right (`up_to_scale`), they are not a multiple of the key either, so
+    an example never tells a student the answer.
+    """
+    expected = context.expected
+    keys = flat(expected) if isinstance(expected, (tuple, sympy.MatrixBase)) else (expected,)
+    candidates = (tuple(k % 5 + 2 for k in range(count)), tuple((-1) ** k * (k % 4 + 1) for k in range(count)),
+                  tuple(7 - k % 6 for k in range(count)))
+    for candidate in candidates:
+        numbers = tuple(sympy.Integer(n) for n in candidate)
+        if len(keys) != count:
+            return candidate
+        try:
+            if up_to_scale:
+                if scale_between(numbers, keys, context.tolerance) is None:
+                    return candidate
+            elif not all(same(n, key, context.tolerance) for n, key in zip(numbers, keys)):
+                return candidate
+        except Undecided:
+            return candidate
+    return candidates[-1]
 
 
 def shape_of(value: Any) -> str:

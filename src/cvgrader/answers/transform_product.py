@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+import dataclasses
 import random
 from typing import Any
 
 import sympy
 
-from ..parsing import FormatFailure, degrees_argument, describe_raw, evaluate, parse_matrix_expression
+from ..parsing import Expecting, FormatFailure, degrees_argument, describe_raw, evaluate, parse_matrix_expression
 from ..parsing.held import Held
 from ..transforms import ELEMENTARY, rotation, scaling, translation
 from ..results import Shown
@@ -119,9 +120,9 @@ class TransformProductAnswer(AnswerType):
         # a product with a bracket, not a call.
         functions = FUNCTIONS if isinstance(context.expected, Product) else {}
         value = parse_matrix_expression(raw, matrices=_symbols_of(context.expected), functions=functions,
-                                        symbols=context.exercise.symbols)
+                                        symbols=context.exercise.symbols, expecting=Expecting("product"))
         if isinstance(value, FormatFailure):
-            return value
+            return value if value.example else dataclasses.replace(value, example=self.example)
         # Tried once on the first concrete transforms, so that an answer too large to check is told
         # so now, while the student can still simplify it.
         try:

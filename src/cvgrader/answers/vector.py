@@ -7,8 +7,8 @@ from typing import Any
 from ..model import AnswerSettings
 from .base import GENERIC, AnswerType, Context, Match, answer_type
 from .hints import entries_feedback
-from .numeric import (VECTOR_SCHEMA, common_detectors, conform_vector, entrywise, read_shaped, same,
-                      scale_between)
+from .numeric import (VECTOR_SCHEMA, common_detectors, conform_vector, entrywise, example_numbers, read_shaped,
+                      same, scale_between)
 
 
 @answer_type
@@ -42,7 +42,8 @@ class VectorAnswer(AnswerType):
         if len(answer) != len(context.expected):
             hint = (" Did you use a comma as a decimal point? Write decimals with a point, e.g. 2.93."
                     if len(answer) == 2 * len(context.expected) else "")
-            return f"Your vector has {len(answer)} entries; {len(context.expected)} are expected.{hint}"
+            entries = "1 entry" if len(answer) == 1 else f"{len(answer)} entries"
+            return f"Your vector has {entries}; {len(context.expected)} are expected.{hint}"
         return entries_feedback(match.entries, answer, context.expected, context.tolerance)
 
     def detectors(self, answer: Any, context: Context):
@@ -60,4 +61,5 @@ class VectorAnswer(AnswerType):
 def _example(context: Context) -> str:
     n = len(context.expected) if isinstance(context.expected, tuple) else 2
     names = ["x", "y", "z", "w"][:n] if n <= 4 else [f"v{i + 1}" for i in range(n)]
-    return f"Write it as [{', '.join(names)}], e.g. [{', '.join(str(i + 1) for i in range(n))}]."
+    numbers = example_numbers(context, n, up_to_scale=bool(context.settings.up_to_scale))
+    return f"Write it as [{', '.join(names)}], e.g. [{', '.join(map(str, numbers))}]."

@@ -5,10 +5,12 @@ from .expression import Value, describe_raw, parse_expression, parse_value
 from .factors import parse_product
 from .failure import FormatFailure
 from .limits import DEFAULT_LIMITS, Limits
+from .parser import Expecting
 from .products import degrees_argument, parse_matrix_expression
 
 __all__ = [
     "DEFAULT_LIMITS",
+    "Expecting",
     "FormatFailure",
     "Limits",
     "Value",

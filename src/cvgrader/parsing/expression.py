@@ -15,7 +15,7 @@ from .evaluate import MAX_TRIG_ARGUMENT
 from .failure import FormatFailure, Refused
 from .held import Held
 from .limits import DEFAULT_LIMITS, Limits
-from .parser import NameRole, Operand, parse
+from .parser import Expecting, NameRole, Operand, decimal_comma, parse
 
 Value: TypeAlias = sympy.Expr | tuple
 """A scalar Expr, a vector (tuple of Expr) or a matrix (tuple of equally long row tuples of Expr)."""
@@ -37,6 +37,7 @@ _NOT_REAL_EXAMPLE = ("A square root or log of a negative number, or a fractional
                      "of -8 write -8^(1/3).")
 _DIGITS_PER_BIT = math.log10(2)
 _MATRIX_EXAMPLE = "Write a vector as [1, 2] and a matrix as [[1, 0], [0, 1]]."
+_ROWS_EXAMPLE = "Write a matrix as [1 2; 3 4], or as [[1, 2], [3, 4]]."
 
 
 class ScalarAlgebra:
@@ -164,8 +165,19 @@ class ScalarAlgebra:
             raise self.fail(f"The number under a root or fractional power near {self.quote(where)} is too "
                             f"large to handle exactly; it may have at most {limit} digits.", where.start)
 
+    def arguments(self, name: str) -> int | None:
+        return 1 if name in FUNCTIONS else None
+
     def transpose(self, operand: Operand) -> object:
-        raise self.fail("You wrote a transpose, which only makes sense for matrices.", operand.end)
+        """A list's transpose, as MATLAB's [1 2 3]': a row (a plain list) and a column swap."""
+        value = operand.value
+        if not isinstance(value, tuple):
+            raise self.fail("You wrote a transpose, which only makes sense for matrices.", operand.end)
+        if not isinstance(value[0], tuple):
+            return tuple((entry,) for entry in value)
+        if len(value[0]) == 1:
+            return tuple(row[0] for row in value)
+        return tuple(zip(*value))
 
     def degrees(self, operand: Operand) -> object:
         return self.scalar(operand, "convert to degrees") * sympy.pi / 180
@@ -177,6 +189,20 @@ class ScalarAlgebra:
             return assemble([item.value for item in items], self.limits)
         except ValueError as error:
             raise self.fail(str(error), start, _MATRIX_EXAMPLE) from None
+
+    def rows(self, rows: list[list[Operand]], start: int, end: int) -> object:
+        """MATLAB's [1 2 3] (a list) or [1 2; 3 4] (a matrix, row by row); each entry one value."""
+        for row in rows:
+            for item in row:
+                if isinstance(item.value, tuple):
+                    raise self.fail(f"You put the list {self.quote(item)} inside a matrix written with spaces "
+                                    "or ';'; there each entry is one value.", item.start, _ROWS_EXAMPLE)
+        try:
+            if len(rows) == 1:
+                return assemble([item.value for item in rows[0]], self.limits)
+            return assemble([tuple(item.value for item in row) for row in rows], self.limits)
+        except ValueError as error:
+            raise self.fail(str(error), start, _ROWS_EXAMPLE) from None
 
 
 def checked_power(algebra: ScalarAlgebra, base_operand: Operand, base: sympy.Expr,
@@ -322,11 +348,21 @@ def check_computable(algebra: ScalarAlgebra, entry: sympy.Expr) -> None:
         pass
 
 
-def _parse_text(text: str, symbols: Mapping[str, sympy.Symbol], limits: Limits) -> Value:
+def _parse_text(text: str, symbols: Mapping[str, sympy.Symbol], limits: Limits,
+                expecting: Expecting | None = None) -> Value:
     algebra = ScalarAlgebra(text, symbols, limits)
-    value = parse(text, algebra, limits).value
+    value = parse(text, algebra, limits, expecting).value
     check_defined(algebra, value)
+    if isinstance(value, tuple) and expecting is not None and expecting.shape == "scalar" and decimal_comma(text):
+        raise Refused(_decimal_comma(text))
     return value
+
+
+def _decimal_comma(text: str) -> FormatFailure:
+    written = text.strip()
+    return FormatFailure(f"You wrote {written}: a list of values where a single value is expected. Did you use a "
+                         "comma as a decimal point?", text, text.find(","),
+                         f"Write decimals with a point: {written.replace(',', '.')}.")
 
 
 def parse_expression(text: str, *, symbols: Mapping[str, sympy.Symbol] = NO_SYMBOLS,
@@ -337,6 +373,8 @@ def parse_expression(text: str, *, symbols: Mapping[str, sympy.Symbol] = NO_SYMB
     except Refused as refused:
         return refused.failure
     if isinstance(value, tuple):
+        if decimal_comma(text):
+            return _decimal_comma(text)
         comma = text.find(",")
         return FormatFailure("You wrote a list of values where a single value is expected.", text,
                              comma if comma >= 0 else None,
@@ -345,15 +383,21 @@ def parse_expression(text: str, *, symbols: Mapping[str, sympy.Symbol] = NO_SYMB
 
 
 def parse_value(raw: object, *, symbols: Mapping[str, sympy.Symbol] = NO_SYMBOLS,
-                limits: Limits = DEFAULT_LIMITS) -> Value | FormatFailure:
-    """Read what a YAML loader produced for an answer: a scalar, a vector or a matrix."""
+                limits: Limits = DEFAULT_LIMITS, expecting: Expecting | None = None) -> Value | FormatFailure:
+    """Read what a YAML loader produced for an answer: a scalar, a vector or a matrix.
+
+    `expecting` is what the question asks for (see parsing.Expecting): given, text is read in the
+    notations that fit it, such as MATLAB's [1 0; 0 1] for a matrix. Returns the value, or a
+    FormatFailure saying why it cannot be read (never raises).
+    """
     try:
-        return _from_yaml(raw, symbols, limits, depth=0)
+        return _from_yaml(raw, symbols, limits, depth=0, expecting=expecting)
     except Refused as refused:
         return refused.failure
 
 
-def _from_yaml(raw: object, symbols: Mapping[str, sympy.Symbol], limits: Limits, depth: int) -> Value:
+def _from_yaml(raw: object, symbols: Mapping[str, sympy.Symbol], limits: Limits, depth: int,
+               expecting: Expecting | None = None) -> Value:
     shown = describe_raw(raw)
     if isinstance(raw, bool):  # before int: bool is a subclass of int
         raise Refused(FormatFailure(
@@ -370,11 +414,11 @@ def _from_yaml(raw: object, symbols: Mapping[str, sympy.Symbol], limits: Limits,
         if not math.isfinite(raw):
             raise Refused(FormatFailure("Your answer was read as infinity or 'not a number'.", shown, None,
                                         "Write a finite value, e.g. 3/4."))
-        return _parse_text(repr(raw), symbols, limits)  # the shortest repr is exactly what was typed
+        return _parse_text(repr(raw), symbols, limits, expecting)  # the shortest repr is exactly what was typed
     if isinstance(raw, str):
-        return _parse_text(raw, symbols, limits)
+        return _parse_text(raw, symbols, limits, expecting)
     if isinstance(raw, (list, tuple)):
-        return _from_yaml_list(raw, symbols, limits, depth)
+        return _from_yaml_list(raw, symbols, limits, depth, expecting)
     if isinstance(raw, dict):
         raise Refused(FormatFailure("Your answer has named parts where a single value was expected.",
                                     shown, None, "Write just the value, e.g. 3/4."))
@@ -383,7 +427,7 @@ def _from_yaml(raw: object, symbols: Mapping[str, sympy.Symbol], limits: Limits,
 
 
 def _from_yaml_list(raw: list | tuple, symbols: Mapping[str, sympy.Symbol], limits: Limits,
-                    depth: int) -> tuple:
+                    depth: int, expecting: Expecting | None) -> tuple:
     shown = describe_raw(raw)
     if depth >= 2:  # checked before looking inside, so a 10,000-deep list costs nothing
         raise Refused(FormatFailure("Your lists are nested too deeply; a matrix is a list of rows.",
@@ -402,7 +446,8 @@ def _from_yaml_list(raw: list | tuple, symbols: Mapping[str, sympy.Symbol], limi
     entries = []
     for number, item in enumerate(raw, start=1):
         try:
-            entries.append(_from_yaml(item, symbols, limits, depth + 1))
+            entries.append(_from_yaml(item, symbols, limits, depth + 1,
+                                      expecting.entry() if expecting is not None else None))
         except Refused as refused:
             inner = refused.failure
             place = "row" if depth == 0 and isinstance(item, (list, tuple)) else "entry"

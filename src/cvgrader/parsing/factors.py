@@ -39,6 +39,9 @@ class FactorAlgebra(ScalarAlgebra):
     def known_names(self) -> list[str]:
         return sorted({*self.arity, *self.symbols})
 
+    def arguments(self, name: str) -> int | None:
+        return self.arity[name] if name in self.arity else super().arguments(name)
+
     def name(self, name: str) -> object:
         return Factor(name) if name in self.arity else super().name(name)
 

@@ -14,7 +14,7 @@ from .limits import Limits
 class TokenType(Enum):
     NUMBER = "number"
     NAME = "name"
-    OP = "operator"  # text is normalised to one of + - * / ^ ( ) [ ] ,
+    OP = "operator"  # text is normalised to one of + - * / ^ ( ) [ ] , ;
     SQRT = "√"
     DEGREE = "°"
     SUPERSCRIPT = "superscript"  # value is the integer exponent, e.g. ² -> 2, ⁻¹ -> -1
@@ -36,10 +36,12 @@ _OPERATORS = {
     "+": "+", "-": "-", "−": "-", "–": "-",
     "*": "*", "·": "*", "×": "*", "⋅": "*", "∙": "*", "@": "*",
     "/": "/", "÷": "/", "^": "^",
-    "(": "(", ")": ")", "[": "[", "]": "]", ",": ",",
+    "(": "(", ")": ")", "[": "[", "]": "]", ",": ",", ";": ";",
 }
 _DEGREE_SIGNS = "°º˚"
 _TRANSPOSE_SIGNS = "ᵀ⊤"
+# MATLAB's transpose R', and the apostrophes a phone or word processor puts in its place.
+_PRIMES = "'’′"
 _SUPERSCRIPT_DIGITS = {ch: str(i) for i, ch in enumerate("⁰¹²³⁴⁵⁶⁷⁸⁹")}
 _SUPERSCRIPT_SIGNS = {"⁻": "-", "⁺": "+"}
 
@@ -50,6 +52,7 @@ _CHARACTER_HINTS = {
     "%": "Write a percentage as a fraction or decimal, e.g. 0.05 for 5%.",
     "{": "Use ( ) or [ ] for grouping.",
     "}": "Use ( ) or [ ] for grouping.",
+    "'": "Write a transpose as M^T.",
 }
 
 
@@ -65,8 +68,11 @@ def _is_greek(ch: str) -> bool:
     return "\u0370" <= ch <= "\u03ff" and ch.isalpha()
 
 
-def tokenize(text: str, limits: Limits) -> list[Token]:
-    """Split text into tokens ending with an END token; raise Refused on unreadable input."""
+def tokenize(text: str, limits: Limits, *, primes: bool = False) -> list[Token]:
+    """Split text into tokens ending with an END token; raise Refused on unreadable input.
+
+    With `primes`, an apostrophe is a transpose (MATLAB's R'), as in students' answers.
+    """
     tokens: list[Token] = []
     pos = 0
     while pos < len(text):
@@ -93,7 +99,7 @@ def tokenize(text: str, limits: Limits) -> list[Token]:
             token = Token(TokenType.SQRT, ch, pos, pos + 1)
         elif ch in _DEGREE_SIGNS:
             token = Token(TokenType.DEGREE, ch, pos, pos + 1)
-        elif ch in _TRANSPOSE_SIGNS:
+        elif ch in _TRANSPOSE_SIGNS or primes and ch in _PRIMES:
             token = Token(TokenType.TRANSPOSE, ch, pos, pos + 1)
         elif ch in _SUPERSCRIPT_DIGITS or ch in _SUPERSCRIPT_SIGNS:
             token = _superscript(text, pos, limits)

@@ -14,7 +14,7 @@ from .expression import CONSTANTS, FUNCTIONS, NO_SYMBOLS, ScalarAlgebra, check_d
 from .failure import FormatFailure, Refused
 from .held import Held, held
 from .limits import DEFAULT_LIMITS, Limits
-from .parser import NameRole, Operand, parse
+from .parser import Expecting, NameRole, Operand, parse
 
 MatrixFunction = Callable[..., sympy.ImmutableMatrix]
 _NO_FUNCTIONS: Mapping[str, MatrixFunction] = MappingProxyType({})
@@ -161,6 +161,11 @@ class MatrixAlgebra(ScalarAlgebra):
 
     def known_names(self) -> list[str]:
         return sorted({*self.matrices, *self.functions, *self.symbols})
+
+    def arguments(self, name: str) -> int | None:
+        if name in self.functions:
+            return len(inspect.signature(self.functions[name]).parameters)
+        return 1 if name in _MATRIX_BUILTINS else super().arguments(name)
 
     def name(self, name: str) -> object:
         return self.matrices[name] if name in self.matrices else super().name(name)
@@ -328,17 +333,19 @@ def parse_matrix_expression(
     text: str, *, matrices: Mapping[str, sympy.MatrixSymbol],
     functions: Mapping[str, MatrixFunction] = _NO_FUNCTIONS,
     symbols: Mapping[str, sympy.Symbol] = NO_SYMBOLS, limits: Limits = DEFAULT_LIMITS,
+    expecting: Expecting | None = None,
 ) -> sympy.MatrixExpr | sympy.ImmutableMatrix | FormatFailure:
     """Read a product, sum, inverse or transpose of named matrices and constructed transforms.
 
     A name that is both in matrices and functions is the symbol when alone (T) and a call when
     followed by '(' (T(1, 2)); to multiply a matrix by a bracket write T*(P - T).
     Function arguments are parsed as scalars and passed as SymPy expressions (45° arrives as pi/4:
-    use degrees_argument in constructors that take degrees).
+    use degrees_argument in constructors that take degrees). With `expecting` (a student's
+    answer), R' is R's transpose. Returns a FormatFailure (never raises) for text it cannot read.
     """
     algebra = MatrixAlgebra(text, matrices, functions, symbols, limits)
     try:
-        value = parse(text, algebra, limits).value
+        value = parse(text, algebra, limits, expecting).value
         if not _is_matrix(value):
             raise algebra.fail("Your answer is a single number, but a matrix expression is expected.", None,
                                "A product of transforms, e.g. T(1, 2)*R(45).")
