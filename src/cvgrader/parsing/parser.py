@@ -245,6 +245,9 @@ class _Parser:
     def parse_answer(self) -> Operand:
         if self.peek.type is TokenType.END:
             raise self.fail("You left this answer empty.", 0)
+        if self.expecting is not None and self.expecting.arrays and self.counts(self.frame)[";"]:
+            # 1 0; 0 1: rows meant, without their brackets; said before any entry is read.
+            raise self.semicolon(self.tokens[self.frame.semicolon])
         items = [self.expression(0)]
         while self.is_op(self.peek, ","):
             self.advance()
@@ -512,7 +515,8 @@ class _Parser:
         self.advance()
         self.frames.pop()
         self.leave()
-        return rows, close, arrays
+        # A lone entry, [[1, 2]], is a list as ever; MATLAB's reading is for [1 2] and [1; 2].
+        return rows, close, arrays and (len(rows) > 1 or len(rows[0]) > 1)
 
     # -- what the student most likely meant --------------------------------------------------
     def ends_term(self, token: Token) -> bool:
@@ -524,10 +528,13 @@ class _Parser:
         return self.is_op(token, ")", "]")
 
     def term_text(self, index: int) -> str:
-        """The term that starts at token `index`, as written: its tokens up to a space, comma or bracket."""
-        end = index
-        while self.tokens[end + 1].type is not TokenType.END and not self.gap_before(end + 1) \
-                and not self.is_op(self.tokens[end + 1], ",", ";", ")", "]", "+", "-"):
+        """The term that starts at token `index`, as written: up to a space, comma, sign or bracket outside it."""
+        end, depth = index, 1 if self.is_op(self.tokens[index], "(", "[") else 0
+        while self.tokens[end + 1].type is not TokenType.END:
+            following = self.tokens[end + 1]
+            if depth == 0 and (self.gap_before(end + 1) or self.is_op(following, ",", ";", ")", "]", "+", "-")):
+                break
+            depth += self.is_op(following, "(", "[") - self.is_op(following, ")", "]")
             end += 1
         return self.text[self.tokens[index].start : self.tokens[end].end]
 
@@ -549,23 +556,32 @@ class _Parser:
     def check_sign(self, left: Operand, token: Token) -> None:
         """Refuse `(1 -2)` where a vector is expected: one entry (1 - 2) or two (1, -2) is unclear.
 
-        Only in a list without commas (a parenthesised tuple, or the whole answer), where the
-        answer has several entries; MATLAB-style [1 -2] is read as two entries.
+        Only in a list without commas (a parenthesised tuple, or the whole answer) where the
+        answer has several entries, and in a call short of values, T(-1 -2); MATLAB-style [1 -2]
+        is read as two entries.
         """
-        expecting = self.expecting
-        if expecting is None or expecting.shape != "vector" or expecting.length == 1:
+        expecting, frame = self.expecting, self.frame
+        if expecting is None:
             return
-        if self.frame.kind not in ("top", "(") or len(self.frames) > 2 or self.counts(self.frame)[","]:
-            return
+        if frame.kind == "call":
+            if self.counts(frame)[","] + 1 >= (self.algebra.arguments(frame.function or "") or 1):
+                return
+            one_noun, two_noun = "value", "values"
+        else:
+            if expecting.shape != "vector" or expecting.length == 1 or frame.kind not in ("top", "(") \
+                    or len(self.frames) > 2 or self.counts(frame)[","]:
+                return
+            one_noun, two_noun = "entry", "entries"
         after = self.tokens[self.pos + 1]
         if not self.gap_before(self.pos) or self.gap_before(self.pos + 1) or not self.starts_operand(after):
             return
         two = excerpt(self.text[: left.end] + "," + self.text[left.end :], left.end)
         one = excerpt(self.text[: token.end] + " " + self.text[token.end :], token.end)
         second = self.term_text(self.pos + 1)
-        raise self.fail(f"It is unclear whether you mean one entry, {self.text[left.start : token.end].strip()} "
-                        f"{second}, or two entries, {self.text[left.start : left.end].strip()} and "
-                        f"{token.text}{second}.", token.start, f"Write {two} for two entries, or {one} for one.")
+        raise self.fail(f"It is unclear whether you mean one {one_noun}, {self.text[left.start : token.end].strip()} "
+                        f"{second}, or two {two_noun}, {self.text[left.start : left.end].strip()} and "
+                        f"{token.text}{second}.", token.start,
+                        f"Write {two} for two {two_noun}, or {one} for one.")
 
     def unclear_division(self, left: Operand, token: Token) -> Refused:
         """`1/2pi`: (1/2)·π or 1/(2π) is unclear, so neither is guessed."""
