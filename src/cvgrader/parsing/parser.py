@@ -66,6 +66,12 @@ def excerpt(text: str, at: int) -> str:
     return ("…" if start else "") + window + ("…" if start + _EXCERPT < len(shown) else "")
 
 
+def _quoted(text: str) -> str:
+    """A piece of a student's answer as a message quotes it: at most 40 characters."""
+    text = text.strip()
+    return text if len(text) <= 40 else text[:39] + "…"
+
+
 def _digits(text: str) -> bool:
     return bool(text) and all("0" <= ch <= "9" for ch in text)
 
@@ -540,7 +546,7 @@ class _Parser:
 
     def side_by_side(self, left: Operand, token: Token) -> Refused:
         """Two terms side by side with nothing between them: a comma meant, or an operator."""
-        first, second = self.text[left.start : left.end].strip(), self.term_text(self.pos)
+        first, second = _quoted(self.text[left.start : left.end]), _quoted(self.term_text(self.pos))
         if self.comma_meant():
             repaired = excerpt(self.text[: left.end] + "," + self.text[left.end :], left.end)
             return self.fail(f"You wrote {first} and {second} side by side. Did you mean a comma between "
@@ -577,17 +583,16 @@ class _Parser:
             return
         two = excerpt(self.text[: left.end] + "," + self.text[left.end :], left.end)
         one = excerpt(self.text[: token.end] + " " + self.text[token.end :], token.end)
-        second = self.term_text(self.pos + 1)
-        raise self.fail(f"It is unclear whether you mean one {one_noun}, {self.text[left.start : token.end].strip()} "
-                        f"{second}, or two {two_noun}, {self.text[left.start : left.end].strip()} and "
-                        f"{token.text}{second}.", token.start,
+        first, second = _quoted(self.text[left.start : left.end]), _quoted(self.term_text(self.pos + 1))
+        raise self.fail(f"It is unclear whether you mean one {one_noun}, {first} {token.text} {second}, or two "
+                        f"{two_noun}, {first} and {token.text}{second}.", token.start,
                         f"Write {two} for two {two_noun}, or {one} for one.")
 
     def unclear_division(self, left: Operand, token: Token) -> Refused:
         """`1/2pi`: (1/2)·π or 1/(2π) is unclear, so neither is guessed."""
         number = self.tokens[self.pos - 1]
-        numerator = self.text[left.start : self.tokens[self.pos - 2].start].strip()
-        factor = self.term_text(self.pos)
+        numerator = _quoted(self.text[left.start : self.tokens[self.pos - 2].start])
+        factor = _quoted(self.term_text(self.pos))
         return self.fail(f"It is unclear whether {numerator}/{self.source(number)}{factor} divides by "
                          f"{self.source(number)} alone or by {self.source(number)}{factor}.", token.start,
                          f"Write ({numerator}/{self.source(number)}) {factor} or "
@@ -618,15 +623,14 @@ class _Parser:
         if shape == "vector":
             return self.fail(message, token.start, f"Separate entries with commas: {comma}.")
         if shape == "matrix":
-            if frame.kind == "top":
+            # The rows' own brackets in place of the parentheses (or of none) around them.
+            if frame.opener is None:
                 repaired = "[" + self.text.strip() + "]"
             else:
-                close = self.matching(frame.opener)
-                repaired = (self.text[: self.tokens[frame.opener].start] + "[" + self.text[self.tokens[frame.opener].end :]
-                            if close is None else
-                            self.text[: self.tokens[frame.opener].start] + "["
-                            + self.text[self.tokens[frame.opener].end : self.tokens[close].start] + "]"
-                            + self.text[self.tokens[close].end :])
+                opener, close = self.tokens[frame.opener], self.matching(frame.opener)
+                inside_end = self.tokens[close].start if close is not None else len(self.text)
+                after = self.text[self.tokens[close].end :] if close is not None else ""
+                repaired = self.text[: opener.start] + "[" + self.text[opener.end : inside_end] + "]" + after
             return self.fail(message, token.start, f"Write {excerpt(repaired, token.start)}.")
         if shape == "product":
             return self.fail("You wrote ';', which has no place in a product of transforms.", token.start)
