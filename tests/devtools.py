@@ -85,7 +85,8 @@ class Page:
         self.wait_for("Page.loadEventFired")
 
     def evaluate(self, expression: str) -> Any:
-        """The value of a JavaScript expression in the page (run by the test, never by the page)."""
+        """The value of a JavaScript expression in the page (run by the test, never by the page); raises
+        RuntimeError if it throws."""
         result = self.send("Runtime.evaluate", {"expression": expression, "returnByValue": True})
         if "exceptionDetails" in result:
             raise RuntimeError(result["exceptionDetails"])

@@ -1,9 +1,4 @@
-"""Notations students use and confuse, graded against the real banks: what is read, and what is refused with the likely fix.
-
-Every refused row names what the student most likely meant, built from their own text (never
-from the key), and that suggestion is itself an answer of the expected form: graded, it is
-read, and right or wrong as the student's own numbers make it.
-"""
+"""Notations students use and confuse, graded against the real banks: what is read, and what is refused with the likely fix."""
 
 from __future__ import annotations
 
@@ -93,7 +88,9 @@ def test_notation_is_read(exercise_id, part, raw, status, diagnosis, note):
 
 
 # Refused: (exercise, part, raw, words of the message, the fix suggested (as shown), the answer
-# with that fix, and how that answer is graded).
+# with that fix, and how that answer is graded). The fix is built from the student's own text,
+# never from the key, and is itself an answer of the expected form: graded, it is read, and right
+# or wrong as the student's own numbers make it.
 REFUSED = [
     # space where a comma was meant, in a vector or point
     ("1i", None, "(9/5 23/5)", "Did you mean a comma between 9/5 and 23/5?", "(9/5, 23/5)", "(9/5, 23/5)", C),
