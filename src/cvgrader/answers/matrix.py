@@ -11,8 +11,8 @@ from ..results import EntryVerdict, Shown
 from ..model import AnswerSettings
 from .base import GENERIC, AnswerType, Context, Match, ShapeError, answer_type, noted
 from .hints import entries_feedback
-from .numeric import (ANGLES_SETTING, MATRIX_SCHEMA, UNIT_SETTING, common_detectors, flat, read_with_notes, same,
-                      scale_between)
+from .numeric import (ANGLES_SETTING, MATRIX_SCHEMA, UNIT_SETTING, common_detectors, example_numbers, flat,
+                      read_with_notes, same, scale_between)
 
 
 def _rows(value: Any) -> list[tuple]:
@@ -43,9 +43,18 @@ class MatrixAnswer(AnswerType):
         return MATRIX_SCHEMA
 
     def read(self, raw: Any, context: Context) -> Any:
-        value, notes = read_with_notes(raw, context, "matrix", "a matrix", self.example)
+        value, notes = read_with_notes(raw, context, "matrix", "a matrix", self.form_example(context))
         return value if isinstance(value, FormatFailure) else noted(
             sympy.ImmutableMatrix([list(row) for row in value]), notes)
+
+    def form_example(self, context: Context) -> str:
+        """How to write one of the key's shape, with numbers that are not the key."""
+        rows, cols = sympy.ImmutableMatrix(context.expected).shape if context.expected is not None else (2, 2)
+        numbers = example_numbers(context, rows * cols, up_to_scale=bool(context.settings.up_to_scale))
+        listed = [numbers[i * cols : (i + 1) * cols] for i in range(rows)]
+        by_rows = "[" + ", ".join("[" + ", ".join(map(str, row)) + "]" for row in listed) + "]"
+        matlab = "[" + "; ".join(" ".join(map(str, row)) for row in listed) + "]"
+        return f"Write the matrix as a list of rows, e.g. {by_rows}, or as {matlab}."
 
     def match(self, answer: Any, target: Any, context: Context) -> Match:
         target = sympy.ImmutableMatrix(target)

@@ -6,12 +6,14 @@ from .expression import Value, describe_raw, parse_expression, parse_value, pars
 from .factors import parse_product
 from .failure import FormatFailure
 from .limits import DEFAULT_LIMITS, Limits
+from .parser import Expecting
 from .products import degrees_argument, parse_matrix_expression
 
 __all__ = [
     "AngleReading",
     "AngleUnit",
     "DEFAULT_LIMITS",
+    "Expecting",
     "FormatFailure",
     "Limits",
     "RADIANS_READING",
