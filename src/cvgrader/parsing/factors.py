@@ -39,6 +39,9 @@ class FactorAlgebra(ScalarAlgebra):
     def known_names(self) -> list[str]:
         return sorted({*self.arity, *self.symbols})
 
+    def arguments(self, name: str) -> int | None:
+        return self.arity[name] if name in self.arity else super().arguments(name)
+
     def name(self, name: str) -> object:
         return Factor(name) if name in self.arity else super().name(name)
 
@@ -58,6 +61,11 @@ class FactorAlgebra(ScalarAlgebra):
         if name == "R":
             values = [degrees_argument(value) for value in values]
         return Factor(name, tuple(values))
+
+    def radians(self, operand: Operand) -> object:
+        # R(...) takes degrees, and 45° is read back as 45; an angle in radians would be misread.
+        raise self.fail("You wrote an angle in radians, but the angles of transforms are in degrees.", operand.end,
+                        _EXAMPLE)
 
     def binary(self, op: str, left: Operand, right: Operand, op_offset: int) -> object:
         transforms = (Factor, Product)
