@@ -13,6 +13,7 @@ from typing import Any
 
 from ..answers import ANSWER_TYPES, AnswerType
 from ..classresults import ClassResults, GradingStatus, SubmissionRecord
+from ..copies import explained
 from ..model import Exercise
 from ..registry import Registry
 from ..results import ItemResult, PartResult, Status
@@ -122,6 +123,8 @@ class ClassAnalysis:
     shared_pairs: tuple[SharedPair, ...]
     variant_matches: tuple[VariantMatch, ...]
     rare_limit: int  # at most this many students share an answer counted as rare
+    off_roster: tuple[SubmissionRecord, ...] = ()  # submissions of ids the roster does not list: in no LMS export
+    absent: tuple[str, ...] = ()  # roster students with no submission
 
 
 def analyse(results: ClassResults, answer_types: Registry[AnswerType] = ANSWER_TYPES) -> ClassAnalysis:
@@ -170,6 +173,7 @@ def analyse(results: ClassResults, answer_types: Registry[AnswerType] = ANSWER_T
                           if item is not None and pending(item.status))))
 
     rare_limit = max(2, math.floor(RARE_SHARE * len(graded)))
+    handed_in = {record.student for record in results.records}
     shared = _shared_answers(exercises, graded, items_of, rare_limit, answer_types)
     return ClassAnalysis(
         test=test, items=tuple(items),
@@ -178,7 +182,10 @@ def analyse(results: ClassResults, answer_types: Registry[AnswerType] = ANSWER_T
         shared_answers=shared, shared_pairs=_pairs(shared), rare_limit=rare_limit,
         variant_matches=tuple(VariantMatch(record.student, item.exercise.id, item.matches_variant_of)
                               for record in graded for item in record.graded.items  # type: ignore[union-attr]
-                              if item.matches_variant_of))
+                              if item.matches_variant_of and not explained(item)),
+        off_roster=tuple(record for record in results.records
+                         if results.roster is not None and results.roster.get(record.student) is None),
+        absent=tuple(entry.student for entry in results.roster or () if entry.student not in handed_in))
 
 
 def written(raw: Any) -> str:
@@ -234,7 +241,7 @@ def _shared_answers(exercises: list[Exercise], graded: list[SubmissionRecord], i
     """Identical wrong answers that no known mistake explains, given by at least two students and at most
     `rare_limit`: answers that coincide by chance are common or are a known mistake."""
     groups: dict[tuple[str, str | None, str], list[str]] = defaultdict(list)
-    explained: set[tuple[str, str | None, str]] = set()
+    diagnosed: set[tuple[str, str | None, str]] = set()
     for record, table in zip(graded, items_of):
         for item in table.values():
             for part in _wrong_parts(item):
@@ -248,11 +255,11 @@ def _shared_answers(exercises: list[Exercise], graded: list[SubmissionRecord], i
                 key = (item.exercise.id, part.name, text)
                 groups[key].append(record.student)
                 if part.verdict.diagnosis is not None:
-                    explained.add(key)
+                    diagnosed.add(key)
     order = {exercise.id: index for index, exercise in enumerate(exercises)}
     keys = sorted(groups, key=lambda key: (order.get(key[0], len(order)), key[1] or "", key[2]))
     return tuple(SharedAnswer(key[0], key[1], shorten(key[2]), tuple(sorted(set(groups[key])))) for key in keys
-                 if key not in explained and 2 <= len(set(groups[key])) <= rare_limit)
+                 if key not in diagnosed and 2 <= len(set(groups[key])) <= rare_limit)
 
 
 def _pairs(shared: tuple[SharedAnswer, ...]) -> tuple[SharedPair, ...]:
