@@ -1,4 +1,4 @@
-"""The course configuration (cvgrade.toml or cvgrade.yaml): variants and their secret, the roster, extensions, the deadline."""
+"""The course configuration (cvgrade.toml or cvgrade.yaml): variants and their secret, the roster, extensions, the deadline, the LMS exports."""
 
 from __future__ import annotations
 
@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from .paths import display_path
+from .roster import RosterError, read_roster
 from .yamlio import YamlError, load_file
 
 CONFIG_NAMES = ("cvgrade.toml", "cvgrade.yaml")
@@ -59,6 +60,41 @@ class Deadline:
         return min(1.0, self.late_days(submitted) * self.penalty_per_day)
 
 
+MOODLE_IDENTIFIERS = ("username", "idnumber", "email")  # the user fields Moodle's CSV grade import matches on
+_LMS_TEXT = ("title", "canvas_assignment_id", "moodle_identifier", "moodle_item", "blackboard_column",
+             "blackboard_column_id")
+
+
+@dataclass(frozen=True, slots=True)
+class LmsSettings:
+    """How a class's LMS exports name the assignment and whom they excuse: the course config's [lms], or
+    command-line options. None is a setting not given; the exports' writers check each value."""
+
+    title: str | None = None  # the assignment's name in the exports' columns, e.g. Assignment 1
+    canvas_assignment_id: str | None = None  # the number in the assignment's Canvas address
+    moodle_identifier: str | None = None  # one of MOODLE_IDENTIFIERS
+    moodle_item: str | None = None  # the grade item's name as Moodle's gradebook shows it
+    blackboard_column: str | None = None  # the Grade Center column's name
+    blackboard_column_id: str | None = None  # its Column ID, from a Grade Center download
+    excused: tuple[str, ...] | None = None  # student ids excused from the assignment
+
+    def over(self, base: LmsSettings) -> LmsSettings:
+        """These settings where given, `base`'s elsewhere; an empty value ("" or no ids) takes one back
+        to unset, so that a command line can drop a value an earlier one gave."""
+        chosen = {}
+        for name in (*_LMS_TEXT, "excused"):
+            mine = getattr(self, name)
+            chosen[name] = getattr(base, name) if mine is None else mine or None
+        return LmsSettings(**chosen)
+
+    def given(self) -> dict[str, str | list[str]]:
+        """The settings given, by name (excused as a list): what a gradebook remembers of a command line."""
+        found: dict[str, str | list[str]] = {name: value for name in _LMS_TEXT if (value := getattr(self, name)) is not None}
+        if self.excused is not None:
+            found["excused"] = list(self.excused)
+        return found
+
+
 @dataclass(frozen=True, slots=True)
 class Course:
     """What a course has set. Without a config file, variants are off: everyone gets the printed numbers."""
@@ -72,6 +108,8 @@ class Course:
     gradescope: GradescopeSettings = GradescopeSettings()
     github: GitHubSettings = GitHubSettings()
     deadline: Deadline | None = None
+    lms: LmsSettings = LmsSettings()
+    roster_csv: Path | None = None  # class.roster_file when it is a CSV roster with LMS ids (roster.read_roster)
 
     @property
     def folder(self) -> Path | None:
@@ -94,10 +132,10 @@ def load_course(path: Path | None = None) -> Course:
         return Course()
     where = display_path(path)
     data = _read(path, where)
-    unknown = sorted(set(data) - {"variants", "class", "extensions", "gradescope", "github", "deadline"})
+    unknown = sorted(set(data) - {"variants", "class", "extensions", "gradescope", "github", "deadline", "lms"})
     if unknown:
         raise CourseConfigError(f"{where}: unknown section {unknown[0]!r}; expected: variants, class, extensions, "
-                                "gradescope, github, deadline")
+                                "gradescope, github, deadline, lms")
     extensions = data.get("extensions", [])
     if not isinstance(extensions, list) or not all(isinstance(name, str) and _MODULE_NAME.match(name)
                                                    for name in extensions):
@@ -125,9 +163,35 @@ def load_course(path: Path | None = None) -> Course:
     if secret is not None and len(secret) < MIN_SECRET_LENGTH:
         state = "is empty" if not secret else "is too short"
         raise CourseConfigError(f"{where}: {setting} {state}; use at least {MIN_SECRET_LENGTH} characters")
-    return Course(enabled, secret, _roster(roster_section, path, where), path,
+    roster, roster_csv = _roster(roster_section, path, where)
+    return Course(enabled, secret, roster, path,
                   tuple(extensions), _gradescope(data, where), _github(data, where),
-                  _deadline(_section(data, "deadline", {"due", "penalty_per_day"}, where), where))
+                  _deadline(_section(data, "deadline", {"due", "penalty_per_day"}, where), where),
+                  _lms(_section(data, "lms", {*_LMS_TEXT, "excused"}, where), where), roster_csv)
+
+
+def _lms(section: dict[str, Any], where: str) -> LmsSettings:
+    values: dict[str, Any] = {}
+    for name in _LMS_TEXT:
+        value = section.get(name)
+        if value is None:
+            continue
+        if isinstance(value, bool) or not isinstance(value, (str, int)) or not str(value).strip():
+            raise CourseConfigError(f"{where}: lms.{name}: expected text, e.g. {name} = \"{_LMS_EXAMPLES[name]}\"")
+        values[name] = str(value).strip()  # an LMS id written as a number is still an id
+    if values.get("moodle_identifier", "username") not in MOODLE_IDENTIFIERS:
+        raise CourseConfigError(f"{where}: lms.moodle_identifier: expected one of {', '.join(MOODLE_IDENTIFIERS)}")
+    excused = section.get("excused")
+    if excused is not None:
+        if not isinstance(excused, list) or not all(isinstance(student, str) and student.strip() for student in excused):
+            raise CourseConfigError(f'{where}: lms.excused: expected a list of student ids, e.g. excused = ["jdoe"]')
+        values["excused"] = tuple(student.strip() for student in excused)
+    return LmsSettings(**values)
+
+
+_LMS_EXAMPLES = {"title": "Assignment 1", "canvas_assignment_id": "4321", "moodle_identifier": "username",
+                 "moodle_item": "Assignment: Assignment 1", "blackboard_column": "Assignment 1",
+                 "blackboard_column_id": "664617"}
 
 
 def _deadline(section: dict[str, Any], where: str) -> Deadline | None:
@@ -195,15 +259,21 @@ def _github(data: dict[str, Any], where: str) -> GitHubSettings:
     return GitHubSettings(prefix.strip() if prefix else None)
 
 
-def _roster(section: dict[str, Any], path: Path, where: str) -> tuple[str, ...]:
+def _roster(section: dict[str, Any], path: Path, where: str) -> tuple[tuple[str, ...], Path | None]:
+    """The roster's ids, and the roster file when it is a CSV roster (which also gives the LMS exports their ids)."""
     if "roster_file" in section:
         file = path.parent / str(section["roster_file"])
+        if file.suffix.casefold() == ".csv":
+            try:
+                return tuple(entry.student for entry in read_roster(file)), file
+            except RosterError as error:
+                raise CourseConfigError(f"{where}: class.roster_file: {error}") from None
         try:
             lines = file.read_text(encoding="utf-8").splitlines()
         except (OSError, UnicodeDecodeError) as error:
             raise CourseConfigError(f"{where}: class.roster_file: cannot read {file}: {error}") from None
-        return tuple(line.strip() for line in lines if line.strip() and not line.startswith("#"))
+        return tuple(line.strip() for line in lines if line.strip() and not line.startswith("#")), None
     roster = section.get("roster", [])
     if not isinstance(roster, list):
         raise CourseConfigError(f"{where}: class.roster: expected a list of student ids")
-    return tuple(str(student) for student in roster)
+    return tuple(str(student) for student in roster), None

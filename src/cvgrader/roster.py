@@ -5,7 +5,7 @@ from __future__ import annotations
 import csv
 import io
 import re
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -97,7 +97,8 @@ def parse_roster(text: str, *, where: str = "roster", source: Path | None = None
         header = next(reader, None)
         if header is None:
             raise RosterError(f"{where}: the roster is empty; its first row names the columns, e.g. student,name")
-        columns = [name.strip().casefold() for name in header]
+        # Canvas's own exports name the columns "SIS User ID" and so on: spaces stand for underscores.
+        columns = [re.sub(r"[\s-]+", "_", name.strip().casefold()) for name in header]
         unknown = [name for name in columns if name not in COLUMNS]
         if unknown:
             raise RosterError(f"{where}:1: unknown column {unknown[0]!r}; the columns are: {', '.join(COLUMNS)}")
@@ -151,3 +152,12 @@ def _excused(cell: str) -> tuple[str, ...]:
     if cell.casefold() in _EXCUSED_WORDS:
         return ("*",)
     return tuple(name.strip() for name in cell.split(";") if name.strip())
+
+
+def roster_of_ids(students: Iterable[str]) -> Roster:
+    """A roster of bare student ids (the course config's list, or a text file of one id a line): each id
+    stands for the student's LMS login too, as it does for the exports without any roster."""
+    entries: dict[str, RosterEntry] = {}
+    for student in students:
+        entries.setdefault(student, RosterEntry(student, username=student, sis_login_id=student))
+    return Roster(entries)
