@@ -72,8 +72,10 @@ def test_canvas_rows_carry_the_rosters_ids_and_ex_for_the_excused(klass: ClassRe
     assert by_name["Zoë Cat"] == ["Zoë Cat", "", "S1003", "", "Lab B", score(klass, "cat")]
     assert by_name["Lee Lane"] == ["Lee Lane", "1010", "S1010", "lee.l", "Lab B", "EX"]
     assert by_name["Hostile"][1:] == ["1012", "S1012", "hostile", "Lab A", score(klass, "<img src=x onerror=alert(1)>")]
-    # the roster's order, graded or excused only
-    assert [row[1] for row in rows] == ["1001", "", "1004", "1005", "1006", "1007", "1010", "1012", "1013"]
+    # max handed nothing in: a blank grade, which Canvas reads as no score, as its own export writes it
+    assert by_name["Max Moss"] == ["Max Moss", "1011", "S1011", "max.m", "Lab B", ""]
+    # the roster's order: graded, excused, or with nothing handed in
+    assert [row[1] for row in rows] == ["1001", "", "1004", "1005", "1006", "1007", "1010", "1011", "1012", "1013"]
 
 
 def test_canvas_leaves_out_whom_it_cannot_match_or_grade(klass: ClassResults, write: Write) -> None:
@@ -81,9 +83,8 @@ def test_canvas_leaves_out_whom_it_cannot_match_or_grade(klass: ClassResults, wr
     assert note(notes, "starting like a spreadsheet formula").endswith(": ben")
     assert note(notes, "could not be read").endswith(": hal")
     assert note(notes, "failed to grade").endswith(": ivy")
-    assert note(notes, "handed nothing in").endswith(": max")
-    assert note(notes, "not on the roster").endswith(": jon")
-    assert len(notes) == 5
+    # jon is not on the roster: the batch's summary and the class report say so once, not each export
+    assert len(notes) == 3 and not any("jon" in text or "max" in text for text in notes)
 
 
 def test_canvas_neutralises_a_name_that_is_a_formula(klass: ClassResults, write: Write) -> None:
@@ -101,9 +102,13 @@ def test_canvas_without_a_roster_uses_the_id_as_the_sis_login(klass: ClassResult
     assert note(notes, "cvgrader id usable as a login").endswith(": =1+2")  # a formula cannot be a login
 
 
-def test_canvas_without_an_assignment_id_names_the_column_by_its_title(klass: ClassResults, write: Write) -> None:
-    rows = rows_of(write("canvas", dataclasses.replace(klass, settings={}))[0])
-    assert rows[0][5] == "Assignment 1"
+def test_canvas_without_an_assignment_id_names_the_column_by_its_title_and_says_how_to_set_it(
+        klass: ClassResults, write: Write) -> None:
+    text, notes = write("canvas", dataclasses.replace(klass, settings={}))
+    assert rows_of(text)[0][5] == "Assignment 1"
+    told = note(notes, "no Canvas assignment id is set")
+    assert "--canvas-assignment-id" in told and "canvas_assignment_id in the course config's [lms]" in told
+    assert not any("assignment id" in text for text in write("canvas", klass)[1])
 
 
 @pytest.mark.parametrize("settings, title, message", [
@@ -132,13 +137,16 @@ def test_moodle_headers_are_the_ones_its_mapping_form_picks(klass: ClassResults,
 def test_moodle_rows_and_who_is_left_out(klass: ClassResults, write: Write) -> None:
     text, notes = write("moodle", klass)
     rows = {row[0]: row for row in rows_of(text)[1:]}
-    assert list(rows) == ["ann", "ben", "cat", "dan", "fay", "gus", "hostile", "formula"]
+    assert list(rows) == ["ann", "ben", "cat", "dan", "fay", "gus", "max", "hostile", "formula"]
     assert rows["ann"][1] == score(klass, "ann")
     assert rows["ann"][2] == ("You scored 59 of 60 points. 4d (0 of 1): Recorded for your teacher to grade; "
                               "compare it with the model answer.")
+    # max handed nothing in: "" is no grade to Moodle's import, and the feedback tells him what to do
+    assert rows["max"][1] == "" and "no answers of yours for Assignment 1" in rows["max"][2]
+    assert "tell your teacher" in rows["max"][2]
     assert note(notes, "have no username").endswith(": eve")
     assert note(notes, "are excused").endswith(": lee")
-    assert note(notes, "handed nothing in").endswith(": max")
+    assert not any("max" in text for text in notes)
 
 
 def test_moodle_feedback_is_html_escaped_for_format_moodle(klass: ClassResults, write: Write) -> None:
@@ -194,6 +202,7 @@ def test_blackboard_is_tab_delimited_with_username_and_the_grade_center_column(k
     assert rows["ann"] == ["Archer", "Ann", "ann", score(klass, "ann")]
     assert rows["cat"][:2] == ["Cat", "Zoë"]
     assert "eve" not in rows and "lee" not in rows
+    assert rows["max"] == ["Moss", "Max", "max", ""]  # nothing handed in: a blank grade
     assert note(notes, "have no username").endswith(": eve")
     assert not any("blackboard_column_id" in text for text in notes)
 

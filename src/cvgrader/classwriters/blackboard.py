@@ -6,6 +6,8 @@ Working Offline", library.blackboard.com) and files that uploaded (nbeaver/offli
 - A column is matched to an existing Grade Center column by the Column ID after "|" in its header,
   written by Grade Center's own download as `<name> [Total Pts: <points> Score] |<column id>` (older
   versions leave out "Score"); a header without a Column ID creates a new text column with 0 points.
+- A blank grade cell is no grade, as Grade Center's own download writes it: a roster student who
+  handed nothing in gets one.
 - Tab-delimited data needs no quote character (comma-delimited data does), so cells here are never
   quoted: tabs, line breaks and double quotes inside a cell are replaced, and nothing can split a row.
 """
@@ -58,10 +60,12 @@ def write_blackboard(results: ClassResults, out: TextIO, options: ClassOutputOpt
         last = row.entry.last_name if row.entry is not None else ""
         first = row.entry.first_name if row.entry is not None else ""
         lines.append("\t".join([tsv_cell(text_cell(last)), tsv_cell(text_cell(first)), username,
-                                number_cell(row.score)]))
+                                "" if row.handed_nothing_in else number_cell(row.score)]))
     out.write("\r\n".join(lines) + "\r\n")
     notes = list(general)
     if setting(results, "blackboard_column_id", str) is None:
         notes.append("blackboard.tsv: no blackboard_column_id is set, so Blackboard will make a new text column "
-                     "with 0 points; set it to the Column ID of the assignment's column to fill that column")
+                     "with 0 points; to fill the assignment's own column, give its Column ID (the number after '|' "
+                     "in its header in a Grade Center download) with --blackboard-column-id or blackboard_column_id "
+                     "in the course config's [lms]")
     return (*notes, *left_out.notes())

@@ -12,7 +12,8 @@ What Canvas requires, from its importer (instructure/canvas-lms, app/models/grad
 - A row whose first cell contains "Points Possible" sets each column's points (check_for_non_student_row);
   Canvas's own export writes it as "    Points Possible", and so do we.
 - A student is matched by the Canvas user ID in the second column, else by SIS User ID, else by SIS
-  Login ID, else by name (process_student); "EX" (any case) excuses; a blank cell leaves no score.
+  Login ID, else by name (process_student); "EX" (any case) excuses; a blank cell is no score
+  (no_score?), as Canvas's own export writes a student who handed nothing in, and so do we.
 - Commas or semicolons: the first three lines decide (identify_delimiter); every line here has the
   same number of comma-separated cells, so commas win.
 """
@@ -75,9 +76,15 @@ def write_canvas(results: ClassResults, out: TextIO, options: ClassOutputOptions
             continue
         name = row.entry.display_name if row.entry is not None else row.student
         section = row.entry.section if row.entry is not None else ""
-        grade = EXCUSED if row.excused else number_cell(row.score)
+        grade = EXCUSED if row.excused else "" if row.handed_nothing_in else number_cell(row.score)
         writer.writerow([text_cell(name), *ids, text_cell(section), grade])
-    return (*general, *left_out.notes())
+    notes = list(general)
+    if setting(results, "canvas_assignment_id", str) is None:
+        notes.append(f"canvas.csv: no Canvas assignment id is set, so Canvas matches the column {column!r} by that "
+                     "title or makes a new assignment; give the number in the assignment's Canvas address "
+                     "(…/assignments/<number>) with --canvas-assignment-id or canvas_assignment_id in the course "
+                     "config's [lms]")
+    return (*notes, *left_out.notes())
 
 
 def _ids(row: LmsRow, left_out: LeftOut) -> list[str] | None:

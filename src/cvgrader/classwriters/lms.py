@@ -1,4 +1,4 @@
-"""Who goes into an LMS export: the roster's students with a graded (or excused) submission, and who is left out."""
+"""Who goes into an LMS export: the roster's students, graded, excused or with nothing handed in, and who is left out."""
 
 from __future__ import annotations
 
@@ -7,19 +7,24 @@ from dataclasses import dataclass
 
 from ..classresults import ClassResults, GradingStatus, SubmissionRecord
 from ..roster import RosterEntry
-from .base import Notes, identifier_cell
+from .base import ClassOutputError, Notes, identifier_cell
 
 NAMES_SHOWN = 20  # students named in one note before "and N more"
 
 
 @dataclass(frozen=True, slots=True)
 class LmsRow:
-    """One student's row of an export: a graded submission, or an excusal from the roster."""
+    """One student's row of an export: a graded submission, an excusal, or a roster student who handed nothing in."""
 
     student: str
     entry: RosterEntry | None  # None without a roster
-    record: SubmissionRecord | None  # None for an excused student who handed nothing in
+    record: SubmissionRecord | None  # None for a student who handed nothing in
     excused: bool = False
+
+    @property
+    def handed_nothing_in(self) -> bool:
+        """A roster student with no submission and no excusal: their grade cell is left blank, no grade."""
+        return self.record is None and not self.excused
 
     @property
     def score(self) -> float:
@@ -52,39 +57,57 @@ class LeftOut:
 def lms_rows(results: ClassResults, filename: str, *, excusable: bool) -> tuple[list[LmsRow], LeftOut, Notes]:
     """The rows an export writes, who it leaves out, and general notes.
 
-    With a roster: its students in its order; those excused (when the LMS can take an excusal,
-    `excusable`), and those with a graded submission. Without one: every graded submission, the
-    cvgrader id standing in for the LMS login.
+    With a roster: its students in its order, those who handed nothing in too (a blank grade, as
+    each LMS's own export writes one), and the excused (when the LMS can take an excusal,
+    `excusable`). Without one: every graded submission, the cvgrader id standing in for the LMS
+    login, and the excused. Students excused are the roster's and those of the setting
+    `excused`. Graded students not on the roster are in no export; the batch's summary and the
+    class report name them once.
     """
     left_out = LeftOut(filename)
     by_student = {record.student: record for record in results.records}
+    excused = excused_ids(results)
     rows: list[LmsRow] = []
     if results.roster is None:
         for record in results.records:
+            if record.student in excused:
+                continue
             if record.status is GradingStatus.GRADED:
                 rows.append(LmsRow(record.student, None, record))
             else:
                 left_out.add(_ungraded(record), record.student)
+        for student in sorted(excused):
+            if excusable:
+                rows.append(LmsRow(student, None, by_student.get(student), excused=True))
+            else:
+                left_out.add(_NOT_EXCUSABLE, student)
         general = (f"{filename}: there is no roster, so each student's cvgrader id is used as their LMS login; "
                    "give a roster (see the README) to match students by their LMS ids",)
         return rows, left_out, general
     for entry in results.roster:
         record = by_student.get(entry.student)
-        if entry.is_excused(results.assignment, results.title):
+        if entry.student in excused or entry.is_excused(results.assignment, results.title):
             if excusable:
                 rows.append(LmsRow(entry.student, entry, record, excused=True))
             else:
-                left_out.add("are excused (this LMS's import cannot mark an excusal: set it by hand)", entry.student)
-        elif record is None:
-            left_out.add("handed nothing in", entry.student)
-        elif record.status is GradingStatus.GRADED:
+                left_out.add(_NOT_EXCUSABLE, entry.student)
+        elif record is None or record.status is GradingStatus.GRADED:
             rows.append(LmsRow(entry.student, entry, record))
         else:
             left_out.add(_ungraded(record), entry.student)
-    for record in results.records:
-        if results.roster.get(record.student) is None:
-            left_out.add("are not on the roster", record.student)
     return rows, left_out, ()
+
+
+def excused_ids(results: ClassResults) -> set[str]:
+    """The students the setting `excused` names. Raises ClassOutputError when it is not a list of ids."""
+    excused = results.settings.get("excused") or ()
+    if isinstance(excused, str) or not isinstance(excused, (list, tuple)) \
+            or not all(isinstance(student, str) for student in excused):
+        raise ClassOutputError(f"the setting excused must be a list of student ids, not {excused!r}")
+    return set(excused)
+
+
+_NOT_EXCUSABLE = "are excused (this LMS's import cannot mark an excusal: set it by hand)"
 
 
 def _ungraded(record: SubmissionRecord) -> str:

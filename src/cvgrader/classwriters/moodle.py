@@ -9,8 +9,9 @@ What Moodle does with the file, from moodle/moodle:
   (the string gradeexportcolumntype, '{$a->name} ({$a->extra})'). Moodle's own export writes these.
 - grade/import/csv/classes/load_data.php: a row whose user is not found aborts the whole import
   (usermappingerrorusernotfound), so students the roster cannot identify are left out; a grade of
-  "" or "-" is imported as no grade, so ungraded students are left out rather than blanked; a grade above
-  100 is refused unless the site allows more (gradepointmax); decimals may use a dot.
+  "" or "-" is imported as no grade (update_grade_item), which is what a roster student who handed
+  nothing in gets, while students whose file could not be graded are left out, their grade as it was;
+  a grade above 100 is refused unless the site allows more (gradepointmax); decimals may use a dot.
 - grade/import/lib.php (grade_import_commit) stores imported feedback as FORMAT_MOODLE, which is
   read as HTML: feedback is HTML-escaped here so a student's "<" shows as "<".
 """
@@ -62,6 +63,9 @@ def write_moodle(results: ClassResults, out: TextIO, options: ClassOutputOptions
         identifier = checked_identifier(value, roster_column, row, left_out)
         if identifier is None:
             continue
+        if row.handed_nothing_in:
+            writer.writerow([identifier, "", text_cell(nothing_handed_in(results.title))])
+            continue
         assert row.record is not None and row.record.graded is not None
         too_high = too_high or row.score > MOODLE_MAX_GRADE
         writer.writerow([identifier, number_cell(row.score),
@@ -71,6 +75,12 @@ def write_moodle(results: ClassResults, out: TextIO, options: ClassOutputOptions
         notes.append(f"moodle.csv: some scores are above {MOODLE_MAX_GRADE}; Moodle refuses them unless the site "
                      "allows higher grades (Site administration > Grades > unlimitedgrades)")
     return (*notes, *left_out.notes())
+
+
+def nothing_handed_in(title: str) -> str:
+    """The feedback of a roster student with no submission, as HTML-escaped text."""
+    return html.escape(f"cvgrader found no answers of yours for {' '.join(title.split())}, so there is no grade. "
+                       "If you handed them in, tell your teacher where.", quote=False)
 
 
 def feedback(graded: GradedSubmission, score: float, penalty: float) -> str:
