@@ -16,7 +16,7 @@ from . import bankcache, formatting, gradescope, identity, paths
 from .answers_file import AnswersFile, AnswersFileError, read_answers
 from .checks import CheckReport, check_sets, codequality
 from .copies import note_other_variants
-from .course import Course, CourseConfigError, load_course
+from .course import Course, CourseConfigError, LmsSettings, load_course
 from .engine import solve
 from .extensions import ExtensionError, load_extensions
 from .grading import error_item, grade_submission
@@ -29,6 +29,7 @@ from .variants import Variant, for_student
 from .variants.options import shuffle_options
 from .writers import STDOUT, WRITERS, OutputError, OutputOptions, Writer
 from .registry import Registry
+from .roster import RosterError
 from .skeleton import SkeletonError, write_skeleton
 from .gradescope import GradescopeError
 
@@ -39,7 +40,8 @@ if TYPE_CHECKING:
     from .preview import SpecPreview
 
 __all__ = ["AnswersFileError", "CheckReport", "CourseConfigError", "ExtensionError", "GradescopeError", "KeyEntry",
-           "NewSpec", "OutputError", "Sheet", "SkeletonError", "SpecError", "ValidationResult", "VariantCheck",
+           "LmsSettings", "NewSpec", "OutputError", "RosterError", "Sheet", "SkeletonError", "SpecError",
+           "ValidationResult", "VariantCheck",
            "answers_schema", "below", "check", "check_variants", "codequality_json", "exercise_sets", "grade",
            "graded_student", "gradescope_build", "gradescope_run", "key", "load_assignment", "merge", "new_spec",
            "platform_failure", "platform_outputs", "preview", "preview_pages", "regrade", "review_export",
@@ -558,30 +560,38 @@ def gradescope_run(*, root: Path) -> dict[str, Any]:
 def grade(*, submissions: list[Path], out: Path, db: Path | None = None, workers: int = 1, policy: str = "best",
           exercises: Path | None = None, config: Path | None = None, templates: Path | None = None,
           shard: tuple[int, int] | None = None, dask: str | None = None,
-          progress: Callable[[int, int], None] | None = None) -> BatchSummary:
+          progress: Callable[[int, int], None] | None = None, roster: Path | None = None,
+          lms: LmsSettings | None = None) -> BatchSummary:
     """Grade a class's submissions into a gradebook (default OUT/gradebook.sqlite), each student's
-    report.html and results.json under OUT/<id>/, and the class files (grades.csv, ...).
+    report.html and results.json under OUT/<id>/, and the class files (grades.csv, the LMS exports
+    and the class report).
 
     `workers` processes grade (the parent alone writes); `dask` names a Dask scheduler to send
-    chunks to instead; `shard` (i, N) grades the i-th of N shares. Returns the run's BatchSummary.
-    Raises DiscoveryError for a missing input, SpecError, CourseConfigError or ExtensionError for an
-    unusable bank or course, GradebookBusy when another run holds the gradebook, OutputError.
+    chunks to instead; `shard` (i, N) grades the i-th of N shares; `roster` (a roster CSV) and
+    `lms` (over the course config's [lms]) go to the exports. The exercises, config, roster and
+    settings not given are those the gradebook remembers of its last run (else the bundled
+    Assignment 1); the summary's notes say so. Returns the run's BatchSummary. Raises
+    DiscoveryError for a missing input, SpecError, CourseConfigError or ExtensionError for an
+    unusable bank or course, RosterError, GradebookBusy when another run holds the gradebook,
+    OutputError (ClassOutputError: settings an export cannot use), ValueError.
     """
     from .batch import grade_class  # lazy for start-up time: sqlite3 and multiprocessing
 
-    return grade_class(submissions=submissions, out=out, db=db, workers=workers, policy=policy,
-                       exercises=exercises if exercises is not None else paths.assignment_dir(), config=config,
-                       templates=templates, shard=shard, dask=dask, progress=progress)
+    return grade_class(submissions=submissions, out=out, db=db, workers=workers, policy=policy, exercises=exercises,
+                       config=config, templates=templates, shard=shard, dask=dask, progress=progress, roster=roster,
+                       lms=lms, default_exercises=paths.assignment_dir())
 
 
 def regrade(*, db: Path, exercises: Path | None = None, config: Path | None = None, write: bool = False,
-            out: Path | None = None) -> RegradeResult:
-    """Grade every stored answer again; returns a RegradeResult (whose score changes, by how much).
-    Only with `write` are the results stored and the reports rewritten. Raises GradebookBusy,
-    GradebookError, FileNotFoundError, SpecError, CourseConfigError."""
+            out: Path | None = None, roster: Path | None = None, lms: LmsSettings | None = None) -> RegradeResult:
+    """Grade every stored answer again (with the exercises the gradebook remembers, unless others are
+    given); returns a RegradeResult (whose score changes, by how much, and notes on the exercises
+    used). Only with `write` are the results stored and the reports and class files rewritten.
+    Raises GradebookBusy, GradebookError, FileNotFoundError, SpecError, CourseConfigError,
+    RosterError, OutputError, ValueError."""
     from .batch.regrade import regrade as run  # lazy for start-up time: sqlite3 and multiprocessing
 
-    return run(db=db, exercises=exercises, config=config, write=write, out=out)
+    return run(db=db, exercises=exercises, config=config, write=write, out=out, roster=roster, lms=lms)
 
 
 def review_export(*, db: Path, out: Path) -> tuple[Path, Path, int]:
@@ -593,18 +603,22 @@ def review_export(*, db: Path, out: Path) -> tuple[Path, Path, int]:
 
 
 def review_import(*, review: Path, db: Path, out: Path | None = None, exercises: Path | None = None,
-                  config: Path | None = None) -> ImportResult:
+                  config: Path | None = None, roster: Path | None = None,
+                  lms: LmsSettings | None = None) -> ImportResult:
     """Bring a filled-in review CSV back: returns an ImportResult; totals, reports and class files
-    follow. Raises ReviewError (every problem, nothing changed), GradebookBusy, GradebookError."""
+    follow (with the exercises, roster and exports' settings the gradebook remembers, unless others
+    are given). Raises ReviewError (every problem, nothing changed), GradebookBusy, GradebookError,
+    RosterError, OutputError, ValueError."""
     from .batch.review import import_reviews  # lazy for start-up time: sqlite3
 
-    return import_reviews(review=review, db=db, out=out, exercises=exercises, config=config)
+    return import_reviews(review=review, db=db, out=out, exercises=exercises, config=config, roster=roster, lms=lms)
 
 
-def merge(*, shards: list[Path], out: Path, exercises: Path | None = None,
-          config: Path | None = None) -> BatchSummary:
+def merge(*, shards: list[Path], out: Path, exercises: Path | None = None, config: Path | None = None,
+          roster: Path | None = None, lms: LmsSettings | None = None) -> BatchSummary:
     """Combine shards' gradebooks and reports into OUT, check copies across them and write the class
-    files; returns a BatchSummary. Raises GradebookError, GradebookBusy, OutputError."""
+    files (with `roster` and `lms`, else those remembered); returns a BatchSummary. Raises
+    GradebookError, GradebookBusy, OutputError, RosterError, ValueError."""
     from .batch.merge import merge as run  # lazy for start-up time: sqlite3 and multiprocessing
 
-    return run(shards=shards, out=out, exercises=exercises, config=config)
+    return run(shards=shards, out=out, exercises=exercises, config=config, roster=roster, lms=lms)

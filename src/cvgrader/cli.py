@@ -400,6 +400,43 @@ class _Shard(click.ParamType):
         return index, count
 
 
+def _export_options(command):  # noqa: ANN001, ANN201 - a click command
+    """The options of the commands that write a class's LMS exports: the roster and each LMS's settings.
+    Each is remembered by the gradebook for the commands after it; an empty value ("") drops one."""
+    options = [
+        click.option("--roster", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+                     help="The class roster CSV (student, name, canvas_id, sis_user_id, sis_login_id, section, "
+                          "username, idnumber, email, excused): whom the LMS exports list and how they name them."),
+        click.option("--title", help="The assignment's name in the exports' columns (default: from the exercises "
+                                     "folder, e.g. Assignment 1)."),
+        click.option("--canvas-assignment-id", metavar="N",
+                     help="The number in the assignment's Canvas address (…/assignments/N)."),
+        click.option("--moodle-identifier", type=click.Choice(["username", "idnumber", "email", ""]),
+                     metavar="[username|idnumber|email]",
+                     help="The roster column Moodle matches students by (default: username)."),
+        click.option("--moodle-item", metavar="NAME", help="The grade item's name as Moodle's gradebook shows it "
+                                                           "(default: Assignment: <title>)."),
+        click.option("--blackboard-column", metavar="NAME", help="The Grade Center column's name (default: the title)."),
+        click.option("--blackboard-column-id", metavar="N", help="Its Column ID, the number after '|' in a Grade "
+                                                                 "Center download's header."),
+        click.option("--excused", metavar="ID", multiple=True,
+                     help="A student excused from this assignment (EX in Canvas); repeat for more."),
+    ]
+    for option in reversed(options):
+        command = option(command)
+    return command
+
+
+def _lms(title: str | None, canvas_assignment_id: str | None, moodle_identifier: str | None,
+         moodle_item: str | None, blackboard_column: str | None, blackboard_column_id: str | None,
+         excused: tuple[str, ...]) -> api.LmsSettings:
+    named = tuple(student for student in excused if student.strip())
+    return api.LmsSettings(title=title, canvas_assignment_id=canvas_assignment_id,
+                           moodle_identifier=moodle_identifier, moodle_item=moodle_item,
+                           blackboard_column=blackboard_column, blackboard_column_id=blackboard_column_id,
+                           excused=(named if excused else None))
+
+
 def _batch_errors() -> tuple[type[Exception], ...]:
     from .batch import DiscoveryError, GradebookError  # lazy for start-up time: sqlite3
 
@@ -421,6 +458,14 @@ def _run_batch(work):  # noqa: ANN001, ANN202 - a thunk of an api call
         _fail(error, EXIT_UNUSABLE)
 
 
+def _counted(names: tuple[str, ...], noun: str) -> str:
+    return f"{len(names)} {noun}{'' if len(names) == 1 else 's'}"
+
+
+def _named(names: tuple[str, ...], shown: int = 20) -> str:
+    return ", ".join(names[:shown]) + (f" and {len(names) - shown} more" if len(names) > shown else "")
+
+
 def _print_summary(summary) -> None:  # noqa: ANN001 - a batch.BatchSummary
     out = click.echo
     mean = "–" if summary.mean is None else f"{formatting.points(round(summary.mean, 2))} / " \
@@ -435,6 +480,13 @@ def _print_summary(summary) -> None:  # noqa: ANN001 - a batch.BatchSummary
         out(f"  warning: {warning}", err=True)
     for note in summary.notes:
         out(f"  note: {note}", err=True)
+    if summary.off_roster:
+        out(f"  note: {_counted(summary.off_roster, 'submission')} of students not on the roster, so in no LMS "
+            f"export: {_named(summary.off_roster)}; add them to the roster, or correct the student: line of their "
+            "answers file", err=True)
+    if summary.absent:
+        out(f"  note: {_counted(summary.absent, 'student')} on the roster handed nothing in (a blank grade in the LMS "
+            f"exports, EX in Canvas's for the excused): {_named(summary.absent)}", err=True)
     if summary.item_errors:
         out(f"error: cvgrader failed to grade {summary.item_errors} answers (status error); see the review export",
             err=True)
@@ -450,18 +502,21 @@ def _print_summary(summary) -> None:  # noqa: ANN001 - a batch.BatchSummary
 @click.option("--workers", type=click.IntRange(1, 256), default=1, show_default=True, help="Processes that grade.")
 @click.option("--policy", type=click.Choice(["best", "last", "first"]), default="best", show_default=True,
               help="Which of a student's attempts counts.")
-@click.option("--exercises", "directory", type=_DIR, help="An assignment folder of specs (default: Assignment 1).")
+@click.option("--exercises", "directory", type=_DIR, help="An assignment folder of specs (default: the one this "
+              "gradebook remembers, else Assignment 1).")
 @click.option("--templates", type=_DIR, help="A folder of report templates that override the bundled ones.")
 @_CONFIG
 @click.option("--shard", type=_Shard(), help="Grade only the i-th of N shares (1/4 ... 4/4), for a CI matrix.")
 @click.option("--dask", "dask_address", metavar="ADDRESS", help="Send the grading to this Dask scheduler.")
 @click.option("--quiet", is_flag=True, help="No progress bar (a CI log).")
+@_export_options
 def grade(submissions: tuple[Path, ...], out: Path, db: Path | None, workers: int, policy: str,
           directory: Path | None, templates: Path | None, config: Path | None, shard: tuple[int, int] | None,
-          dask_address: str | None, quiet: bool) -> None:
+          dask_address: str | None, quiet: bool, roster: Path | None, **lms: str | tuple[str, ...] | None) -> None:
     """Grade a class: SUBMISSIONS is a folder of answers files, a folder of per-student folders each
     holding answers.yaml, or answers files. Unchanged submissions already in the gradebook are not
-    graded again.
+    graded again. --exercises, --config, --roster and the LMS options not given are those the
+    gradebook remembers of its last run.
 
     Exit status: 0 once the class is graded (submissions that could not be read are listed), 2 for
     unusable input, 3 when cvgrader failed on some answer, 4 when another run holds the gradebook.
@@ -485,7 +540,8 @@ def grade(submissions: tuple[Path, ...], out: Path, db: Path | None, workers: in
     try:
         summary = _run_batch(lambda: api.grade(
             submissions=list(submissions), out=out, db=db, workers=workers, policy=policy, exercises=directory,
-            config=config, templates=templates, shard=shard, dask=dask_address, progress=progress))
+            config=config, templates=templates, shard=shard, dask=dask_address, progress=progress, roster=roster,
+            lms=_lms(**lms)))
     finally:
         if bar is not None:
             bar.stop()
@@ -501,12 +557,18 @@ def grade(submissions: tuple[Path, ...], out: Path, db: Path | None, workers: in
 @click.option("--out", type=click.Path(file_okay=False, path_type=Path), help="Where the reports are (default: the "
               "gradebook's folder).")
 @click.option("--yes", is_flag=True, help="Store the new results; without it, only show what would change.")
-def regrade(db: Path, directory: Path | None, config: Path | None, out: Path | None, yes: bool) -> None:
+@_export_options
+def regrade(db: Path, directory: Path | None, config: Path | None, out: Path | None, yes: bool, roster: Path | None,
+            **lms: str | tuple[str, ...] | None) -> None:
     """Grade every stored answer again (after an exercise is fixed) and show whose score changes and by
     how much; with --yes, store it and rewrite the reports and class files."""
     from .batch.regrade import changes_table  # lazy for start-up time: sqlite3
 
-    result = _run_batch(lambda: api.regrade(db=db, exercises=directory, config=config, write=yes, out=out))
+    result = _run_batch(lambda: api.regrade(db=db, exercises=directory, config=config, write=yes, out=out,
+                                            roster=roster, lms=_lms(**lms)))
+    if not yes:
+        for note in result.notes:
+            click.echo(f"  note: {note}", err=True)
     for line in changes_table(result.changes):
         click.echo(line)
     click.echo(f"{len(result.changes)} of {result.attempts} graded attempts change score.")
@@ -538,10 +600,15 @@ def review_export(db: Path, out: Path) -> None:
               help="The gradebook (default: gradebook.sqlite beside the CSV).")
 @click.option("--out", type=click.Path(file_okay=False, path_type=Path), help="Where the reports are (default: the "
               "gradebook's folder).")
-def review_import(review_csv: Path, db: Path | None, out: Path | None) -> None:
+@click.option("--exercises", "directory", type=_DIR, help="The exercises (default: those that graded it).")
+@_CONFIG
+@_export_options
+def review_import(review_csv: Path, db: Path | None, out: Path | None, directory: Path | None, config: Path | None,
+                  roster: Path | None, **lms: str | tuple[str, ...] | None) -> None:
     """Bring REVIEW_CSV's scores and comments into the gradebook; totals, reports and exports follow."""
     db = db if db is not None else review_csv.parent / "gradebook.sqlite"
-    result = _run_batch(lambda: api.review_import(review=review_csv, db=db, out=out))
+    result = _run_batch(lambda: api.review_import(review=review_csv, db=db, out=out, exercises=directory,
+                                                  config=config, roster=roster, lms=_lms(**lms)))
     click.echo(f"{result.changed} reviewed answers changed"
                + (f", for {', '.join(result.students)}." if result.students else "."))
     if result.summary is not None:
@@ -553,7 +620,10 @@ def review_import(review_csv: Path, db: Path | None, out: Path | None) -> None:
 @click.option("--out", required=True, type=click.Path(file_okay=False, path_type=Path), help="The merged folder.")
 @click.option("--exercises", "directory", type=_DIR, help="The exercises (default: those that graded the shards).")
 @_CONFIG
-def merge(shards: tuple[Path, ...], out: Path, directory: Path | None, config: Path | None) -> None:
+@_export_options
+def merge(shards: tuple[Path, ...], out: Path, directory: Path | None, config: Path | None, roster: Path | None,
+          **lms: str | tuple[str, ...] | None) -> None:
     """Combine the folders of `cvgrade grade --shard` runs into one gradebook, reports and class files."""
-    summary = _run_batch(lambda: api.merge(shards=list(shards), out=out, exercises=directory, config=config))
+    summary = _run_batch(lambda: api.merge(shards=list(shards), out=out, exercises=directory, config=config,
+                                           roster=roster, lms=_lms(**lms)))
     _print_summary(summary)

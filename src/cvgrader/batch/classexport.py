@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import dataclasses
 import importlib
 import io
 import json
@@ -14,16 +15,19 @@ from ..classresults import ClassResults, GradingStatus, SubmissionRecord
 from ..formatting import points
 from ..model import Exercise
 from ..results import GradedSubmission, ItemResult, PartResult, Shown, Status, Verdict
+from ..roster import Roster
 from ..writers import atomic_text
 from .gradebook import Attempt, Gradebook
 
 
 def class_results(book: Gradebook, bank: Sequence[Exercise], *, policy: str, assignment: str,
-                  settings: dict[str, object] | None = None) -> ClassResults:
+                  settings: dict[str, object] | None = None, roster: Roster | None = None,
+                  title: str | None = None) -> ClassResults:
     """Each student's counted attempt under `policy`, sorted by student id. Graded submissions are
     rebuilt from the stored rows (students who wrote the same share the same objects), not regraded: statuses, scores, feedback, diagnoses and raw answers
     are there, and each answer as read as text (part.answer.text; its latex is that text too);
-    the expected answers are not (part.expected is None)."""
+    the expected answers are not (part.expected is None). `settings` and `roster` are the exports'
+    (ClassResults.settings and .roster); `title` names the assignment (default: from `assignment`)."""
     counted = book.counted(policy)
     numbers = _attempt_numbers(book)
     graded = _Rebuilt(book, bank, assignment).submissions({attempt.id: attempt for attempt in counted.values()
@@ -35,10 +39,11 @@ def class_results(book: Gradebook, bank: Sequence[Exercise], *, policy: str, ass
             student=student, status=GradingStatus(attempt.status), graded=graded.get(attempt.id), source=attempt.source,
             reason=attempt.reason, submitted=attempt.submitted, late_days=attempt.late_days, penalty=attempt.penalty,
             attempt=numbers[attempt.id], id_warning=attempt.id_warning))
-    return ClassResults(assignment, title(assignment), tuple(bank), tuple(records), dict(settings or {}))
+    return ClassResults(assignment, title or default_title(assignment), tuple(bank), tuple(records),
+                        dict(settings or {}), roster)
 
 
-def title(assignment: str) -> str:
+def default_title(assignment: str) -> str:
     """An assignment's folder name as people say it: assignment-1 → Assignment 1."""
     return assignment.replace("-", " ").replace("_", " ").strip().capitalize() or assignment
 
@@ -121,8 +126,9 @@ def class_files(out: Path) -> list[Path]:
 def write_class_outputs(results: ClassResults, out: Path, *, templates: Path | None = None) -> tuple[list[Path], list[str]]:
     """Every class-level file in `out`: each writer of cvgrader.classwriters' registry (grades.csv,
     the LMS exports, the class report) where that package is installed, else grades.csv alone,
-    written here. Returns the files written and the writers' notes for the instructor (students
-    left out of an export, and why). Raises OutputError for a destination behind a link."""
+    written here. Returns the files written and the notes for the instructor (students left out
+    of an export, and why; a file a writer could not make with these settings, the others being
+    written all the same). Raises OutputError for a destination behind a link."""
     try:
         module = importlib.import_module("cvgrader.classwriters")
     except ImportError:
@@ -131,9 +137,33 @@ def write_class_outputs(results: ClassResults, out: Path, *, templates: Path | N
     written, notes = [], []
     for name in module.CLASS_WRITERS:
         entry = module.CLASS_WRITERS[name]
-        notes += list(entry.write_to(results, out, options) or ())
+        try:
+            notes += list(entry.write_to(results, out, options) or ())
+        except module.ClassOutputError as error:
+            notes.append(f"{entry.filename} was not written: {error}")
+            continue
         written.append(out / entry.filename)
     return written, notes
+
+
+def check_class_outputs(results: ClassResults) -> None:
+    """Make every class-level file of a class with no submissions, and keep none: a setting a writer cannot
+    use (a Canvas id that is not a number, say) is refused before a class is graded, not after.
+
+    Raises ClassOutputError naming the file and the setting.
+    """
+    try:
+        module = importlib.import_module("cvgrader.classwriters")
+    except ImportError:
+        return
+    empty = dataclasses.replace(results, records=())
+    options = module.ClassOutputOptions()
+    for name in module.CLASS_WRITERS:
+        entry = module.CLASS_WRITERS[name]
+        try:
+            entry.write(empty, io.StringIO(), options)
+        except module.ClassOutputError as error:
+            raise module.ClassOutputError(f"{entry.filename}: {error}") from None
 
 
 GRADES_FILE = "grades.csv"

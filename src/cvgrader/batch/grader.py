@@ -23,6 +23,7 @@ from ..grading import item_result, unknown_answers
 from ..paths import assignment_title
 from ..model import Exercise
 from ..results import GradedSubmission, ItemResult, Status, Verdict
+from ..roster import read_roster
 from ..spec import SpecError, load_exercises
 from ..variants import Variant, for_student
 from ..writers import WRITERS, OutputOptions
@@ -42,6 +43,7 @@ class Setup:
     config: Path | None = None
     templates: Path | None = None
     reports: bool = True  # render each student's report.html and results.json
+    roster: Path | None = None  # a roster CSV given on the command line, in place of the course config's roster
 
 
 def spec_hash(folder: Path) -> str:
@@ -53,9 +55,10 @@ def spec_hash(folder: Path) -> str:
 
 
 def inputs_hash(setup: Setup) -> str:
-    """What a grader's results depend on besides cvgrader: the specs and the course config."""
+    """What a grader's results depend on besides cvgrader: the specs, the course config and the roster."""
     config = setup.config.read_bytes() if setup.config is not None and setup.config.is_file() else b""
-    return spec_hash(setup.exercises) + hashlib.sha256(config).hexdigest()[:16]
+    roster = setup.roster.read_bytes() if setup.roster is not None and setup.roster.is_file() else b""
+    return spec_hash(setup.exercises) + hashlib.sha256(config + b"\0" + roster).hexdigest()[:16]
 
 
 def load_bank(folder: Path, course: Course) -> list[Exercise]:
@@ -90,6 +93,9 @@ class Grader:
     def __init__(self, setup: Setup):
         self.setup = setup
         self.course = load_course(setup.config)
+        # The class's ids: whose numbers copy checks try, and whom a report warns is not on the roster.
+        self.roster = frozenset(self.course.roster if setup.roster is None else
+                                (entry.student for entry in read_roster(setup.roster)))
         self.bank = load_bank(setup.exercises, self.course)
         self.spec_hash = spec_hash(setup.exercises)
         self.inputs = inputs_hash(setup)
@@ -172,7 +178,7 @@ class Grader:
         mine = variants if variants is not None else self.variants(student)
         items = tuple(self.memo.grade(variant, answers.get(variant.exercise.id)) for variant in mine)
         warnings = unknown_answers(self.bank, answers)
-        if self.course.variants and self.course.roster and student not in self.course.roster:
+        if self.course.variants and self.roster and student not in self.roster:
             warnings += (f"The student id {student!r} is not on the class roster, so these numbers may not "
                          "be the ones on your sheet; check the student: line of your answers file.",)
         return GradedSubmission(student, assignment or self.assignment, items, warnings,

@@ -5,24 +5,28 @@ from __future__ import annotations
 from collections.abc import Sequence
 from pathlib import Path
 
+from ..course import LmsSettings
 from ..paths import display_path
-from .classexport import write_if_changed
+from .classexport import check_class_outputs, write_if_changed
 from .gradebook import Gradebook, GradebookError
 from .grader import GRADED
-from .regrade import setup_for
 from .runner import (REPORT, RESULTS, BatchSummary, _grader_for, check_copies, refresh, remark, student_folder,
                      summarise)
+from .settings import Options, class_export, memory, settings_for
 
 GRADEBOOK = "gradebook.sqlite"
-_COPIED_META = ("assignment", "exercises", "config", "spec_hash", "policy")
+_COPIED_META = ("assignment", "exercises", "config", "spec_hash", "policy", "roster", "lms")
 
 
 def merge(*, shards: Sequence[Path], out: Path, db: Path | None = None, exercises: Path | None = None,
-          config: Path | None = None, templates: Path | None = None) -> BatchSummary:
+          config: Path | None = None, templates: Path | None = None, roster: Path | None = None,
+          lms: LmsSettings | None = None) -> BatchSummary:
     """Add every shard's attempts (each once, keyed by name and file hash) to the gradebook in `out`,
     copy the counted attempts' reports, check copies across the whole class and write the class
-    files. Running it again adds nothing twice. Raises GradebookError for a shard without a
-    gradebook or of another assignment, GradebookBusy, OutputError."""
+    files, with the exercises, roster and exports' settings given, else those the gradebook (or
+    the shards') remember. Running it again adds nothing twice. Raises GradebookError for a shard
+    without a gradebook or of another assignment, GradebookBusy, OutputError, RosterError,
+    ClassOutputError, ValueError."""
     out.mkdir(parents=True, exist_ok=True)
     db = db if db is not None else out / GRADEBOOK
     notes: list[str] = []
@@ -36,8 +40,12 @@ def merge(*, shards: Sequence[Path], out: Path, db: Path | None = None, exercise
                 _check_same_assignment(book, part, shard, notes)
                 sources.update({key: shard for key in part.known()})
                 _copy_attempts(book, part)
-        setup = setup_for(book, exercises=exercises, config=config, templates=templates)
-        grader = _grader_for(setup)
+        chosen = settings_for(memory(book), Options(exercises, config, templates, roster, lms or LmsSettings()))
+        notes += chosen.notes
+        grader = _grader_for(chosen.setup)
+        export = class_export(grader, chosen.lms)
+        check_class_outputs(export.results(grader, ()))
+        book.set_meta(**chosen.to_remember())
         policy = book.meta("policy") or "best"
         marked = check_copies(book, grader, policy)
         for student, attempt in book.counted(policy).items():
@@ -48,7 +56,7 @@ def merge(*, shards: Sequence[Path], out: Path, db: Path | None = None, exercise
                 refresh(book, grader, attempt, out)
             elif attempt.id in marked:
                 remark(book, attempt, out)
-        summary = summarise(book, grader, out, db, policy, len(book.attempts()), 0, notes)
+        summary = summarise(book, grader, out, db, policy, len(book.attempts()), 0, notes, export=export)
     return summary
 
 

@@ -6,10 +6,12 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..course import find_config
+from ..course import LmsSettings
+from .classexport import check_class_outputs
 from .gradebook import Gradebook
 from .grader import GRADED, Setup
 from .runner import BatchSummary, _grader_for, check_copies, refresh, regraded, remark, summarise
+from .settings import Options, class_export, memory, settings_for
 
 
 @dataclass(frozen=True, slots=True)
@@ -33,28 +35,30 @@ class RegradeResult:
     attempts: int  # graded attempts regraded
     written: bool
     summary: BatchSummary | None = None  # after writing: the class files written again
+    notes: tuple[str, ...] = ()  # what was taken from the gradebook's memory, and what changed from it
 
 
 def setup_for(book: Gradebook, *, exercises: Path | None, config: Path | None, templates: Path | None) -> Setup:
-    """How a gradebook's attempts were graded (its exercises and course config), with overrides."""
-    stored = book.meta("exercises")
-    folder = exercises.resolve() if exercises is not None else Path(stored) if stored else None
-    if folder is None:
-        raise ValueError(f"{book.path} does not say which exercises graded it; pass --exercises DIR")
-    stored_config = book.meta("config")
-    chosen = config.resolve() if config is not None else Path(stored_config) if stored_config else find_config()
-    return Setup(folder, chosen, templates.resolve() if templates is not None else None)
+    """How a gradebook's attempts were graded (its exercises and course config), with overrides.
+    Raises ValueError when it does not say and none is given (settings.settings_for also says what it chose)."""
+    return settings_for(memory(book), Options(exercises, config, templates)).setup
 
 
 def regrade(*, db: Path, exercises: Path | None = None, config: Path | None = None, templates: Path | None = None,
-            write: bool = False, out: Path | None = None) -> RegradeResult:
+            write: bool = False, out: Path | None = None, roster: Path | None = None,
+            lms: LmsSettings | None = None) -> RegradeResult:
     """Grade every graded attempt in the gradebook again from its stored answers against the
-    current exercises. Returns whose score changes and by how much; with `write`, stores the new
-    results, rewrites the reports of counted attempts and the class files (in `out`, default the
-    gradebook's folder). Raises GradebookBusy, GradebookError, SpecError, CourseConfigError."""
+    current exercises (by default those it remembers; others given are used, and remembered once
+    written). Returns whose score changes and by how much; with `write`, stores the new results,
+    rewrites the reports of counted attempts and the class files (in `out`, default the
+    gradebook's folder), with `roster` and `lms` over those the gradebook remembers. Raises
+    GradebookBusy, GradebookError, SpecError, CourseConfigError, RosterError, ClassOutputError."""
     with Gradebook.open(db, create=False) as book:
-        setup = setup_for(book, exercises=exercises, config=config, templates=templates)
-        grader = _grader_for(setup)
+        chosen = settings_for(memory(book), Options(exercises, config, templates, roster, lms or LmsSettings()),
+                              regrade_hint=False)
+        grader = _grader_for(chosen.setup)
+        export = class_export(grader, chosen.lms)
+        check_class_outputs(export.results(grader, ()))
         policy = book.meta("policy") or "best"
         counted = {attempt.id for attempt in book.counted(policy).values()}
         changes, done = [], {}
@@ -66,11 +70,11 @@ def regrade(*, db: Path, exercises: Path | None = None, config: Path | None = No
                 changes.append(ScoreChange(attempt.student, attempt.id, attempt.id in counted, attempt.score, new))
         changes.sort(key=lambda change: (-abs(change.delta), change.student, change.attempt))
         if not write:
-            return RegradeResult(tuple(changes), len(graded), False)
+            return RegradeResult(tuple(changes), len(graded), False, notes=chosen.notes)
         out = out if out is not None else db.parent
         for attempt in graded:
             refresh(book, grader, attempt, out if attempt.id in counted else None, stamp=True, done=done[attempt.id])
-        book.set_meta(spec_hash=grader.spec_hash, exercises=str(setup.exercises))
+        book.set_meta(spec_hash=grader.spec_hash, **chosen.to_remember())
         marked = check_copies(book, grader, policy)
         for attempt in book.counted(policy).values():
             # A new best attempt, or new copy-check marks: its reports are written afresh.
@@ -78,8 +82,8 @@ def regrade(*, db: Path, exercises: Path | None = None, config: Path | None = No
                 refresh(book, grader, attempt, out)
             elif attempt.status == GRADED and attempt.id in marked:
                 remark(book, attempt, out)
-        summary = summarise(book, grader, out, db, policy, len(book.attempts()), 0)
-    return RegradeResult(tuple(changes), len(graded), True, summary)
+        summary = summarise(book, grader, out, db, policy, len(book.attempts()), 0, chosen.notes, export=export)
+    return RegradeResult(tuple(changes), len(graded), True, summary, chosen.notes)
 
 
 def changes_table(changes: Sequence[ScoreChange]) -> list[str]:

@@ -12,11 +12,12 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..paths import display_path
-from .classexport import write_if_changed
+from ..course import LmsSettings
+from .classexport import check_class_outputs, write_if_changed
 from .gradebook import Gradebook, now
 from .grader import GRADED
-from .regrade import setup_for
 from .runner import BatchSummary, _grader_for, refresh, summarise
+from .settings import Options, class_export, memory, settings_for
 
 NEEDS_A_PERSON = ("manual", "undecided", "error")
 COLUMNS = ("student", "attempt", "exercise", "part", "reason", "status", "answer", "max_score", "score", "comment")
@@ -182,10 +183,13 @@ class ImportResult:
 
 
 def import_reviews(*, review: Path, db: Path, out: Path | None = None, exercises: Path | None = None,
-                   config: Path | None = None, templates: Path | None = None) -> ImportResult:
+                   config: Path | None = None, templates: Path | None = None, roster: Path | None = None,
+                   lms: LmsSettings | None = None) -> ImportResult:
     """Bring a filled-in review CSV's scores and comments into the gradebook; the students' totals,
-    reports and the class files follow. A row left as exported changes nothing. Raises ReviewError
-    (nothing changed), GradebookBusy, GradebookError."""
+    reports and the class files follow, graded with the exercises and exported with the roster and
+    settings given, else those the gradebook remembers (and then remembers). A row left as exported
+    changes nothing. Raises ReviewError (nothing changed), GradebookBusy, GradebookError, ValueError,
+    RosterError, ClassOutputError (nothing changed)."""
     with Gradebook.open(db, create=False) as book:
         rows = read_review(review, book)
         changed = []
@@ -199,13 +203,16 @@ def import_reviews(*, review: Path, db: Path, out: Path | None = None, exercises
             changed.append(row)
         if not changed:
             return ImportResult(0, (), None)
+        chosen = settings_for(memory(book), Options(exercises, config, templates, roster, lms or LmsSettings()))
+        grader = _grader_for(chosen.setup)
+        export = class_export(grader, chosen.lms)
+        check_class_outputs(export.results(grader, ()))
         with book.transaction() as connection:
             connection.executemany(
                 "INSERT OR REPLACE INTO reviews (attempt, exercise, part, score, comment, reviewed_at) "
                 "VALUES (?, ?, ?, ?, ?, ?)",
                 [(row.attempt, row.exercise, row.part, row.score, row.comment, now()) for row in changed])
-        setup = setup_for(book, exercises=exercises, config=config, templates=templates)
-        grader = _grader_for(setup)
+        book.set_meta(**chosen.to_remember())
         out = out if out is not None else db.parent
         policy = book.meta("policy") or "best"
         counted = {attempt.id for attempt in book.counted(policy).values()}
@@ -216,5 +223,5 @@ def import_reviews(*, review: Path, db: Path, out: Path | None = None, exercises
         for attempt in book.counted(policy).values():
             if attempt.status == GRADED and attempt.id not in counted:
                 refresh(book, grader, attempt, out)  # a person's score made another attempt the best
-        summary = summarise(book, grader, out, db, policy, len(book.attempts()), 0)
+        summary = summarise(book, grader, out, db, policy, len(book.attempts()), 0, chosen.notes, export=export)
     return ImportResult(len(changed), tuple(sorted({row.student for row in changed})), summary)

@@ -16,15 +16,16 @@ from pathlib import Path
 from typing import Any
 
 from .. import __version__
-from ..copies import right_for
-from ..course import find_config
+from ..copies import explained_by_mistakes, right_for
+from ..course import LmsSettings
 from ..results import Status
 from ..variants import for_student
 from ..writers import OutputError, OutputOptions
 from . import copyindex
-from .classexport import class_files, class_results, write_class_outputs, write_if_changed
+from .classexport import check_class_outputs, class_files, class_results, write_class_outputs, write_if_changed
 from .discovery import Submission, discover, in_shard
 from .gradebook import Attempt, Gradebook, choose
+from .settings import ClassExport, Options, class_export, memory, memory_at, remembered_lms, settings_for
 from .grader import GRADED, Grader, Outcome, Setup, inputs_hash, item_rows, render, varies, with_lateness, with_reviews_and_matches
 
 Progress = Callable[[int, int], None]
@@ -50,6 +51,8 @@ class BatchSummary:
     errors: int = 0  # students whose submission cvgrader failed on as a whole (status error)
     notes: tuple[str, ...] = ()
     memo: tuple[int, int] = (0, 0)  # item results remembered, graded: hits and misses in this process
+    off_roster: tuple[str, ...] = ()  # students with a submission whom the roster does not list: in no LMS export
+    absent: tuple[str, ...] = ()  # roster students with no submission: a blank grade in the LMS exports
 
 
 def chunked(items: Sequence[Any], size: int) -> list[list[Any]]:
@@ -133,33 +136,43 @@ def _dask(setup: Setup, todo: Sequence[Submission], address: str) -> Iterator[li
 
 # --- the run ----------------------------------------------------------------------------------------
 
-def grade_class(*, submissions: Sequence[Path], out: Path, exercises: Path, db: Path | None = None, workers: int = 1,
-                policy: str = "best", config: Path | None = None, templates: Path | None = None,
-                shard: tuple[int, int] | None = None, dask: str | None = None,
-                progress: Progress | None = None) -> BatchSummary:
+def grade_class(*, submissions: Sequence[Path], out: Path, exercises: Path | None = None, db: Path | None = None,
+                workers: int = 1, policy: str = "best", config: Path | None = None, templates: Path | None = None,
+                shard: tuple[int, int] | None = None, dask: str | None = None, progress: Progress | None = None,
+                roster: Path | None = None, lms: LmsSettings | None = None,
+                default_exercises: Path | None = None) -> BatchSummary:
     """Grade every submission under `submissions` into the gradebook and `out` (see the module).
 
+    `exercises`, `config`, `roster` (a roster CSV) and `lms` (the exports' settings) not given are
+    those this gradebook remembers of its last run, else `default_exercises` and the working
+    directory's course config; what is used is remembered for the next run, and the summary's
+    notes say what was taken from the gradebook.
+
     Raises DiscoveryError for a missing input, SpecError, CourseConfigError or ExtensionError for
-    an unusable bank or course, GradebookBusy when another run holds the gradebook, OutputError for
-    an output behind a link.
+    an unusable bank or course, RosterError for an unusable roster, ClassOutputError for settings
+    an export cannot use, GradebookBusy when another run holds the gradebook, OutputError for an
+    output behind a link, ValueError when there are no exercises to grade with.
     """
-    config = config.resolve() if config is not None else find_config()
-    setup = Setup(exercises.resolve(), config, templates.resolve() if templates is not None else None)
+    db = db if db is not None else out / "gradebook.sqlite"
+    remembered = memory_at(db)
+    chosen = settings_for(remembered, Options(exercises, config, templates, roster, lms or LmsSettings()),
+                    default_exercises=default_exercises)
+    setup = chosen.setup
     grader = _grader_for(setup)
+    export = class_export(grader, chosen.lms)
+    check_class_outputs(export.results(grader, ()))
     found = discover(submissions)
     if shard is not None:
         found = [submission for submission in found if in_shard(submission, *shard)]
     out.mkdir(parents=True, exist_ok=True)
-    db = db if db is not None else out / "gradebook.sqlite"
-    notes: list[str] = []
+    notes: list[str] = list(chosen.notes)
     with Gradebook.open(db) as book:
         previous = book.meta("spec_hash")
-        if previous is not None and previous != grader.spec_hash:
+        if previous is not None and previous != grader.spec_hash and not chosen.moved:
             notes.append("the exercises changed since this gradebook's last run: earlier attempts were graded with "
                          "the old ones; run cvgrade regrade to grade them again")
-        book.set_meta(assignment=grader.assignment, exercises=str(setup.exercises), config=str(config or ""),
-                      spec_hash=grader.spec_hash, policy=policy,
-                      **({"shard": f"{shard[0]}/{shard[1]}"} if shard else {}))
+        book.set_meta(assignment=grader.assignment, spec_hash=grader.spec_hash, policy=policy,
+                      **chosen.to_remember(), **({"shard": f"{shard[0]}/{shard[1]}"} if shard else {}))
         known = book.known()
         todo = []
         for submission in found:
@@ -193,9 +206,12 @@ def grade_class(*, submissions: Sequence[Path], out: Path, exercises: Path, db: 
             elif attempt.id in marked:
                 remark(book, attempt, out)
                 refreshed.append(attempt)
-        # Nothing new: the class files stand as they are (a second run changes nothing, not even a file's time).
-        unchanged = not todo and not refreshed and all(path.is_file() for path in class_files(out))
-        summary = summarise(book, grader, out, db, policy, len(found), len(todo), notes, write=not unchanged)
+        # Nothing new: the class files stand as they are (a second run changes nothing, not even a file's
+        # time), unless the exports' roster or settings changed.
+        unchanged = not todo and not refreshed and all(path.is_file() for path in class_files(out)) \
+            and remembered.get("exports") == export.key
+        summary = summarise(book, grader, out, db, policy, len(found), len(todo), notes, write=not unchanged,
+                            export=export)
     return summary
 
 
@@ -291,7 +307,7 @@ def class_index(book: Gradebook, grader: Grader) -> copyindex.ClassIndex:
         index.add(student, exercise, part, json.loads(found))
         have.add(student)
     drawn = {row[0] for row in book.db.execute("SELECT DISTINCT drawn_for FROM attempts WHERE status = ?", (GRADED,))}
-    missing = sorted((drawn | set(grader.course.roster)) - have)
+    missing = sorted((drawn | set(grader.roster)) - have)
     if missing:
         with book.transaction() as db:
             for student in missing:
@@ -305,7 +321,8 @@ def class_index(book: Gradebook, grader: Grader) -> copyindex.ClassIndex:
 
 def check_copies(book: Gradebook, grader: Grader, policy: str) -> set[int]:
     """Mark each counted wrong answer that is right for a classmate's numbers. Returns the attempts
-    whose marks changed. Exercises whose answers have no numbers (products, formulas) are not checked."""
+    whose marks changed. Exercises whose answers have no numbers (products, formulas) are not checked,
+    nor answers a recognised mistake explains or that are right for the student's own numbers."""
     if not grader.secret:
         return set()
     index = class_index(book, grader)
@@ -322,20 +339,24 @@ def check_copies(book: Gradebook, grader: Grader, policy: str) -> set[int]:
         if attempt.status != GRADED:
             continue
         probes: dict[str, dict[str, Any]] = {}
-        for exercise, part, probe in book.db.execute(
-                "SELECT exercise, part, probe FROM parts WHERE attempt = ?", (attempt.id,)):
+        verdicts: dict[str, list[tuple[Status, str | None]]] = {}
+        for exercise, part, probe, status, diagnosis in book.db.execute(
+                "SELECT exercise, part, probe, status, diagnosis FROM parts WHERE attempt = ?", (attempt.id,)):
             if exercise in specs:
                 probes.setdefault(exercise, {})[part] = None if probe is None else tuple(map(tuple, json.loads(probe)))
+                verdicts.setdefault(exercise, []).append((Status(status), diagnosis))
         for exercise, raw, status, old in book.db.execute(
                 "SELECT exercise, raw, status, matches FROM items WHERE attempt = ?", (attempt.id,)).fetchall():
             if exercise not in specs:
                 continue
             matched: tuple[str, ...] = ()
             answer = json.loads(raw)
-            if status != Status.CORRECT.value and answer is not None:
-                candidates = index.candidates(exercise, probes.get(exercise, {}))
-                if candidates:
-                    matched = tuple(sorted(other for other in candidates - {attempt.drawn_for}
+            if status != Status.CORRECT.value and answer is not None \
+                    and not explained_by_mistakes(verdicts.get(exercise, ())):
+                others = (index.candidates(exercise, probes.get(exercise, {})) or set()) - {attempt.drawn_for}
+                own = variant_of(attempt.drawn_for, exercise) if others else None
+                if own is not None and not right_for(own.exercise, answer, own.solution, grader.answer_types):
+                    matched = tuple(sorted(other for other in others
                                            if right_for(variant_of(other, exercise).exercise, answer,
                                                         variant_of(other, exercise).solution, grader.answer_types)))
             if list(matched) != json.loads(old):
@@ -352,14 +373,20 @@ HARDEST = 5
 
 
 def summarise(book: Gradebook, grader: Grader, out: Path, db: Path, policy: str, found: int, graded_now: int,
-              notes: Sequence[str] = (), *, write: bool = True) -> BatchSummary:
-    """Write the class-level files from the gradebook (unless `write` is off) and sum the run up."""
-    results = class_results(book, grader.bank, policy=policy, assignment=grader.assignment)
+              notes: Sequence[str] = (), *, write: bool = True, export: ClassExport | None = None) -> BatchSummary:
+    """Write the class-level files from the gradebook (unless `write` is off) and sum the run up. The
+    exports go with `export`'s roster and settings, by default those the gradebook remembers."""
+    export = export if export is not None else class_export(grader, remembered_lms(memory(book)))
+    results = class_results(book, grader.bank, policy=policy, assignment=grader.assignment,
+                            settings=export.settings, roster=export.roster, title=export.title)
     if write:
         outputs, written_notes = write_class_outputs(results, out, templates=grader.setup.templates)
         notes = (*notes, *written_notes)
+        book.set_meta(exports=export.key)
     else:
         outputs = class_files(out)
+    on_roster = results.roster.entries if results.roster is not None else None
+    handed_in = {record.student for record in results.records}
     graded = [record for record in results.records if record.graded is not None]
     facility: dict[str, list[float]] = {}
     for record in graded:
@@ -378,4 +405,7 @@ def summarise(book: Gradebook, grader: Grader, out: Path, db: Path, policy: str,
         id_warnings=tuple(f"{record.student}: {record.id_warning}" for record in results.records if record.id_warning),
         item_errors=sum(item.status is Status.ERROR for record in graded for item in record.graded.items),
         errors=sum(record.status.value == "error" for record in results.records),
-        notes=tuple(notes), memo=(grader.memo.hits, grader.memo.misses))
+        notes=tuple(notes), memo=(grader.memo.hits, grader.memo.misses),
+        off_roster=tuple(record.student for record in results.records if on_roster is not None
+                         and record.student not in on_roster),
+        absent=tuple(student for student in on_roster or () if student not in handed_in))
