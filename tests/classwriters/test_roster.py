@@ -66,3 +66,52 @@ def test_read_roster_names_the_file_and_takes_excels_byte_order_mark(tmp_path: P
         read_roster(path)
     with pytest.raises(RosterError, match="cannot read the roster"):
         read_roster(tmp_path / "missing.csv")
+
+
+def test_columns_may_be_named_as_canvas_writes_them() -> None:
+    roster = parse_roster("Student,Canvas ID,SIS User ID,SIS Login ID,Section\nann,1001,S1,ann.a,Lab A\n")
+    ann = roster.get("ann")
+    assert ann is not None and (ann.canvas_id, ann.sis_user_id, ann.sis_login_id) == ("1001", "S1", "ann.a")
+
+
+def test_a_roster_of_bare_ids_names_each_student_by_their_login() -> None:
+    from cvgrader.roster import roster_of_ids
+
+    roster = roster_of_ids(["ann", "ben", "ann"])
+    assert [entry.student for entry in roster] == ["ann", "ben"]
+    assert (roster.get("ben").username, roster.get("ben").sis_login_id, roster.get("ben").canvas_id) == \
+        ("ben", "ben", "")  # type: ignore[union-attr]
+
+
+def test_the_course_config_takes_lms_settings_and_a_roster_csv(tmp_path: Path) -> None:
+    from cvgrader.course import LmsSettings, load_course
+
+    (tmp_path / "roster.csv").write_text("student,canvas_id\nann,1001\nben,1002\n")
+    config = tmp_path / "cvgrade.toml"
+    config.write_text('[class]\nroster_file = "roster.csv"\n[lms]\ncanvas_assignment_id = 4321\n'
+                      'title = "Homework 1"\nmoodle_identifier = "email"\nexcused = ["ben"]\n')
+    course = load_course(config)
+    assert course.roster == ("ann", "ben") and course.roster_csv == tmp_path / "roster.csv"
+    assert course.lms == LmsSettings(title="Homework 1", canvas_assignment_id="4321", moodle_identifier="email",
+                                     excused=("ben",))
+    # A command line's settings win where given; an empty one drops the value beneath it.
+    mine = LmsSettings(canvas_assignment_id="999", title="", excused=())
+    assert mine.over(course.lms) == LmsSettings(canvas_assignment_id="999", moodle_identifier="email")
+    assert mine.given() == {"canvas_assignment_id": "999", "title": "", "excused": []}
+
+
+@pytest.mark.parametrize("section, message", [
+    ('[lms]\nmoodle_identifier = "login"\n', "lms.moodle_identifier: expected one of username, idnumber, email"),
+    ("[lms]\ncanvas_assignment_id = true\n", "lms.canvas_assignment_id: expected text"),
+    ('[lms]\nexcused = "ben"\n', "lms.excused: expected a list of student ids"),
+    ('[lms]\ncanvas_id = "1"\n', "lms.canvas_id: unknown key"),
+    ('[class]\nroster_file = "roster.csv"\n', "class.roster_file: .*roster.csv:1: unknown column 'who'"),
+])
+def test_unusable_lms_settings_are_refused_at_load(tmp_path: Path, section: str, message: str) -> None:
+    from cvgrader.course import CourseConfigError, load_course
+
+    (tmp_path / "roster.csv").write_text("who\nann\n")
+    config = tmp_path / "cvgrade.toml"
+    config.write_text(section)
+    with pytest.raises(CourseConfigError, match=message):
+        load_course(config)
