@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable
 from html.parser import HTMLParser
 from pathlib import Path
@@ -155,6 +156,17 @@ def test_what_waits_for_a_person_and_what_could_not_be_graded(klass: ClassResult
     assert [r.student for r in analysis.id_warnings] == ["jon"]
     assert "RuntimeError: solver &lt;b&gt;crashed&lt;/b&gt;" in page
     assert "line 3: &lt;b&gt;expected a mapping&lt;/b&gt;" in page
+
+
+def test_the_submissions_off_the_roster_and_the_roster_students_who_handed_nothing_in(klass: ClassResults,
+                                                                                     page: str) -> None:
+    analysis = analyse(klass)
+    assert [record.student for record in analysis.off_roster] == ["jon"]  # in no LMS export
+    assert analysis.absent == ("lee", "max")  # in the roster's order; lee is excused too
+    off = page[page.index('<table class="off-roster">'):]
+    assert "<code>jon</code>" in off[:off.index("</table>")]
+    assert "2 students, blank in the LMS exports" in page
+    assert analyse(dataclasses.replace(klass, roster=None)).off_roster == ()
 
 
 def test_possible_collusion(klass: ClassResults) -> None:
