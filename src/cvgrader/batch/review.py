@@ -11,8 +11,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..paths import display_path
 from ..course import LmsSettings
+from ..paths import display_path
 from .classexport import check_class_outputs, write_if_changed
 from .gradebook import Gradebook, now
 from .grader import GRADED

@@ -25,8 +25,8 @@ from . import copyindex
 from .classexport import check_class_outputs, class_files, class_results, write_class_outputs, write_if_changed
 from .discovery import Submission, discover, in_shard
 from .gradebook import Attempt, Gradebook, choose
-from .settings import ClassExport, Options, class_export, memory, memory_at, remembered_lms, settings_for
 from .grader import GRADED, Grader, Outcome, Setup, inputs_hash, item_rows, render, varies, with_lateness, with_reviews_and_matches
+from .settings import ClassExport, Options, class_export, memory, memory_at, remembered_lms, settings_for
 
 Progress = Callable[[int, int], None]
 REPORT, RESULTS = "report.html", "results.json"
@@ -156,7 +156,7 @@ def grade_class(*, submissions: Sequence[Path], out: Path, exercises: Path | Non
     db = db if db is not None else out / "gradebook.sqlite"
     remembered = memory_at(db)
     chosen = settings_for(remembered, Options(exercises, config, templates, roster, lms or LmsSettings()),
-                    default_exercises=default_exercises)
+                          default_exercises=default_exercises)
     setup = chosen.setup
     grader = _grader_for(setup)
     export = class_export(grader, chosen.lms)
