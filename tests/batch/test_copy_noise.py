@@ -76,8 +76,9 @@ def write_class(folder: Path, answers: dict[str, object]) -> Path:
     return submissions
 
 
-@pytest.fixture
-def graded(course, tmp_path) -> dict[str, object]:
+@pytest.fixture(params=[1, 2], ids=["one-process", "two-workers"])
+def graded(course, tmp_path, request) -> dict[str, object]:
+    """The class graded, its copy checks in this process or in two forked workers."""
     twos, threes = course["twos"], course["threes"]
     # The spec's own mistake: each writes their own a. For threes[:3] that is 3, a two's right answer.
     mistaken = {student: int(a) for a, group in (("3", threes[:3]), ("2", twos[:2])) for student in group}
@@ -88,7 +89,8 @@ def graded(course, tmp_path) -> dict[str, object]:
     submissions = write_class(tmp_path, answers)
     out = tmp_path / "out"
     result = CliRunner().invoke(main, ["grade", str(submissions), "--out", str(out), "--quiet", "--exercises",
-                                       str(course["exercises"]), "--config", str(course["config"])])
+                                       str(course["exercises"]), "--config", str(course["config"]),
+                                       "--workers", str(request.param)])
     assert result.exit_code == 0, result.output
     return {"out": out, "mistaken": sorted(mistaken), "sharers": sorted([twos[2], threes[3]]), "copier": twos[3]}
 
