@@ -8,7 +8,6 @@ from typing import Any
 from ..results import Status, Verdict
 from .base import AnswerType, Context, Match, answer_type, noted
 from ..model import AnswerSettings
-from ..results import Status, Verdict
 from .numeric import ANGLES_SETTING, VECTOR_SCHEMA, conform_vector, example_numbers, read_with_notes, same, scale_between
 
 
