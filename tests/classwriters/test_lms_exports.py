@@ -144,8 +144,8 @@ def test_moodle_rows_and_who_is_left_out(klass: ClassResults, write: Write) -> N
     # max handed nothing in: "" is no grade to Moodle's import, and the feedback tells him what to do
     assert rows["max"][1] == "" and "no answers of yours for Assignment 1" in rows["max"][2]
     assert "tell your teacher" in rows["max"][2]
-    assert note(notes, "have no username").endswith(": eve")
-    assert note(notes, "are excused").endswith(": lee")
+    assert note(notes, "has no username").endswith(": eve")
+    assert note(notes, "is excused").endswith(": lee")
     assert not any("max" in text for text in notes)
 
 
@@ -203,7 +203,7 @@ def test_blackboard_is_tab_delimited_with_username_and_the_grade_center_column(k
     assert rows["cat"][:2] == ["Cat", "Zoë"]
     assert "eve" not in rows and "lee" not in rows
     assert rows["max"] == ["Moss", "Max", "max", ""]  # nothing handed in: a blank grade
-    assert note(notes, "have no username").endswith(": eve")
+    assert note(notes, "has no username").endswith(": eve")
     assert not any("blackboard_column_id" in text for text in notes)
 
 
@@ -242,3 +242,16 @@ def test_writing_to_a_named_file_and_to_standard_output(klass: ClassResults, tmp
     assert sorted(CLASS_WRITERS) == ["blackboard", "canvas", "class-report", "grades", "moodle"]
     assert [CLASS_WRITERS[name].filename for name in CLASS_WRITERS] == [
         "blackboard.tsv", "canvas.csv", "class-report.html", "grades.csv", "moodle.csv"]
+
+
+@pytest.mark.parametrize(("students", "said"), [
+    (["s1"], "left out 1 student who has no canvas_id in the roster: s1"),
+    (["s1", "s2"], "left out 2 students who have no canvas_id in the roster: s1, s2"),
+])
+def test_a_note_about_students_left_out_agrees_with_how_many(students, said):
+    from cvgrader.classwriters.lms import LeftOut
+
+    left_out = LeftOut("canvas.csv")
+    for student in students:
+        left_out.add("have no canvas_id in the roster", student)
+    assert left_out.notes() == (f"canvas.csv: {said}",)

@@ -49,8 +49,9 @@ class LeftOut:
         for reason, students in self._by_reason.items():
             named = ", ".join(students[:NAMES_SHOWN])
             more = f" and {len(students) - NAMES_SHOWN} more" if len(students) > NAMES_SHOWN else ""
+            said = reason if len(students) != 1 else _singular(reason)
             notes.append(f"{self.filename}: left out {len(students)} student{'s' if len(students) != 1 else ''} "
-                         f"who {reason}: {named}{more}")
+                         f"who {said}: {named}{more}")
         return tuple(notes)
 
 
@@ -108,6 +109,15 @@ def excused_ids(results: ClassResults) -> set[str]:
 
 
 _NOT_EXCUSABLE = "are excused (this LMS's import cannot mark an excusal: set it by hand)"
+
+
+# Reasons are written for several students ("who have no canvas_id"); one student "has".
+_SINGULAR = {"have": "has", "are": "is", "were": "was"}
+
+
+def _singular(reason: str) -> str:
+    verb, _, rest = reason.partition(" ")
+    return f"{_SINGULAR[verb]} {rest}" if verb in _SINGULAR else reason
 
 
 def _ungraded(record: SubmissionRecord) -> str:
