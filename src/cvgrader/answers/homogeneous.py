@@ -30,7 +30,7 @@ class _UpToScale(AnswerType):
         return VECTOR_SCHEMA
 
     def read(self, raw: Any, context: Context) -> Any:
-        return noted(*read_with_notes(raw, context, "vector", f"a {self.what}", self.form_example(context)))
+        return noted(*read_with_notes(raw, context, "vector", f"a {self.what}", lambda: self.form_example(context)))
 
     def match(self, answer: Any, target: Any, context: Context) -> Match:
         return Match(isinstance(target, tuple) and scale_between(answer, target, context.tolerance) is not None)

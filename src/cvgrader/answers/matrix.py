@@ -43,7 +43,7 @@ class MatrixAnswer(AnswerType):
         return MATRIX_SCHEMA
 
     def read(self, raw: Any, context: Context) -> Any:
-        value, notes = read_with_notes(raw, context, "matrix", "a matrix", self.form_example(context))
+        value, notes = read_with_notes(raw, context, "matrix", "a matrix", lambda: self.form_example(context))
         return value if isinstance(value, FormatFailure) else noted(
             sympy.ImmutableMatrix([list(row) for row in value]), notes)
 

@@ -39,7 +39,7 @@ class NumberAnswer(AnswerType):
         return self.hint
 
     def read(self, raw: Any, context: Context) -> Any:
-        return noted(*read_with_notes(raw, context, "scalar", self.wanted, self.form_example(context)))
+        return noted(*read_with_notes(raw, context, "scalar", self.wanted, lambda: self.form_example(context)))
 
     def form_example(self, context: Context) -> str:
         """How to write one, with values that are not the key."""

@@ -5,6 +5,7 @@ from __future__ import annotations
 import dataclasses
 import random
 import re
+from collections.abc import Callable
 from typing import Any
 
 import mpmath
@@ -64,33 +65,43 @@ UNIT_SETTING: dict[str, Any] = {"unit": {
     "pi/2 (radians), and 1.5708 rad is 90 (degrees)"}}
 
 
+# How to write an answer of the asked form: text, or a function making it when a reading fails.
+Example = str | Callable[[], str]
+
+
+def _made(example: Example) -> str:
+    return example() if callable(example) else example
+
+
 def read_value(raw: Any, context: Context, expecting: Expecting | None = None) -> Any:
     """The raw answer read as the context's angles say, or a FormatFailure."""
     return parse_with_angles(raw, angles=context.angles, symbols=context.exercise.symbols, expecting=expecting)[0]
 
 
-def read_shaped(raw: Any, context: Context, shape: str, wanted: str, example: str) -> Any:
+def read_shaped(raw: Any, context: Context, shape: str, wanted: str, example: Example) -> Any:
     """A parsed value of the given shape (scalar, vector or matrix), or a failure naming what was expected."""
     return read_with_notes(raw, context, shape, wanted, example)[0]
 
 
-def read_with_notes(raw: Any, context: Context, shape: str, wanted: str, example: str) -> tuple[Any, tuple[str, ...]]:
+def read_with_notes(raw: Any, context: Context, shape: str, wanted: str,
+                    example: Example) -> tuple[Any, tuple[str, ...]]:
     """read_shaped's value or failure, and sentences telling the student how it was read (base.noted wraps them).
 
     The parser is told the shape, so it reads MATLAB's [1 0; 0 1] where a matrix or vector is
     asked and suggests the fix that gives this shape; a vector may be written as a column
-    ([30; 20], [30 20]'). A failure without an example of its own gets `example`.
+    ([30; 20], [30 20]'). A failure without an example of its own gets `example` (made only then,
+    when it is a function: making one that is not the key costs comparisons with the key).
     """
     length = len(context.expected) if shape == "vector" and isinstance(context.expected, tuple) else None
     value, in_degrees = parse_with_angles(raw, angles=context.angles, symbols=context.exercise.symbols,
                                           expecting=Expecting(shape, length))  # type: ignore[arg-type]
     if isinstance(value, FormatFailure):
-        return (value if value.example else dataclasses.replace(value, example=example)), ()
+        return (value if value.example else dataclasses.replace(value, example=_made(example))), ()
     if shape == "vector" and shape_of(value) == "matrix" and all(len(row) == 1 for row in value):
         value = tuple(row[0] for row in value)
     if shape_of(value) != shape:
         return FormatFailure(f"You wrote a {shape_of(value)}, but {wanted} is expected.", describe_raw(raw), None,
-                             example), ()
+                             _made(example)), ()
     return value, (degrees_note(in_degrees),) if in_degrees else ()
 
 

@@ -29,7 +29,7 @@ class VectorAnswer(AnswerType):
         return VECTOR_SCHEMA
 
     def read(self, raw: Any, context: Context) -> Any:
-        return noted(*read_with_notes(raw, context, "vector", "a vector", _example(context)))
+        return noted(*read_with_notes(raw, context, "vector", "a vector", lambda: _example(context)))
 
     def match(self, answer: Any, target: Any, context: Context) -> Match:
         if not isinstance(target, tuple) or len(answer) != len(target):

@@ -201,15 +201,16 @@ def entry_grid(part: PartResult) -> list[list[Cell]]:
              for col in range(cols) for index in [(row, col) if matrix else (col,)]] for row in range(rows)]
 
 
-_SECTIONS: dict[tuple[int, int, int], tuple[Any, Environment, Markup]] = {}
-_SECTIONS_MAX = 4096
+_SECTIONS: dict[tuple[int, str, int, int], tuple[Any, Environment, Markup]] = {}
+_SECTIONS_MAX = 8192  # a section and a summary row for each of 4096 items
 
 
 @pass_context
 def _remembered(context: Context, item: Any, macro: Callable[[Any], Markup]) -> Markup:
-    """The macro's markup for `item`, made once per item, environment and answer-type registry: in a
-    class's batch, students who wrote the same answer share one graded item, and one section."""
-    key = (id(item), id(context.environment), id(context.get("answer_types")))
+    """The macro's markup for `item`, made once per item, macro (by name), environment and answer-type
+    registry: in a class's batch, students who wrote the same answer share one graded item, and one
+    section and summary row."""
+    key = (id(item), macro.name, id(context.environment), id(context.get("answer_types")))
     found = _SECTIONS.get(key)
     if found is not None and found[0] is item and found[1] is context.environment:
         return found[2]
