@@ -597,14 +597,16 @@ def grade(*, submissions: list[Path], out: Path, db: Path | None = None, workers
           exercises: Path | None = None, config: Path | None = None, templates: Path | None = None,
           shard: tuple[int, int] | None = None, dask: str | None = None,
           progress: Callable[[int, int], None] | None = None, roster: Path | None = None,
-          lms: LmsSettings | None = None) -> BatchSummary:
+          lms: LmsSettings | None = None, ids: str = "name") -> BatchSummary:
     """Grade a class's submissions into a gradebook (default OUT/gradebook.sqlite), each student's
     report.html and results.json under OUT/<id>/, and the class files (grades.csv, the LMS exports
     and the class report).
 
     `workers` processes grade (the parent alone writes); `dask` names a Dask scheduler to send
     chunks to instead; `shard` (i, N) grades the i-th of N shares; `roster` (a roster CSV) and
-    `lms` (over the course config's [lms]) go to the exports. The exercises, config, roster and
+    `lms` (over the course config's [lms]) go to the exports. `ids` says who each submission is:
+    "name", its folder's or file's name (a `student:` that disagrees is graded as the name, with
+    the name's numbers, and reported), or "file", its `student:`. The exercises, config, roster and
     settings not given are those the gradebook remembers of its last run (else the bundled
     Assignment 1); the summary's notes say so. Returns the run's BatchSummary. Raises
     DiscoveryError for a missing input, SpecError, CourseConfigError or ExtensionError for an
@@ -615,7 +617,7 @@ def grade(*, submissions: list[Path], out: Path, db: Path | None = None, workers
 
     return grade_class(submissions=submissions, out=out, db=db, workers=workers, policy=policy, exercises=exercises,
                        config=config, templates=templates, shard=shard, dask=dask, progress=progress, roster=roster,
-                       lms=lms, default_exercises=paths.assignment_dir())
+                       lms=lms, default_exercises=paths.assignment_dir(), ids=ids)
 
 
 def regrade(*, db: Path, exercises: Path | None = None, config: Path | None = None, write: bool = False,

@@ -531,10 +531,14 @@ def _print_summary(summary) -> None:  # noqa: ANN001 - a batch.BatchSummary
 @click.option("--shard", type=_Shard(), help="Grade only the i-th of N shares (1/4 ... 4/4), for a CI matrix.")
 @click.option("--dask", "dask_address", metavar="ADDRESS", help="Send the grading to this Dask scheduler.")
 @click.option("--quiet", is_flag=True, help="No progress bar (a CI log).")
+@click.option("--ids", type=click.Choice(["name", "file"]), default="name", show_default=True,
+              help="Who a submission is: its folder's or file's name (a student: line that disagrees is reported, "
+                   "not believed), or the file's student: line, where the names say nothing.")
 @_export_options
 def grade(submissions: tuple[Path, ...], out: Path, db: Path | None, workers: int, policy: str,
           directory: Path | None, templates: Path | None, config: Path | None, shard: tuple[int, int] | None,
-          dask_address: str | None, quiet: bool, roster: Path | None, **lms: str | tuple[str, ...] | None) -> None:
+          dask_address: str | None, quiet: bool, ids: str, roster: Path | None,
+          **lms: str | tuple[str, ...] | None) -> None:
     """Grade a class: SUBMISSIONS is a folder of answers files, a folder of per-student folders each
     holding answers.yaml, or answers files. Unchanged submissions already in the gradebook are not
     graded again. --exercises, --config, --roster and the LMS options not given are those the
@@ -563,7 +567,7 @@ def grade(submissions: tuple[Path, ...], out: Path, db: Path | None, workers: in
         summary = _run_batch(lambda: api.grade(
             submissions=list(submissions), out=out, db=db, workers=workers, policy=policy, exercises=directory,
             config=config, templates=templates, shard=shard, dask=dask_address, progress=progress, roster=roster,
-            lms=_lms(**lms)))
+            lms=_lms(**lms), ids=ids))
     finally:
         if bar is not None:
             bar.stop()

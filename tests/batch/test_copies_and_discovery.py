@@ -109,14 +109,16 @@ def test_links_out_of_a_submission_folder_are_not_followed(tmp_path):
     assert sorted(path.name for path in (tmp_path / "out").iterdir() if path.is_dir()) == ["kim"]
 
 
-def test_nothing_is_written_outside_out_whatever_the_ids(tmp_path):
+# With --ids file the ids come from the files themselves, hostile ones included.
+@pytest.mark.parametrize("ids", ["name", "file"])
+def test_nothing_is_written_outside_out_whatever_the_ids(tmp_path, ids):
     folder = tmp_path / "in"
     folder.mkdir()
     for number, student in enumerate(["../escaped", "/abs/olute", "gradebook.sqlite", "ok"]):
         (folder / f"f{number}.yaml").write_text(KEY.read_text().replace("student: answer-key",
                                                                           f"student: {json.dumps(student)}"))
     out = tmp_path / "out"
-    summary = api.grade(submissions=[folder], out=out)
+    summary = api.grade(submissions=[folder], out=out, ids=ids)
     assert summary.graded == 4
     assert sorted(path.name for path in tmp_path.iterdir()) == ["in", "out"]
     assert (out / "gradebook.sqlite").is_file()

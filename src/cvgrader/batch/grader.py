@@ -44,6 +44,10 @@ class Setup:
     templates: Path | None = None
     reports: bool = True  # render each student's report.html and results.json
     roster: Path | None = None  # a roster CSV given on the command line, in place of the course config's roster
+    # Who a submission is: "name", the folder's or file's name, as the platform that collected it
+    # says (a repository, a file named by student), so a student: line naming a classmate cannot
+    # take their numbers or their grade; "file", the file's student:, where names say nothing.
+    ids: str = "name"
 
 
 def spec_hash(folder: Path) -> str:
@@ -140,19 +144,21 @@ class Grader:
         return Outcome(stored)
 
     def _graded(self, submission: Submission, digest: str, answers: AnswersFile) -> Outcome:
-        if self.course.variants and not answers.student:
+        if self.course.variants and self.setup.ids == "file" and not answers.student:
             raise AnswersFileError(submission.source, None, "this course gives every student their own numbers: "
                                    "add your student id to the answers file, e.g. student: jdoe")
-        student = safe_id(answers.student) if answers.student else submission.name
+        by_file = self.setup.ids == "file" and answers.student
+        student = safe_id(answers.student) if by_file else submission.name
+        drawn_for = answers.student if by_file else submission.name  # whose numbers: the id as written
         id_warning = None
-        if answers.student and student != submission.name:
+        if answers.student and safe_id(answers.student) != submission.name:
             where = "folder" if submission.folder is not None else "file"
             id_warning = (f"the file says student: {answers.student!r} but its {where} is named "
-                          f"{submission.name!r}; graded as {student}")
+                          f"{submission.name!r}; graded as {student}"
+                          + ("" if by_file else f", with {student}'s numbers"))
         when, how = submitted_time(submission, answers.submitted)
-        mine = self.variants(answers.student or submission.name)
-        graded = self.grade_answers(answers.answers, student=answers.student or submission.name,
-                                    assignment=answers.assignment, variants=mine)
+        mine = self.variants(drawn_for)
+        graded = self.grade_answers(answers.answers, student=drawn_for, assignment=answers.assignment, variants=mine)
         late = self.course.deadline.late_days(when) if self.course.deadline else 0
         penalty = self.course.deadline.penalty(when) if self.course.deadline else 0.0
         warnings = graded.warnings  # stored without the late warning, which follows the score when it changes
@@ -163,12 +169,12 @@ class Grader:
                                     lines=answers.lines)
             html, json_text = render(graded, options)
         stored = StoredAttempt(
-            student=student, name=submission.name, drawn_for=answers.student or submission.name, file_hash=digest, source=submission.source,
+            student=student, name=submission.name, drawn_for=drawn_for, file_hash=digest, source=submission.source,
             submitted=when.isoformat(), submitted_from=how, graded_at=now(), status=GRADED, reason=None,
             raw_score=graded.score, max_score=graded.max_score, late_days=late, penalty=penalty,
             score=graded.score * (1 - penalty), version=__version__, spec_hash=self.spec_hash, id_warning=id_warning,
             warnings=warnings, items=item_rows(graded, answers.answers), parts=self.part_rows(graded),
-            fingerprints=self.fingerprint_rows(answers.student or submission.name, mine))
+            fingerprints=self.fingerprint_rows(drawn_for, mine))
         return Outcome(stored, html, json_text)
 
     def grade_answers(self, answers: Mapping[str, Any], *, student: str, assignment: str | None = None,

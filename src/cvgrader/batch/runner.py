@@ -140,7 +140,7 @@ def grade_class(*, submissions: Sequence[Path], out: Path, exercises: Path | Non
                 workers: int = 1, policy: str = "best", config: Path | None = None, templates: Path | None = None,
                 shard: tuple[int, int] | None = None, dask: str | None = None, progress: Progress | None = None,
                 roster: Path | None = None, lms: LmsSettings | None = None,
-                default_exercises: Path | None = None) -> BatchSummary:
+                default_exercises: Path | None = None, ids: str = "name") -> BatchSummary:
     """Grade every submission under `submissions` into the gradebook and `out` (see the module).
 
     `exercises`, `config`, `roster` (a roster CSV) and `lms` (the exports' settings) not given are
@@ -157,7 +157,9 @@ def grade_class(*, submissions: Sequence[Path], out: Path, exercises: Path | Non
     remembered = memory_at(db)
     chosen = settings_for(remembered, Options(exercises, config, templates, roster, lms or LmsSettings()),
                           default_exercises=default_exercises)
-    setup = chosen.setup
+    if ids not in ("name", "file"):
+        raise ValueError(f"ids must be 'name' or 'file', not {ids!r}")
+    setup = dataclasses.replace(chosen.setup, ids=ids)
     grader = _grader_for(setup)
     export = class_export(grader, chosen.lms)
     check_class_outputs(export.results(grader, ()))
