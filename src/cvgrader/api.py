@@ -632,12 +632,26 @@ def regrade(*, db: Path, exercises: Path | None = None, config: Path | None = No
     return run(db=db, exercises=exercises, config=config, write=write, out=out, roster=roster, lms=lms)
 
 
-def review_export(*, db: Path, out: Path) -> tuple[Path, Path, int]:
+def review_export(*, db: Path, out: Path, force: bool = False) -> tuple[Path, Path, int]:
     """Write the review CSV (and a readable .html beside it) of the items that need a person.
-    Returns both paths and the number of rows. Raises GradebookError, FileNotFoundError."""
-    from .batch.review import export  # lazy for start-up time: sqlite3
+    Returns both paths and the number of rows. Raises GradebookError, FileNotFoundError, and
+    OutputError for a file at either place that is not an earlier review (unless `force`)."""
+    from .batch.review import COLUMNS, REVIEW_PAGE_MARK, export  # lazy for start-up time: sqlite3
 
+    header = ",".join(COLUMNS)
+    check_overwrite(out, what="review CSV", force=force,
+                    recognises=lambda path: _head(path).startswith(header) or not _head(path))
+    check_overwrite(out.with_suffix(".html"), what="review page", force=force,
+                    recognises=lambda path: REVIEW_PAGE_MARK in _head(path) or not _head(path))
     return export(db=db, out=out)
+
+
+def _head(path: Path, size: int = 2048) -> str:
+    try:
+        with path.open(encoding="utf-8", errors="replace") as stream:
+            return stream.read(size)
+    except OSError:
+        return ""
 
 
 def review_import(*, review: Path, db: Path, out: Path | None = None, exercises: Path | None = None,

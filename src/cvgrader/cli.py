@@ -614,9 +614,10 @@ def review() -> None:
 @click.option("--db", required=True, type=click.Path(exists=True, dir_okay=False, path_type=Path), help="The gradebook.")
 @click.option("--out", required=True, type=click.Path(dir_okay=False, path_type=Path), help="The CSV to write "
               "(a readable .html is written beside it).")
-def review_export(db: Path, out: Path) -> None:
+@click.option("--force", is_flag=True, help="Overwrite files there that are not an earlier review export.")
+def review_export(db: Path, out: Path, force: bool) -> None:
     """Write the items that need a person (free text, undecided, grader faults, possible copies)."""
-    csv_path, page, count = _run_batch(lambda: api.review_export(db=db, out=out))
+    csv_path, page, count = _run_batch(lambda: api.review_export(db=db, out=out, force=force))
     click.echo(f"{count} answers to review: {csv_path} (fill in score and comment), {page} (to read).")
 
 

@@ -14,6 +14,7 @@ from click.testing import CliRunner
 from cvgrader import api, paths
 from cvgrader.batch.review import ReviewError
 from cvgrader.cli import main
+from cvgrader.writers import OutputError
 
 from batchkit import ROOT, content
 
@@ -110,3 +111,23 @@ def test_a_review_file_with_mistakes_changes_nothing_and_says_where(graded, tmp_
     assert content(db) == before
     result = CliRunner().invoke(main, ["review", "import", str(review), "--db", str(db)])
     assert result.exit_code == 2 and "score 7 is outside 0 to 1" in result.output
+
+
+def test_review_export_writes_over_an_earlier_review_only(graded, tmp_path):
+    out = graded
+    db = out / "gradebook.sqlite"
+    review = tmp_path / "review.csv"
+    api.review_export(db=db, out=review)
+    api.review_export(db=db, out=review)  # its own earlier files: written again
+    notes = tmp_path / "notes.csv"
+    notes.write_text("my marks,by hand\n")
+    with pytest.raises(OutputError, match="not a review CSV cvgrader wrote"):
+        api.review_export(db=db, out=notes)
+    assert notes.read_text() == "my marks,by hand\n"
+    page = tmp_path / "mine.html"
+    page.write_text("<p>my own page</p>")
+    with pytest.raises(OutputError, match="not a review page cvgrader wrote"):
+        api.review_export(db=db, out=tmp_path / "mine.csv")
+    assert page.read_text() == "<p>my own page</p>"
+    api.review_export(db=db, out=notes, force=True)
+    assert notes.read_text().startswith("student,attempt,exercise")

@@ -20,6 +20,8 @@ from .runner import BatchSummary, _grader_for, refresh, summarise
 from .settings import Options, class_export, memory, settings_for
 
 NEEDS_A_PERSON = ("manual", "undecided", "error")
+# How an earlier review page is known, so that `review export` writes over nothing else.
+REVIEW_PAGE_MARK = '<meta name="generator" content="cvgrader review export">'
 COLUMNS = ("student", "attempt", "exercise", "part", "reason", "status", "answer", "max_score", "score", "comment")
 MAX_COMMENT = 2000
 
@@ -114,7 +116,7 @@ def review_page(rows: Sequence[ReviewRow], assignment: str, csv_name: str) -> st
                         f"<td><pre>{e(_text(row.answer))}</pre></td><td>{row.score:g} / {row.max_score:g}</td>"
                         f"<td>{e(row.comment)}</td></tr>")
         body.append("</tbody></table>")
-    return ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+    return ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">" + REVIEW_PAGE_MARK +
             f"<title>{e(assignment)}: answers for a person to review</title><style>"
             "body{font:15px/1.45 system-ui,sans-serif;max-width:70rem;margin:auto;padding:1rem;color:#1f2328}"
             "table{border-collapse:collapse;width:100%;margin-bottom:1.5rem}th,td{border:1px solid #d0d7de;"
