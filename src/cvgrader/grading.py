@@ -162,8 +162,26 @@ def _in_form(verdict: Verdict, raw: Any, value: Any, context: Context) -> Verdic
     return verdict
 
 
+# A detector that re-solves an exercise with other parameters (degrees taken as radians) asks the
+# same question for every wrong answer to it: a class's worth of SymPy solves, made once each.
+_RESOLVED: dict[tuple[int, str | None, tuple[tuple[str, Any], ...]], tuple[Exercise, Any]] = {}
+_RESOLVED_MAX = 1024
+
+
 def _resolve(exercise: Exercise, part: str | None, replaced: dict[str, Any]) -> Any:
-    return part_of(exercise.kind.solve({**exercise.params, **replaced}), part)
+    try:
+        key = (id(exercise), part, tuple(sorted(replaced.items())))
+        hash(key)
+    except TypeError:  # an unhashable parameter (a mutable matrix): solved afresh
+        return part_of(exercise.kind.solve({**exercise.params, **replaced}), part)
+    found = _RESOLVED.get(key)
+    if found is not None and found[0] is exercise:  # the entry holds the exercise: its id is not reused
+        return found[1]
+    value = part_of(exercise.kind.solve({**exercise.params, **replaced}), part)
+    if len(_RESOLVED) >= _RESOLVED_MAX:
+        _RESOLVED.pop(next(iter(_RESOLVED)))
+    _RESOLVED[key] = (exercise, value)
+    return value
 
 
 def item_result(exercise: Exercise, parts: tuple[PartResult, ...]) -> ItemResult:
