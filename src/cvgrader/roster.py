@@ -50,9 +50,14 @@ class RosterEntry:
         return self.name or " ".join(part for part in (self.first_name, self.last_name) if part) or self.student
 
     def is_excused(self, assignment: str, title: str) -> bool:
-        """Whether the student is excused from this assignment (named by folder or by title)."""
-        wanted = {assignment.casefold(), title.casefold()}
-        return any(name == "*" or name.casefold() in wanted for name in self.excused)
+        """Whether the student is excused from this assignment (named by folder or by title, in any
+        case and with any spaces, hyphens or underscores: assignment-1 is Assignment 1)."""
+        wanted = {_comparable(assignment), _comparable(title)}
+        return any(name == "*" or _comparable(name) in wanted for name in self.excused)
+
+
+def _comparable(name: str) -> str:
+    return re.sub(r"[\s_-]+", "", name.casefold())
 
 
 @dataclass(frozen=True, slots=True)

@@ -44,7 +44,7 @@ def test_a_class_gets_a_report_and_results_each_a_gradebook_and_grades(submissio
     rows = list(csv.DictReader((out / "grades.csv").open()))
     assert {row["student"] for row in rows} == graded | {failed[0] for failed in summary.failed}
     assert summary.graded == len(graded) and summary.mean is not None and 0 < summary.mean < 60
-    assert len(summary.hardest) == 5 and summary.hardest[0][1] <= summary.hardest[-1][1]
+    assert len(summary.hardest) == 5 and summary.hardest[0][1] <= summary.hardest[-1][1] < 1  # only items some lost
     # The stored scores are the reports' scores.
     book = sqlite3.connect(out / "gradebook.sqlite")
     for student, score in book.execute("SELECT student, score FROM attempts WHERE status = 'graded'"):
@@ -285,3 +285,13 @@ def test_progress_is_told_how_many_of_how_many_are_done(submissions, tmp_path):
     api.grade(submissions=[submissions], out=tmp_path / "out", workers=2, progress=lambda done, total: seen.append((done, total)))
     assert seen[0] == (0, 12) and seen[-1] == (12, 12)
     assert [done for done, _ in seen] == sorted(done for done, _ in seen)
+
+
+def test_a_class_that_got_everything_right_has_no_hardest_item(tmp_path):
+    folder = tmp_path / "in"
+    folder.mkdir()
+    key = (ROOT / "solutions" / "assignment-1.yaml").read_text()
+    for student in ("ann", "ben"):
+        (folder / f"{student}.yaml").write_text(key.replace("student: answer-key", f"student: {student}"))
+    summary = api.grade(submissions=[folder], out=tmp_path / "out")
+    assert summary.hardest == ()  # and the free text nobody has graded yet is waiting, not lost

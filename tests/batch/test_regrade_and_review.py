@@ -70,7 +70,7 @@ def test_review_export_lists_what_needs_a_person_and_import_brings_scores_back(g
     rows = list(csv.DictReader(review.open()))
     assert count == 2 and {(row["student"], row["exercise"], row["part"]) for row in rows} == \
         {("ann", "1b", "explanation"), ("ben", "1b", "explanation")}
-    assert rows[0]["reason"] == "graded by a person" and rows[0]["answer"].startswith("The image is upside down")
+    assert rows[0]["reason"] == "to be graded by a person" and rows[0]["answer"].startswith("The image is upside down")
     assert "<table>" in page.read_text() and "upside down" in page.read_text()
     before = json.loads((graded / "ann" / "results.json").read_text())["score"]
     for row in rows:

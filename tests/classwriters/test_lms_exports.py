@@ -84,7 +84,8 @@ def test_canvas_leaves_out_whom_it_cannot_match_or_grade(klass: ClassResults, wr
     assert note(notes, "could not be read").endswith(": hal")
     assert note(notes, "failed to grade").endswith(": ivy")
     # jon is not on the roster: the batch's summary and the class report say so once, not each export
-    assert len(notes) == 3 and not any("jon" in text or "max" in text for text in notes)
+    left_out = [text for text in notes if "left out" in text]
+    assert len(left_out) == 3 and not any("jon" in text or "max" in text for text in notes)
 
 
 def test_canvas_neutralises_a_name_that_is_a_formula(klass: ClassResults, write: Write) -> None:
@@ -255,3 +256,20 @@ def test_a_note_about_students_left_out_agrees_with_how_many(students, said):
     for student in students:
         left_out.add("have no canvas_id in the roster", student)
     assert left_out.notes() == (f"canvas.csv: {said}",)
+
+
+@pytest.mark.parametrize("name", ["canvas", "moodle", "blackboard"])
+def test_each_export_names_who_still_waits_for_a_person(klass: ClassResults, write: Write, name: str) -> None:
+    _, notes = write(name, klass)
+    waiting = [student for student, record in ((r.student, r) for r in klass.records)
+               if record.graded is not None and record.graded.pending_max_score > 0]
+    assert "ann" in waiting  # her 4d is free text nobody has graded
+    said = note(notes, "waiting for a person")
+    assert "counted as 0 in this file until reviewed" in said and "ann" in said
+
+
+def test_an_excused_id_that_is_not_on_the_roster_is_named(klass: ClassResults, write: Write) -> None:
+    typo = dataclasses.replace(klass, settings={**klass.settings, "canvas_assignment_id": "4321",
+                                                 "excused": ["lee", "nobdy"]})
+    _, notes = write("canvas", typo)
+    assert note(notes, "the setting excused names").startswith("canvas.csv: the setting excused names nobdy, not on")

@@ -115,3 +115,12 @@ def test_unusable_lms_settings_are_refused_at_load(tmp_path: Path, section: str,
     config.write_text(section)
     with pytest.raises(CourseConfigError, match=message):
         load_course(config)
+
+
+def test_an_excusal_names_an_assignment_in_any_case_and_spacing() -> None:
+    roster = parse_roster("student,excused\nlee,assignment-1; Quiz_2\n")
+    lee = roster.get("lee")
+    assert lee is not None
+    assert lee.is_excused("ex1", "Assignment 1")  # the folder renamed, the title as the roster wrote it
+    assert lee.is_excused("quiz2", "Quiz 2")
+    assert not lee.is_excused("assignment-11", "Assignment 11")

@@ -61,7 +61,7 @@ def pending(book: Gradebook, policy: str) -> list[ReviewRow]:
         for part in book.parts(attempt.id):
             others = flagged.get(part["exercise"]) or []
             if part["status"] in NEEDS_A_PERSON:
-                reason = {"manual": "graded by a person", "undecided": "the checker could not decide",
+                reason = {"manual": "to be graded by a person", "undecided": "the checker could not decide",
                           "error": "cvgrader failed on it"}[part["status"]]
             elif others:
                 reason = "right for the numbers of " + ", ".join(others)

@@ -423,8 +423,9 @@ def summarise(book: Gradebook, grader: Grader, out: Path, db: Path, policy: str,
         for item in record.graded.items:
             if item.max_score:
                 facility.setdefault(item.exercise.id, []).append(item.score / item.max_score)
-    hardest = sorted(((exercise, sum(values) / len(values)) for exercise, values in facility.items()),
-                     key=lambda pair: (pair[1], pair[0]))[:HARDEST]
+    # Only items someone lost points on: one that the whole class got right is nobody's hardest.
+    hardest = sorted(((exercise, sum(values) / len(values)) for exercise, values in facility.items()
+                      if sum(values) < len(values)), key=lambda pair: (pair[1], pair[0]))[:HARDEST]
     return BatchSummary(
         out=out, db=db, found=found, graded_now=graded_now, graded=len(graded),
         failed=tuple((record.student, record.source, record.reason or record.status.value)

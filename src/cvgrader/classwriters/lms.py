@@ -84,7 +84,7 @@ def lms_rows(results: ClassResults, filename: str, *, excusable: bool) -> tuple[
                 left_out.add(_NOT_EXCUSABLE, student)
         general = (f"{filename}: there is no roster, so each student's cvgrader id is used as their LMS login; "
                    "give a roster (see the README) to match students by their LMS ids",)
-        return rows, left_out, general
+        return rows, left_out, general + _waiting_note(filename, rows)
     for entry in results.roster:
         record = by_student.get(entry.student)
         if entry.student in excused or entry.is_excused(results.assignment, results.title):
@@ -96,7 +96,27 @@ def lms_rows(results: ClassResults, filename: str, *, excusable: bool) -> tuple[
             rows.append(LmsRow(entry.student, entry, record))
         else:
             left_out.add(_ungraded(record), entry.student)
-    return rows, left_out, ()
+    strangers = sorted(excused - {entry.student for entry in results.roster})
+    general = (f"{filename}: the setting excused names {_listed(strangers)}, not on the roster: check the "
+               "spelling",) if strangers else ()
+    return rows, left_out, general + _waiting_note(filename, rows)
+
+
+def _listed(students: list[str]) -> str:
+    shown = ", ".join(students[:NAMES_SHOWN])
+    return shown + (f" and {len(students) - NAMES_SHOWN} more" if len(students) > NAMES_SHOWN else "")
+
+
+def _waiting_note(filename: str, rows: list[LmsRow]) -> tuple[str, ...]:
+    """A note naming the students whose exported grade leaves out points still waiting for a person."""
+    waiting = [row.student for row in rows if not row.excused and row.record is not None
+               and row.record.graded is not None and row.record.graded.pending_max_score > 0]
+    if not waiting:
+        return ()
+    many = len(waiting) != 1
+    return (f"{filename}: {len(waiting)} student{'s' if many else ''} ha{'ve' if many else 's'} answers waiting for "
+            f"a person (free text, undecided), counted as 0 in this file until reviewed (cvgrade review export): "
+            f"{_listed(waiting)}",)
 
 
 def excused_ids(results: ClassResults) -> set[str]:
