@@ -131,3 +131,27 @@ def test_review_export_writes_over_an_earlier_review_only(graded, tmp_path):
     assert page.read_text() == "<p>my own page</p>"
     api.review_export(db=db, out=notes, force=True)
     assert notes.read_text().startswith("student,attempt,exercise")
+
+
+def test_a_person_can_score_a_waiting_answer_zero_and_a_blank_row_says_nothing(graded, tmp_path):
+    db = graded / "gradebook.sqlite"
+    review = tmp_path / "review.csv"
+    api.review_export(db=db, out=review)
+    rows = list(csv.DictReader(review.open()))
+    assert {row["score"] for row in rows} == {""}  # nobody has scored them: blank, not a 0 to send back
+    assert api.review_import(review=review, db=db).changed == 0  # the file as exported changes nothing
+    for row in rows:
+        row["score"] = "0" if row["student"] == "ann" else ""
+    with review.open("w", newline="") as stream:
+        writer = csv.DictWriter(stream, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+    result = api.review_import(review=review, db=db)
+    assert result.changed == 1 and result.students == ("ann",)
+    ann = json.loads((graded / "ann" / "results.json").read_text())
+    assert next(item for item in ann["items"] if item["id"] == "1b")["parts"][0]["status"] == "incorrect"
+    assert ann["pending_max_score"] == 0  # a person's 0 is a grade: nothing waits any more
+    ben = json.loads((graded / "ben" / "results.json").read_text())
+    assert ben["pending_max_score"] > 0
+    again = list(csv.DictReader(api.review_export(db=db, out=tmp_path / "again.csv")[0].open()))
+    assert {row["student"]: row["score"] for row in again} == {"ann": "0", "ben": ""}

@@ -44,7 +44,7 @@ class ReviewRow:
     status: str
     answer: str
     max_score: float
-    score: float
+    score: float | None  # None: nobody has scored it yet (exported blank, for a person to fill in)
     comment: str
 
 
@@ -69,7 +69,10 @@ def pending(book: Gradebook, policy: str) -> list[ReviewRow]:
                 reason = "reviewed"
             else:
                 continue
-            score, comment = reviews.get((part["exercise"], part["part"]), (part["score"], ""))
+            # What waits for a person is exported with a blank score: a score written there, 0 too,
+            # is then a person's, where a pre-filled 0 sent back unchanged would say nothing.
+            unscored = None if part["status"] in NEEDS_A_PERSON else part["score"]
+            score, comment = reviews.get((part["exercise"], part["part"]), (unscored, ""))
             rows.append(ReviewRow(student, attempt.id, part["exercise"], part["part"], reason, part["status"],
                                   json.loads(part["raw"]) if part["raw"] != "null" else "", part["max_score"], score,
                                   comment))
@@ -97,7 +100,7 @@ def export(*, db: Path, out: Path, policy: str | None = None) -> tuple[Path, Pat
     table.writerow(COLUMNS)
     for row in rows:
         table.writerow([row.student, row.attempt, row.exercise, row.part, row.reason, row.status, _cell(row.answer),
-                        f"{row.max_score:g}", f"{row.score:g}", _cell(row.comment)])
+                        f"{row.max_score:g}", "" if row.score is None else f"{row.score:g}", _cell(row.comment)])
     write_if_changed(out, buffer.getvalue())
     page = out.with_suffix(".html")
     write_if_changed(page, review_page(rows, assignment, out.name))
@@ -113,7 +116,7 @@ def review_page(rows: Sequence[ReviewRow], assignment: str, csv_name: str) -> st
                     "<th>answer</th><th>score</th><th>comment</th></tr></thead><tbody>")
         for row in (row for row in rows if row.exercise == exercise):
             body.append(f"<tr><td>{e(row.student)}</td><td>{e(row.part or '–')}</td><td>{e(row.reason)}</td>"
-                        f"<td><pre>{e(_text(row.answer))}</pre></td><td>{row.score:g} / {row.max_score:g}</td>"
+                        f"<td><pre>{e(_text(row.answer))}</pre></td><td>{'–' if row.score is None else f'{row.score:g}'} / {row.max_score:g}</td>"
                         f"<td>{e(row.comment)}</td></tr>")
         body.append("</tbody></table>")
     return ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">" + REVIEW_PAGE_MARK +
@@ -158,6 +161,8 @@ def read_review(path: Path, book: Gradebook) -> list[ReviewRow]:
         if cells.get("student") and cells["student"] != attempt.student:
             problems.append(f"{where}:{line}: attempt {attempt_id} is {attempt.student}'s, not {cells['student']}'s")
             continue
+        if not (cells["score"] or "").strip() and not (cells.get("comment") or "").strip():
+            continue  # left blank: not scored yet
         try:
             score = float(cells["score"])
         except (TypeError, ValueError):
@@ -199,8 +204,9 @@ def import_reviews(*, review: Path, db: Path, out: Path | None = None, exercises
             current = book.reviews(row.attempt).get((row.exercise, row.part))
             stored = next(part for part in book.parts(row.attempt)
                           if part["exercise"] == row.exercise and part["part"] == row.part)
+            assert row.score is not None  # read_review gives only scored rows
             if current == (row.score, row.comment) or current is None and not row.comment \
-                    and abs(row.score - stored["score"]) < 1e-12:
+                    and stored["status"] not in NEEDS_A_PERSON and abs(row.score - stored["score"]) < 1e-12:
                 continue
             changed.append(row)
         if not changed:
