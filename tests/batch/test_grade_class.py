@@ -67,13 +67,16 @@ def test_item_results_keep_the_raw_answer_status_score_and_diagnosis(tmp_path):
 
 def test_a_second_run_on_unchanged_inputs_changes_nothing(submissions, tmp_path):
     out = tmp_path / "out"
-    grade(submissions, out)
+    first = grade(submissions, out)
     before = content(out / "gradebook.sqlite")
     times = {path: path.stat().st_mtime_ns for path in out.rglob("*") if path.is_file() and "gradebook" not in path.name}
     again = grade(submissions, out)
     assert again.graded_now == 0
     assert content(out / "gradebook.sqlite") == before
     assert {path: path.stat().st_mtime_ns for path in times} == times
+    # The exports' notes (who is left out, and why) are said again: a rerun before an upload shows them too.
+    exports = [note for note in first.notes if note.startswith(("canvas.csv", "moodle.csv", "blackboard.tsv"))]
+    assert exports and all(note in again.notes for note in exports)
 
 
 def test_a_run_stopped_part_way_then_started_again_loses_and_duplicates_nothing(submissions, tmp_path, monkeypatch):

@@ -166,6 +166,20 @@ def check_class_outputs(results: ClassResults) -> None:
             raise module.ClassOutputError(f"{entry.filename}: {error}") from None
 
 
+def class_output_notes(results: ClassResults, *, templates: Path | None = None) -> list[str]:
+    """The notes write_class_outputs would give (students left out of an export, and why), with
+    nothing written: a rerun that changes no file still tells the instructor before an upload."""
+    try:
+        module = importlib.import_module("cvgrader.classwriters")
+    except ImportError:
+        return []
+    options = module.ClassOutputOptions(templates=templates)
+    notes: list[str] = []
+    for name in module.CLASS_WRITERS:
+        notes += list(module.CLASS_WRITERS[name].write(results, io.StringIO(), options) or ())
+    return notes
+
+
 GRADES_FILE = "grades.csv"
 
 

@@ -22,7 +22,8 @@ from ..results import Status
 from ..variants import for_student
 from ..writers import OutputError, OutputOptions
 from . import copyindex
-from .classexport import check_class_outputs, class_files, class_results, write_class_outputs, write_if_changed
+from .classexport import (check_class_outputs, class_files, class_output_notes, class_results, write_class_outputs,
+                          write_if_changed)
 from .discovery import Submission, discover, in_shard
 from .gradebook import Attempt, Gradebook, choose
 from .grader import GRADED, Grader, Outcome, Setup, inputs_hash, item_rows, render, varies, with_lateness, with_reviews_and_matches
@@ -414,6 +415,7 @@ def summarise(book: Gradebook, grader: Grader, out: Path, db: Path, policy: str,
         book.set_meta(exports=export.key)
     else:
         outputs = class_files(out)
+        notes = (*notes, *class_output_notes(results, templates=grader.setup.templates))
     on_roster = results.roster.entries if results.roster is not None else None
     handed_in = {record.student for record in results.records}
     graded = [record for record in results.records if record.graded is not None]
