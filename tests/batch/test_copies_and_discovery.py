@@ -148,3 +148,15 @@ def test_looking_up_an_answer_finds_a_handful_of_classmates_to_check_not_the_cla
         copied = ranges(tuple(sympy.Float(float(v), 4) for v in rights[size - 1]), settings, tolerance)
         found = index.candidates("2k", {"": copied})
         assert f"s{size - 1}" in found and len(found) <= 10  # of 30 or of 3,000: a few cells looked up
+
+
+def test_a_student_folder_without_answers_yaml_says_what_it_holds(tmp_path):
+    root = tmp_path / "repos"
+    for student in ("ann", "jon", "kim"):
+        (root / student).mkdir(parents=True)
+    (root / "ann" / "answers.yaml").write_text(KEY.read_text())
+    (root / "jon" / "answer.yaml").write_text(KEY.read_text())
+    problems = {submission.name: submission.problem for submission in discover([root])}
+    assert problems["ann"] is None
+    assert "(it holds answer.yaml); name the answers file answers.yaml" in problems["jon"]
+    assert "(it is empty)" in problems["kim"]

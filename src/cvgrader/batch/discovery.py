@@ -109,7 +109,10 @@ def _folder(root: Path) -> Iterable[Submission]:
             if problem is None and not answers.exists() and not answers.is_symlink():
                 if not repositories:
                     continue  # beside answers files, a folder of something else (notes, images)
-                problem = f"no {ANSWERS_NAME} in {source}; name the answers file {ANSWERS_NAME}"
+                others = sorted(path.name for path in entry.glob("*.y*ml") if path.is_file())[:3]
+                found = f" (it holds {', '.join(others)})" if others else " (it is empty)" if not any(
+                    entry.iterdir()) else ""
+                problem = f"no {ANSWERS_NAME} in {source}{found}; name the answers file {ANSWERS_NAME}"
             if problem is None:
                 problem = _outside(answers, entry.resolve())
             yield Submission(name, answers, display_path(answers), folder=entry, problem=problem)
