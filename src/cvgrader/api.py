@@ -254,13 +254,18 @@ GENERATOR_MARKS = (b'<meta name="generator" content="cvgrader">', b"<!-- generat
 _MARK_WINDOW = 4096  # bytes at the start of a file where the mark is looked for
 
 
-def made_by_cvgrader(path: Path) -> bool:
-    """Whether `path` starts like a report, sheet or preview cvgrader wrote (the generator mark in its head)."""
+def _head(path: Path) -> bytes:
+    """The start of a file, where an output's own mark or header is; empty when it cannot be read."""
     try:
         with path.open("rb") as stream:
-            head = stream.read(_MARK_WINDOW)
+            return stream.read(_MARK_WINDOW)
     except OSError:
-        return False
+        return b""
+
+
+def made_by_cvgrader(path: Path) -> bool:
+    """Whether `path` starts like a report, sheet or preview cvgrader wrote (the generator mark in its head)."""
+    head = _head(path)
     return any(mark in head for mark in GENERATOR_MARKS)
 
 
@@ -638,20 +643,12 @@ def review_export(*, db: Path, out: Path, force: bool = False) -> tuple[Path, Pa
     OutputError for a file at either place that is not an earlier review (unless `force`)."""
     from .batch.review import COLUMNS, REVIEW_PAGE_MARK, export  # lazy for start-up time: sqlite3
 
-    header = ",".join(COLUMNS)
+    header, mark = ",".join(COLUMNS).encode(), REVIEW_PAGE_MARK.encode()
     check_overwrite(out, what="review CSV", force=force,
-                    recognises=lambda path: _head(path).startswith(header) or not _head(path))
+                    recognises=lambda path: (head := _head(path)).startswith(header) or not head)
     check_overwrite(out.with_suffix(".html"), what="review page", force=force,
-                    recognises=lambda path: REVIEW_PAGE_MARK in _head(path) or not _head(path))
+                    recognises=lambda path: mark in (head := _head(path)) or not head)
     return export(db=db, out=out)
-
-
-def _head(path: Path, size: int = 2048) -> str:
-    try:
-        with path.open(encoding="utf-8", errors="replace") as stream:
-            return stream.read(size)
-    except OSError:
-        return ""
 
 
 def review_import(*, review: Path, db: Path, out: Path | None = None, exercises: Path | None = None,

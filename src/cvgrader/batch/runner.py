@@ -109,9 +109,15 @@ def _windowed(submit: Callable[[list[Submission]], Any], result: Callable[[Any],
         yield done
 
 
+def _can_fork() -> bool:
+    """Whether worker processes may be forked (and so inherit what this one has loaded): not on
+    macOS, where forking a process that has started threads is unsafe."""
+    return "fork" in multiprocessing.get_all_start_methods() and sys.platform != "darwin"
+
+
 def _pool(setup: Setup, todo: Sequence[Submission], workers: int) -> Iterator[list[Outcome]]:
     # Forked workers start with the parent's loaded bank and solved keys; elsewhere they load their own.
-    method = "fork" if "fork" in multiprocessing.get_all_start_methods() and sys.platform != "darwin" else "spawn"
+    method = "fork" if _can_fork() else "spawn"
     size = max(1, min(32, len(todo) // (workers * 4) or 1))
     with multiprocessing.get_context(method).Pool(workers) as pool:
         # In order, so the gradebook's rows come out the same whatever the number of workers.
@@ -329,8 +335,7 @@ def check_copies(book: Gradebook, grader: Grader, policy: str, *, workers: int =
     work = [found for attempt in book.counted(policy).values() if attempt.status == GRADED
             for found in [_copy_work(book, attempt, specs)] if found.items]
     found: list[tuple[str, int, str]] = []
-    if workers > 1 and len(work) > workers and "fork" in multiprocessing.get_all_start_methods() \
-            and sys.platform != "darwin":
+    if workers > 1 and len(work) > workers and _can_fork():
         global _COPY_CHECK
         _COPY_CHECK = (grader, index, specs)  # inherited by the forked workers, not pickled
         try:

@@ -47,11 +47,9 @@ class LeftOut:
         """One note per reason, naming the first students left out for it."""
         notes = []
         for reason, students in self._by_reason.items():
-            named = ", ".join(students[:NAMES_SHOWN])
-            more = f" and {len(students) - NAMES_SHOWN} more" if len(students) > NAMES_SHOWN else ""
             said = reason if len(students) != 1 else _singular(reason)
             notes.append(f"{self.filename}: left out {len(students)} student{'s' if len(students) != 1 else ''} "
-                         f"who {said}: {named}{more}")
+                         f"who {said}: {_listed(students)}")
         return tuple(notes)
 
 
