@@ -72,6 +72,11 @@ _MATRIX = re.compile(r"\\left\[\\begin\{(matrix|array)\}(\{c+\})?(.*)\\end\{\1\}
 _NOT_SPLITTABLE = re.compile(r"\\begin|\\end|\\&|\\text")
 _MATH_OPEN = '<math xmlns="http://www.w3.org/1998/Math/MathML" display="inline"><mrow>'
 _MATH_CLOSE = "</mrow></math>"
+
+
+def _math_element(display: bool) -> str:
+    """The opening <math> tag the converter writes."""
+    return f'<math xmlns="http://www.w3.org/1998/Math/MathML" display="{"block" if display else "inline"}">'
 _FENCE_OPEN = '<mrow><mrow><mo stretchy="true" fence="true" form="prefix">[</mo><mtable>'
 _FENCE_CLOSE = '</mtable><mo stretchy="true" fence="true" form="postfix">]</mo></mrow></mrow>'
 
@@ -88,7 +93,7 @@ def _matrix_to_mathml(latex: str, display: bool) -> str | None:
     if any("&" in entry for row in rows for entry in row) or (columns and any(len(row) != len(columns) - 2 for row in rows)):
         return None
     cell = '<mtd columnalign="center">' if environment == "array" else "<mtd>"
-    out = ['<math xmlns="http://www.w3.org/1998/Math/MathML" display="%s">' % ("block" if display else "inline"),
+    out = [_math_element(display),
            _FENCE_OPEN]
     for row in rows:
         out.append("<mtr>")
@@ -122,7 +127,7 @@ def _tuple_to_mathml(latex: str, display: bool) -> str | None:
         if made is None:
             return None
         inner.append(made)
-    return ('<math xmlns="http://www.w3.org/1998/Math/MathML" display="%s">' % ("block" if display else "inline")
+    return (_math_element(display)
             + _PAREN_OPEN + "<mo>&#x0002C;</mo>".join(inner) + _PAREN_CLOSE + "</math>")
 
 
