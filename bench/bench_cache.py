@@ -21,7 +21,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "src"))
 
-from cvgrader import api, bankcache, paths  # noqa: E402
+from cvgrader import api
+from cvgrader.spec import cache as bankcache
+from cvgrader.io import paths  # noqa: E402
 
 KEY = ROOT / "solutions" / "assignment-1.yaml"
 

@@ -24,9 +24,9 @@ REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "src"))
 
 from cvgrader.api import load_assignment  # noqa: E402
-from cvgrader.classresults import ClassResults, GradingStatus, SubmissionRecord  # noqa: E402
-from cvgrader.classwriters import CLASS_WRITERS  # noqa: E402
-from cvgrader.grading import grade_submission  # noqa: E402
+from cvgrader.grading.class_results import ClassResults, GradingStatus, SubmissionRecord  # noqa: E402
+from cvgrader.outputs.classwriters import CLASS_WRITERS  # noqa: E402
+from cvgrader.grading.submission import grade_submission  # noqa: E402
 
 
 def generated_class(students: int, seed: int = 1) -> ClassResults:

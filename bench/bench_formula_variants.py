@@ -20,8 +20,8 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "src"))
 
 from cvgrader.api import load_assignment  # noqa: E402
-from cvgrader.kinds.formula import FormulaSolver  # noqa: E402
-from cvgrader.variants import for_student  # noqa: E402
+from cvgrader.engine.kinds.formula import FormulaSolver  # noqa: E402
+from cvgrader.engine.variants import for_student  # noqa: E402
 
 SECRET = "benchmark-secret-0123456789"
 

@@ -23,7 +23,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "src"))
 
 from cvgrader.answers import tolerance  # noqa: E402
-from cvgrader.grading import grade_exercise  # noqa: E402
+from cvgrader.grading.submission import grade_exercise  # noqa: E402
 
 
 def load_table():

@@ -3,7 +3,7 @@
     python bench/bench_hostile_files.py [--runs N] [--python-parser]
 
 Each case is an answers file of at most 1 MB (the cap) written to a temporary folder. For each:
-1. reading it (cvgrader.answers_file.read_answers) in a new process: the median time over N runs
+1. reading it (cvgrader.io.answers_file.read_answers) in a new process: the median time over N runs
    and the process's peak RSS; in one more run, the peak Python allocation of the read (tracemalloc);
 2. `cvgrade submit` on it in a new process, once: exit code, wall time and peak RSS, beside the
    same for the bundled answer key (the normal case).
@@ -37,7 +37,7 @@ if sys.argv[1] == "python":
 mode, target = sys.argv[2], Path(sys.argv[3])
 result = {}
 if mode in ("read", "trace"):
-    from cvgrader.answers_file import AnswersFileError, read_answers
+    from cvgrader.io.answers_file import AnswersFileError, read_answers
     if mode == "trace":  # tracing slows every allocation: its run is not timed
         tracemalloc.start()
     start = time.perf_counter()

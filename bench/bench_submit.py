@@ -28,9 +28,9 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "src"))
 
 from cvgrader.api import load_assignment  # noqa: E402
-from cvgrader.engine import solve  # noqa: E402
+from cvgrader.engine.solve import solve  # noqa: E402
 from cvgrader.answers.tolerance import numeric  # noqa: E402
-from cvgrader.grading import grade_exercise  # noqa: E402
+from cvgrader.grading.submission import grade_exercise  # noqa: E402
 
 KEY = ROOT / "solutions" / "assignment-1.yaml"
 WRONG = ROOT / "tests" / "fixtures" / "wrong-answers.yaml"

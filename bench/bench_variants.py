@@ -20,7 +20,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "src"))
 
 from cvgrader.api import load_assignment  # noqa: E402
-from cvgrader.variants import for_student, variant  # noqa: E402
+from cvgrader.engine.variants import for_student, variant  # noqa: E402
 
 SECRET = "benchmark-secret-0123456789"
 

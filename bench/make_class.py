@@ -26,12 +26,13 @@ ROOT = Path(__file__).resolve().parent.parent
 if str(ROOT / "src") not in sys.path:
     sys.path.insert(0, str(ROOT / "src"))
 
-from cvgrader import formatting, paths  # noqa: E402
+from cvgrader.core import formatting
+from cvgrader.io import paths  # noqa: E402
 from cvgrader.api import load_assignment  # noqa: E402
-from cvgrader.grading import grade_isolated  # noqa: E402
-from cvgrader.model import Exercise, LiteralAnswer  # noqa: E402
-from cvgrader.results import Status  # noqa: E402
-from cvgrader.variants import Variant, for_student  # noqa: E402
+from cvgrader.grading.submission import grade_isolated  # noqa: E402
+from cvgrader.core.model import Exercise, LiteralAnswer  # noqa: E402
+from cvgrader.core.results import Status  # noqa: E402
+from cvgrader.engine.variants import Variant, for_student  # noqa: E402
 
 RIGHT, MISTAKE, UNIQUE, UNREADABLE = 0.62, 0.20, 0.10, 0.04  # the rest: no answer
 BROKEN_FILES, OTHER_NAME = 0.005, 0.005

@@ -26,8 +26,8 @@ sys.setrecursionlimit(2000)
 
 with atheris.instrument_imports(include=["cvgrader"]):
     from cvgrader.api import load_assignment
-    from cvgrader.engine import solve
-    from cvgrader.grading import grade_exercise
+    from cvgrader.engine.solve import solve
+    from cvgrader.grading.submission import grade_exercise
     from cvgrader.spec import load_exercise
 
 EXERCISES = [*load_assignment(), *load_assignment(exercises=ROOT / "exercises" / "lecture-12"),

@@ -8,7 +8,7 @@ from typing import Any
 
 import yaml
 
-from cvgrader.results import GradedSubmission, Status
+from cvgrader.core.results import GradedSubmission, Status
 
 FIELDS = {"status", "diagnosis", "parts"}
 

@@ -11,9 +11,10 @@ import pytest
 import yaml
 from click.testing import CliRunner
 
-from cvgrader import paths, yamlio
+from cvgrader.io import paths
+from cvgrader.io import yamlio
 from cvgrader.cli import main
-from cvgrader.answers_file import MAX_ID_LENGTH, AnswersFileError, read_answers
+from cvgrader.io.answers_file import MAX_ID_LENGTH, AnswersFileError, read_answers
 
 PARSERS = [pytest.param(yaml.SafeLoader, id="python")]
 if hasattr(yaml, "CSafeLoader"):

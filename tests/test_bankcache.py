@@ -6,8 +6,10 @@ import shutil
 
 import pytest
 
-from cvgrader import api, bankcache, paths
-from cvgrader.engine import solve
+from cvgrader import api
+from cvgrader.spec import cache as bankcache
+from cvgrader.io import paths
+from cvgrader.engine.solve import solve
 
 
 @pytest.fixture()
@@ -58,7 +60,7 @@ def test_the_cache_can_be_turned_off(bank, tmp_path, monkeypatch):
 
 
 def test_variants_from_cached_templates_equal_fresh_ones(bank):
-    from cvgrader.variants import for_student
+    from cvgrader.engine.variants import for_student
 
     fresh = [for_student(e, "alice", "a-secret-of-sixteen+") for e in api.load_assignment(exercises=bank)]
     cached = [for_student(e, "alice", "a-secret-of-sixteen+") for e in api.load_assignment(exercises=bank)]

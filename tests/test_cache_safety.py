@@ -23,9 +23,12 @@ import yaml
 from jinja2 import FileSystemBytecodeCache
 from jinja2.bccache import Bucket, bc_magic
 
-from cvgrader import api, bankcache, cachedir, paths
-from cvgrader.report import html
-from cvgrader.results import Status
+from cvgrader import api
+from cvgrader.spec import cache as bankcache
+from cvgrader.io import cachedir
+from cvgrader.io import paths
+from cvgrader.outputs.report import html
+from cvgrader.core.results import Status
 
 POSIX = pytest.mark.skipif(not hasattr(os, "getuid"), reason="POSIX owners and modes")
 SPECS = ("1a", "2a", "2c", "3b")  # a small bank: numbers, a surd, a product of matrix symbols
@@ -56,7 +59,7 @@ def graded_right(bank: Path) -> bool:
 
     Each call starts like a new process: the report's template environment, which a class's batch
     shares in memory, is built afresh, so its compiled code comes from the cache folder."""
-    from cvgrader.report import html as report_html
+    from cvgrader.outputs.report import html as report_html
 
     report_html._environment_for.cache_clear()
     report = bank.parent / "report.html"
@@ -106,7 +109,7 @@ def planted(kind: str, marker: Path) -> bytes:
     if kind == "sympify":  # a SymPy function class given a string runs it as Python
         return pickle.dumps([_Call(sympy.sin, f"__import__('pathlib').Path({str(marker)!r}).touch() or 0")])
     assert kind == "re-exported"  # os.system reached through a cvgrader module that imports os
-    return dotted_global_call("cvgrader.cachedir", "os.system", f"touch '{marker}'")
+    return dotted_global_call("cvgrader.io.cachedir", "os.system", f"touch '{marker}'")
 
 
 def assert_would_run(payload: bytes, marker: Path) -> None:
@@ -238,7 +241,7 @@ def _sympy_call(module: str, name: str) -> bytes:
 
 def _deep_tuple_then_set(depth: int) -> bytes:
     """A pickle in the cache's own SymPy records: a Tuple nested `depth` deep, then a set of it (hashing recurses)."""
-    out = b"\x80\x04" + _string("cvgrader.bankcache") + _string("_sympy_from") + b"\x93q\x000"
+    out = b"\x80\x04" + _string("cvgrader.spec.cache") + _string("_sympy_from") + b"\x93q\x000"
     out += b"h\x00(" + _string("symbol") + _string("x") + b"}tRq\x010"
     out += (_sympy_call("sympy.core.containers", "Tuple") + b"q\x010") * depth
     return out + _sympy_call("sympy.sets.sets", "FiniteSet") + b"."

@@ -13,8 +13,8 @@ from pathlib import Path
 import pytest
 
 from cvgrader import api
-from cvgrader.course import Course
-from cvgrader.grading import grade_submission
+from cvgrader.io.course import Course
+from cvgrader.grading.submission import grade_submission
 
 ROOT = Path(__file__).resolve().parents[1]
 SETS = [None, ROOT / "exercises" / "lecture-12"]

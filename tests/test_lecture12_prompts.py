@@ -15,12 +15,12 @@ import pytest
 import sympy
 import yaml
 
-from cvgrader.engine import solve
-from cvgrader.grading import grade_exercise
-from cvgrader.kinds import KINDS
-from cvgrader.kinds.calibration import calibrate
-from cvgrader.kinds.decomposition import decompose
-from cvgrader.results import Status
+from cvgrader.engine.solve import solve
+from cvgrader.grading.submission import grade_exercise
+from cvgrader.engine.kinds import KINDS
+from cvgrader.engine.kinds.calibration import calibrate
+from cvgrader.engine.kinds.decomposition import decompose
+from cvgrader.core.results import Status
 from cvgrader.spec import load_exercise
 
 SET = Path(__file__).resolve().parents[1] / "exercises" / "lecture-12"

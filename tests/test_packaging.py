@@ -27,7 +27,7 @@ def test_the_wheel_grades_the_bundled_assignment_outside_the_checkout(tmp_path):
     elsewhere = tmp_path / "elsewhere"
     elsewhere.mkdir()
     env = {**os.environ, "PYTHONPATH": str(site), "CVGRADER_NO_CACHE": "1"}
-    where = subprocess.run([sys.executable, "-c", "import cvgrader.paths as p; print(p.bundled('templates'))"],
+    where = subprocess.run([sys.executable, "-c", "import cvgrader.io.paths as p; print(p.bundled('templates'))"],
                            cwd=elsewhere, env=env, capture_output=True, text=True, check=True)
     assert Path(where.stdout.strip()) == site / "cvgrader" / "data" / "templates"
 

@@ -10,7 +10,8 @@ import sys
 import tempfile
 from pathlib import Path
 
-from cvgrader import api, bankcache
+from cvgrader import api
+from cvgrader.spec import cache as bankcache
 
 REAL_HOME = Path(pwd.getpwuid(os.getuid()).pw_dir)
 
@@ -26,7 +27,7 @@ def test_home_cache_and_tmpdir_are_the_tests_own_and_start_empty(private_folders
 
 
 def test_a_subprocess_inherits_them(private_folders):
-    code = ("import json, pathlib, tempfile, cvgrader.bankcache as b; "
+    code = ("import json, pathlib, tempfile, cvgrader.spec.cache as b; "
             "print(json.dumps([str(pathlib.Path.home()), str(b.cache_dir()), tempfile.gettempdir()]))")
     seen = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
                           env={**os.environ, "PYTHONPATH": str(Path(api.__file__).parents[1])})

@@ -9,7 +9,8 @@ from pathlib import Path
 import pytest
 from click.testing import CliRunner
 
-from cvgrader import api, paths
+from cvgrader import api
+from cvgrader.io import paths
 from cvgrader.cli import main
 from cvgrader.spec import schema_json
 from cvgrader.spec import SpecError, load_exercise
@@ -176,7 +177,7 @@ def test_the_schema_lists_every_generic_detector():
 
 
 def test_printed_prompts_are_what_the_assignment_prints():
-    from cvgrader.prompts import render_prompt
+    from cvgrader.engine.prompts import render_prompt
 
     bank = {exercise.id: exercise for exercise in api.load_assignment()}
     assert "Let $f = 10$ be the focal length of a camera and $P = \\left(3, 2, 1\\right)$" in render_prompt(bank["1a"])

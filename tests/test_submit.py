@@ -14,9 +14,10 @@ import pytest
 import yaml
 from click.testing import CliRunner
 
-from cvgrader import api, paths
+from cvgrader import api
+from cvgrader.io import paths
 from cvgrader.cli import main
-from cvgrader.results import Status
+from cvgrader.core.results import Status
 
 from expected import differences, expected_for
 

@@ -14,11 +14,12 @@ import sympy
 import yaml
 from click.testing import CliRunner
 
-from cvgrader import api, formatting
+from cvgrader import api
+from cvgrader.core import formatting
 from cvgrader.cli import main
-from cvgrader.results import Status
-from cvgrader.values import Product
-from cvgrader.variants import Stream, for_student, variant
+from cvgrader.core.results import Status
+from cvgrader.core.values import Product
+from cvgrader.engine.variants import Stream, for_student, variant
 
 SECRET = "a-course-secret-for-the-tests"
 
@@ -109,7 +110,7 @@ def test_the_report_shows_the_students_own_numbers_and_names_no_other_student(co
     assert result.exit_code == 0 and "bob" not in result.output
     page = report.read_text(encoding="utf-8")
     assert "bob" not in page
-    from cvgrader.report.mathml import markdown_to_html
+    from cvgrader.outputs.report.mathml import markdown_to_html
 
     alice_1a = next(entry for entry in api.key(student="alice") if entry.exercise.id == "1a")
     f = alice_1a.drawn["f"]

@@ -8,8 +8,9 @@ import math
 import pytest
 import yaml
 
-from cvgrader import paths, yamlio
-from cvgrader.yamlio import MAX_DEPTH, MAX_NUMBER_DIGITS, YamlError, load_file, load_text
+from cvgrader.io import paths
+from cvgrader.io import yamlio
+from cvgrader.io.yamlio import MAX_DEPTH, MAX_NUMBER_DIGITS, YamlError, load_file, load_text
 
 PARSERS = [pytest.param(yaml.SafeLoader, id="python")]
 if hasattr(yaml, "CSafeLoader"):

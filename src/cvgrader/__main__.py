@@ -1,5 +1,5 @@
 """`python -m cvgrader` runs the cvgrade command."""
 
-from .cli import main
+from cvgrader.cli import main
 
 main()

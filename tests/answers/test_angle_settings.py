@@ -9,12 +9,12 @@ import pytest
 from click.testing import CliRunner
 
 from cvgrader.cli import main
-from cvgrader.copies import right_for
-from cvgrader.engine import solve
-from cvgrader.grading import grade_exercise
+from cvgrader.grading.copies import right_for
+from cvgrader.engine.solve import solve
+from cvgrader.grading.submission import grade_exercise
 from cvgrader.parsing import AngleUnit
-from cvgrader.results import Status
-from cvgrader.soundness import check_spec
+from cvgrader.core.results import Status
+from cvgrader.spec.soundness import check_spec
 from cvgrader.spec import SpecError, load_exercise
 
 # Assignment 1's 2c with a literal mistake: the point turned by 90° instead of 45°, written with bare angles.

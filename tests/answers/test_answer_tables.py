@@ -11,9 +11,9 @@ from pathlib import Path
 import pytest
 
 from cvgrader.api import load_assignment
-from cvgrader.engine import solve
-from cvgrader.grading import grade_exercise
-from cvgrader.results import Status
+from cvgrader.engine.solve import solve
+from cvgrader.grading.submission import grade_exercise
+from cvgrader.core.results import Status
 
 from budget import call_budget, linear_bound
 
@@ -306,7 +306,7 @@ YAML_READINGS = [
 
 @pytest.mark.parametrize("exercise_id, raw, words, note", YAML_READINGS, ids=[row[3] for row in YAML_READINGS])
 def test_yaml_readings_are_the_answer_meant_or_a_message(exercise_id, raw, words, note):
-    from cvgrader.grading import grade_submission
+    from cvgrader.grading.submission import grade_submission
 
     if exercise_id.startswith("l12"):
         from pathlib import Path

@@ -17,10 +17,10 @@ from cvgrader.answers import tolerance as tol
 from cvgrader.answers.bounds import Undecided
 from cvgrader.answers.numeric import scale_between
 from cvgrader.api import load_assignment
-from cvgrader.engine import solve
-from cvgrader.grading import grade_exercise
-from cvgrader.model import Tolerance
-from cvgrader.results import Status
+from cvgrader.engine.solve import solve
+from cvgrader.grading.submission import grade_exercise
+from cvgrader.core.model import Tolerance
+from cvgrader.core.results import Status
 
 BANK = {exercise.id: exercise for exercise in load_assignment()}
 SOLUTIONS = {exercise_id: solve(exercise) for exercise_id, exercise in BANK.items()}

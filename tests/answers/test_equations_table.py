@@ -11,9 +11,9 @@ from pathlib import Path
 import pytest
 
 from cvgrader import api
-from cvgrader.engine import solve
-from cvgrader.grading import grade_exercise
-from cvgrader.results import Status
+from cvgrader.engine.solve import solve
+from cvgrader.grading.submission import grade_exercise
+from cvgrader.core.results import Status
 from cvgrader.spec import load_exercise
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -5,9 +5,9 @@ from __future__ import annotations
 import pytest
 
 from cvgrader.api import load_assignment
-from cvgrader.engine import solve
-from cvgrader.formatting import plain
-from cvgrader.grading import grade_exercise
+from cvgrader.engine.solve import solve
+from cvgrader.core.formatting import plain
+from cvgrader.grading.submission import grade_exercise
 
 BANK = {exercise.id: exercise for exercise in load_assignment()}
 

@@ -6,10 +6,11 @@ from pathlib import Path
 
 import pytest
 
-from cvgrader import api, paths
-from cvgrader.engine import solve
-from cvgrader.grading import grade_exercise
-from cvgrader.results import Status
+from cvgrader import api
+from cvgrader.io import paths
+from cvgrader.engine.solve import solve
+from cvgrader.grading.submission import grade_exercise
+from cvgrader.core.results import Status
 from cvgrader.spec import load_exercise
 
 C, P, I = Status.CORRECT, Status.PARTIAL, Status.INCORRECT

@@ -7,9 +7,9 @@ from pathlib import Path
 import pytest
 
 from cvgrader.api import load_assignment
-from cvgrader.engine import solve
-from cvgrader.grading import grade_exercise
-from cvgrader.results import Status
+from cvgrader.engine.solve import solve
+from cvgrader.grading.submission import grade_exercise
+from cvgrader.core.results import Status
 
 ROOT = Path(__file__).resolve().parents[2]
 BANK = {exercise.id: exercise for exercise in

@@ -12,8 +12,8 @@ from hypothesis import strategies as st
 from cvgrader.answers import ANSWER_TYPES, Context
 from cvgrader.answers.tolerance import close, equivalent, within
 from cvgrader.api import load_assignment
-from cvgrader.engine import solve
-from cvgrader.model import Tolerance, ToleranceMode
+from cvgrader.engine.solve import solve
+from cvgrader.core.model import Tolerance, ToleranceMode
 
 Q = sympy.Rational
 DEFAULT = Tolerance()

@@ -14,19 +14,20 @@ from typing import Any
 import pytest
 from click.testing import CliRunner
 
-from cvgrader import api, paths
+from cvgrader import api
+from cvgrader.io import paths
 from cvgrader.answers import ANSWER_TYPES, AnswerType, Context
 from cvgrader.answers.base import Match, answer_type
 from cvgrader.answers.numeric import conform_vector, read_shaped, same
 from cvgrader.cli import main
-from cvgrader.course import Course
-from cvgrader.grading import grade_submission
-from cvgrader.registry import Registry
-from cvgrader.report.html import render_html
-from cvgrader.results import Status
-from cvgrader.sheets import answers_template
+from cvgrader.io.course import Course
+from cvgrader.grading.submission import grade_submission
+from cvgrader.core.registry import Registry
+from cvgrader.outputs.report.html import render_html
+from cvgrader.core.results import Status
+from cvgrader.outputs.sheets import answers_template
 from cvgrader.spec import exercise_schema, load_exercise
-from cvgrader.writers import OutputOptions, Writer, writer
+from cvgrader.outputs.writers import OutputOptions, Writer, writer
 
 KEY = paths.bundled("solutions") / "assignment-1.yaml"
 
@@ -183,7 +184,7 @@ def test_a_mistake_of_the_wrong_shape_is_refused_when_the_spec_loads(tmp_path: P
 
 COURSE_KINDS = '''
 """A course's own kind: the midpoint of two image points."""
-from cvgrader.kinds.base import Param, ParamType, kind
+from cvgrader.engine.kinds.base import Param, ParamType, kind
 
 
 @kind(params=(Param("a", ParamType.VECTOR, "one point", length=2), Param("b", ParamType.VECTOR, "the other", length=2)),
@@ -229,7 +230,7 @@ def test_a_course_adds_its_own_kind_from_its_folder(tmp_path: Path) -> None:
 
 def test_installed_packages_register_kinds_through_an_entry_point(monkeypatch: pytest.MonkeyPatch,
                                                                    tmp_path: Path) -> None:
-    from cvgrader import extensions
+    from cvgrader.spec import extensions
 
     module = tmp_path / "plugin_kinds.py"
     module.write_text(textwrap.dedent('''

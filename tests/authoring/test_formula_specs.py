@@ -9,11 +9,12 @@ from pathlib import Path
 import pytest
 import sympy
 
-from cvgrader import api, bankcache
-from cvgrader.engine import solve, solve_with
-from cvgrader.grading import grade_exercise
+from cvgrader import api
+from cvgrader.spec import cache as bankcache
+from cvgrader.engine.solve import solve, solve_with
+from cvgrader.grading.submission import grade_exercise
 from cvgrader.spec import SpecError, load_exercise
-from cvgrader.variants import for_student, template_for, variant
+from cvgrader.engine.variants import for_student, template_for, variant
 
 VANISHING = """\
 id: vp
@@ -228,7 +229,7 @@ def test_an_angle_is_in_degrees_and_feeds_the_degrees_detector(tmp_path):
 
 
 def test_a_formula_kind_is_cached_as_a_recipe_and_junk_makes_none(tmp_path):
-    from cvgrader.kinds.formula import kind_from_recipe, recipe
+    from cvgrader.engine.kinds.formula import kind_from_recipe, recipe
 
     exercise = load_exercise(write(tmp_path, VANISHING))
     made = kind_from_recipe(recipe(exercise.kind))

@@ -13,9 +13,9 @@ from click.testing import CliRunner
 
 from cvgrader import api
 from cvgrader.cli import main
-from cvgrader.kinds import KINDS
-from cvgrader.preview import SAMPLES, preview_spec
-from cvgrader.skeleton import SkeletonError, skeleton
+from cvgrader.engine.kinds import KINDS
+from cvgrader.outputs.preview import SAMPLES, preview_spec
+from cvgrader.spec.skeleton import SkeletonError, skeleton
 from cvgrader.spec import load_exercise
 
 ROOT = Path(__file__).resolve().parents[2]

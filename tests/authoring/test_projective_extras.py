@@ -11,12 +11,13 @@ import pytest
 import sympy
 import yaml
 
-from cvgrader import api, formatting
-from cvgrader.engine import solve
-from cvgrader.grading import grade_exercise
+from cvgrader import api
+from cvgrader.core import formatting
+from cvgrader.engine.solve import solve
+from cvgrader.grading.submission import grade_exercise
 from cvgrader.parsing import FormatFailure, parse_value
-from cvgrader.soundness import check_spec
-from cvgrader.variants import for_student
+from cvgrader.spec.soundness import check_spec
+from cvgrader.engine.variants import for_student
 
 ROOT = Path(__file__).resolve().parents[2]
 SET = ROOT / "exercises" / "projective-extras"

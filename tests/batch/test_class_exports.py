@@ -18,7 +18,7 @@ from pathlib import Path
 import pytest
 from click.testing import CliRunner
 
-from cvgrader import paths
+from cvgrader.io import paths
 from cvgrader.cli import main
 
 KEY = paths.bundled("solutions") / "assignment-1.yaml"

@@ -11,13 +11,14 @@ from pathlib import Path
 import pytest
 import sympy
 
-from cvgrader import api, paths
-from cvgrader.answers_file import read_answers
+from cvgrader import api
+from cvgrader.io import paths
+from cvgrader.io.answers_file import read_answers
 from cvgrader.batch import discover, safe_id
 from cvgrader.batch.copyindex import ClassIndex, points, ranges
-from cvgrader.copies import note_other_variants
-from cvgrader.course import load_course
-from cvgrader.model import AnswerSettings, Tolerance
+from cvgrader.grading.copies import note_other_variants
+from cvgrader.io.course import load_course
+from cvgrader.core.model import AnswerSettings, Tolerance
 
 from batchkit import copy_marks
 

@@ -19,7 +19,7 @@ from click.testing import CliRunner
 from cvgrader import api
 from cvgrader.batch import Gradebook
 from cvgrader.batch.classexport import class_results
-from cvgrader.classwriters.analysis import analyse
+from cvgrader.outputs.classwriters.analysis import analyse
 from cvgrader.cli import main
 
 from batchkit import copy_marks

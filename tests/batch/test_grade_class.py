@@ -16,7 +16,8 @@ from pathlib import Path
 import pytest
 from click.testing import CliRunner
 
-from cvgrader import api, paths
+from cvgrader import api
+from cvgrader.io import paths
 from cvgrader.batch import Gradebook, GradebookBusy, runner
 from cvgrader.cli import main
 
@@ -240,7 +241,7 @@ def test_the_cli_prints_a_closing_summary(submissions, tmp_path):
 
 
 def test_an_item_cvgrader_fails_on_is_listed_for_review_and_exits_3(submissions, tmp_path, monkeypatch):
-    from cvgrader import grading
+    from cvgrader.grading import submission as grading
 
     real = grading.grade_exercise
 

@@ -6,8 +6,8 @@ from __future__ import annotations
 from collections import Counter
 
 from cvgrader import api
-from cvgrader.answers_file import AnswersFileError, read_answers
-from cvgrader.results import Status
+from cvgrader.io.answers_file import AnswersFileError, read_answers
+from cvgrader.core.results import Status
 
 from batchkit import make_class
 

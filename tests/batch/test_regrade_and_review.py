@@ -11,10 +11,11 @@ from pathlib import Path
 import pytest
 from click.testing import CliRunner
 
-from cvgrader import api, paths
+from cvgrader import api
+from cvgrader.io import paths
 from cvgrader.batch.review import ReviewError
 from cvgrader.cli import main
-from cvgrader.writers import OutputError
+from cvgrader.outputs.writers import OutputError
 
 from batchkit import ROOT, content
 

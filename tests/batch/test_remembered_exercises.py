@@ -11,8 +11,8 @@ from pathlib import Path
 import pytest
 from click.testing import CliRunner
 
-from cvgrader import paths
-from cvgrader.paths import display_path
+from cvgrader.io import paths
+from cvgrader.io.paths import display_path
 from cvgrader.cli import main
 
 KEY = paths.bundled("solutions") / "assignment-1.yaml"

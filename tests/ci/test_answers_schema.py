@@ -11,7 +11,7 @@ import yaml
 
 from cvgrader import api
 from cvgrader.answers import ANSWER_TYPES
-from cvgrader.sheets import answers_template
+from cvgrader.outputs.sheets import answers_template
 
 from ci_helpers import EXAMPLES, FIXTURES, cvgrade
 
@@ -43,7 +43,7 @@ def test_what_grading_would_ignore_or_refuse_is_refused(validator, answers, wher
 
 def test_every_answer_type_describes_its_raw_answers():
     # A type added without answer_schema would let an editor accept anything for it.
-    from cvgrader.model import AnswerSettings, ChoiceOption
+    from cvgrader.core.model import AnswerSettings, ChoiceOption
 
     settings = AnswerSettings("choice", options=(ChoiceOption("a", "A"), ChoiceOption("b", "B")))
     assert all(ANSWER_TYPES[name].answer_schema(settings) for name in ANSWER_TYPES)

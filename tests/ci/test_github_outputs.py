@@ -10,9 +10,9 @@ import pytest
 from markdown_it import MarkdownIt
 
 from cvgrader import api
-from cvgrader.results import GradedSubmission, Status
-from cvgrader.writers import OutputOptions
-from cvgrader.writers.github import (MAX_ANNOTATIONS, annotations, classroom_result, command, escape_data,
+from cvgrader.core.results import GradedSubmission, Status
+from cvgrader.outputs.writers import OutputOptions
+from cvgrader.outputs.writers.github import (MAX_ANNOTATIONS, annotations, classroom_result, command, escape_data,
                                      escape_property, summary_markdown)
 
 from ci_helpers import FIXTURES, HOSTILE, cvgrade, github_outputs, parse_command, reporter_decode

@@ -71,7 +71,7 @@ def test_the_zip_has_the_scripts_at_its_root_and_a_wheel_of_this_checkout(autogr
     assert {"setup.sh", "run_autograder"} <= set(names)
     assert all(modes[script] & stat.S_IXUSR for script in ("setup.sh", "run_autograder"))
     assert {f"cvgrader/exercises/week-1/{path.name}" for path in WEEK.glob("*.yaml")} <= set(names)
-    assert {"cvgrader/api.py", "cvgrader/gradescope.py"} <= inside
+    assert {"cvgrader/api/__init__.py", "cvgrader/outputs/gradescope_package.py"} <= inside
     assert any(name.startswith("cvgrader/data/exercises/") for name in inside)
     assert "after_due_date" in config
 
@@ -150,7 +150,7 @@ def test_student_text_in_gradescope_markdown_stays_text(tmp_path, hostile_answer
 
 
 def test_an_installed_cvgrader_needs_a_wheel_to_build(tmp_path, monkeypatch):
-    from cvgrader import gradescope
+    from cvgrader.outputs import gradescope_package as gradescope
 
     monkeypatch.setattr(gradescope, "checkout", lambda: None)
     with pytest.raises(gradescope.GradescopeError, match="--wheel"):

@@ -7,8 +7,9 @@ from pathlib import Path
 
 import pytest
 
-from cvgrader import api, identity
-from cvgrader.course import CourseConfigError, load_course
+from cvgrader import api
+from cvgrader.grading import identity
+from cvgrader.io.course import CourseConfigError, load_course
 
 from ci_helpers import FIXTURES, cvgrade
 

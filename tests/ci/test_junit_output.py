@@ -10,9 +10,9 @@ import pytest
 from lxml import etree
 
 from cvgrader import api
-from cvgrader.grading import error_item
-from cvgrader.results import GradedSubmission, Status
-from cvgrader.writers import WRITERS, OutputOptions
+from cvgrader.grading.submission import error_item
+from cvgrader.core.results import GradedSubmission, Status
+from cvgrader.outputs.writers import WRITERS, OutputOptions
 
 from ci_helpers import FIXTURES, HOSTILE, cvgrade
 

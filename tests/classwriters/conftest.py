@@ -11,13 +11,13 @@ import pytest
 import yaml
 
 from cvgrader.api import load_assignment
-from cvgrader.classresults import ClassResults, GradingStatus, SubmissionRecord
-from cvgrader.copies import note_other_variants
-from cvgrader.formatting import plain
-from cvgrader.grading import error_item, grade_submission
-from cvgrader.model import AnswerSettings, Exercise
-from cvgrader.roster import parse_roster
-from cvgrader.variants import for_student
+from cvgrader.grading.class_results import ClassResults, GradingStatus, SubmissionRecord
+from cvgrader.grading.copies import note_other_variants
+from cvgrader.core.formatting import plain
+from cvgrader.grading.submission import error_item, grade_submission
+from cvgrader.core.model import AnswerSettings, Exercise
+from cvgrader.io.roster import parse_roster
+from cvgrader.engine.variants import for_student
 
 REPO = Path(__file__).resolve().parents[2]
 KEY = yaml.safe_load((REPO / "solutions" / "assignment-1.yaml").read_text(encoding="utf-8"))["answers"]
@@ -112,7 +112,7 @@ def klass(bank: list[Exercise]) -> ClassResults:
 @pytest.fixture()
 def write(tmp_path: Path) -> Callable[..., tuple[str, tuple[str, ...]]]:
     """Write a class output into tmp_path; returns the file's text (as bytes decoded strictly) and the notes."""
-    from cvgrader.classwriters import CLASS_WRITERS
+    from cvgrader.outputs.classwriters import CLASS_WRITERS
 
     def run(name: str, results: ClassResults) -> tuple[str, tuple[str, ...]]:
         writer = CLASS_WRITERS[name]

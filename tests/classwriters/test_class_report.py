@@ -11,10 +11,10 @@ from typing import Any
 import numpy as np
 import pytest
 
-from cvgrader.classresults import ClassResults, GradingStatus
-from cvgrader.classwriters.analysis import analyse
-from cvgrader.classwriters.class_report import render_class_report
-from cvgrader.results import Status
+from cvgrader.grading.class_results import ClassResults, GradingStatus
+from cvgrader.outputs.classwriters.analysis import analyse
+from cvgrader.outputs.classwriters.class_report import render_class_report
+from cvgrader.core.results import Status
 
 Write = Callable[..., tuple[str, tuple[str, ...]]]
 PENDING = {Status.MANUAL, Status.UNDECIDED, Status.ERROR}

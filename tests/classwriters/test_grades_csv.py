@@ -7,8 +7,8 @@ import dataclasses
 import io
 from collections.abc import Callable
 
-from cvgrader.classresults import ClassResults, GradingStatus
-from cvgrader.classwriters.base import text_cell
+from cvgrader.grading.class_results import ClassResults, GradingStatus
+from cvgrader.outputs.classwriters.base import text_cell
 
 Write = Callable[..., tuple[str, tuple[str, ...]]]
 

@@ -14,8 +14,8 @@ from collections.abc import Callable
 
 import pytest
 
-from cvgrader.classresults import ClassResults
-from cvgrader.classwriters import ClassOutputError
+from cvgrader.grading.class_results import ClassResults
+from cvgrader.outputs.classwriters import ClassOutputError
 
 Write = Callable[..., tuple[str, tuple[str, ...]]]
 
@@ -217,7 +217,7 @@ def test_blackboard_without_a_column_id_makes_a_new_column_and_says_so(klass: Cl
 
 
 def test_blackboard_cells_cannot_split_a_row(klass: ClassResults, write: Write) -> None:
-    from cvgrader.roster import parse_roster
+    from cvgrader.io.roster import parse_roster
 
     roster = parse_roster('student,first_name,last_name,username\nann,"A\tB","C\r\nD ""E""",ann\n')
     text, _ = write("blackboard", dataclasses.replace(klass, roster=roster))
@@ -233,7 +233,7 @@ def test_utf8_without_a_byte_order_mark(klass: ClassResults, write: Write, name:
 
 
 def test_writing_to_a_named_file_and_to_standard_output(klass: ClassResults, tmp_path, capsys) -> None:
-    from cvgrader.classwriters import CLASS_WRITERS
+    from cvgrader.outputs.classwriters import CLASS_WRITERS
 
     target = tmp_path / "elsewhere.csv"
     CLASS_WRITERS["canvas"].write_to(klass, target)
@@ -250,7 +250,7 @@ def test_writing_to_a_named_file_and_to_standard_output(klass: ClassResults, tmp
     (["s1", "s2"], "left out 2 students who have no canvas_id in the roster: s1, s2"),
 ])
 def test_a_note_about_students_left_out_agrees_with_how_many(students, said):
-    from cvgrader.classwriters.lms import LeftOut
+    from cvgrader.outputs.classwriters.lms import LeftOut
 
     left_out = LeftOut("canvas.csv")
     for student in students:

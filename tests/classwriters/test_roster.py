@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from cvgrader.roster import RosterError, parse_roster, read_roster
+from cvgrader.io.roster import RosterError, parse_roster, read_roster
 
 
 def test_the_class_roster_reads_every_column(roster_text: str) -> None:
@@ -75,7 +75,7 @@ def test_columns_may_be_named_as_canvas_writes_them() -> None:
 
 
 def test_a_roster_of_bare_ids_names_each_student_by_their_login() -> None:
-    from cvgrader.roster import roster_of_ids
+    from cvgrader.io.roster import roster_of_ids
 
     roster = roster_of_ids(["ann", "ben", "ann"])
     assert [entry.student for entry in roster] == ["ann", "ben"]
@@ -84,7 +84,7 @@ def test_a_roster_of_bare_ids_names_each_student_by_their_login() -> None:
 
 
 def test_the_course_config_takes_lms_settings_and_a_roster_csv(tmp_path: Path) -> None:
-    from cvgrader.course import LmsSettings, load_course
+    from cvgrader.io.course import LmsSettings, load_course
 
     (tmp_path / "roster.csv").write_text("student,canvas_id\nann,1001\nben,1002\n")
     config = tmp_path / "cvgrade.toml"
@@ -108,7 +108,7 @@ def test_the_course_config_takes_lms_settings_and_a_roster_csv(tmp_path: Path) -
     ('[class]\nroster_file = "roster.csv"\n', "class.roster_file: .*roster.csv:1: unknown column 'who'"),
 ])
 def test_unusable_lms_settings_are_refused_at_load(tmp_path: Path, section: str, message: str) -> None:
-    from cvgrader.course import CourseConfigError, load_course
+    from cvgrader.io.course import CourseConfigError, load_course
 
     (tmp_path / "roster.csv").write_text("who\nann\n")
     config = tmp_path / "cvgrade.toml"

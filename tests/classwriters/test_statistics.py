@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from cvgrader.classwriters import statistics as st
+from cvgrader.outputs.classwriters import statistics as st
 
 
 def numpy_alpha(table: np.ndarray) -> float:

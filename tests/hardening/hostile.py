@@ -8,7 +8,8 @@ import subprocess
 import sys
 from pathlib import Path
 
-from cvgrader import api, paths
+from cvgrader import api
+from cvgrader.io import paths
 
 SRC = Path(api.__file__).resolve().parents[1]
 FIXTURES = Path(__file__).resolve().parent.parent / "fixtures"

@@ -10,7 +10,8 @@ from pathlib import Path
 
 import pytest
 
-from cvgrader import bankcache, cachedir
+from cvgrader.spec import cache as bankcache
+from cvgrader.io import cachedir
 
 from hostile import FIXTURES, environment, small_bank
 

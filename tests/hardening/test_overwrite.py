@@ -11,8 +11,8 @@ from pathlib import Path
 import pytest
 
 from cvgrader import api
-from cvgrader.writers import WRITERS
-from cvgrader.writers.base import HEAD_BYTES
+from cvgrader.outputs.writers import WRITERS
+from cvgrader.outputs.writers.base import HEAD_BYTES
 
 from hostile import FIXTURES, cvgrade, small_bank
 

@@ -15,8 +15,8 @@ import pytest
 from markdown_it import MarkdownIt
 
 from cvgrader import api
-from cvgrader.classresults import ClassResults, GradingStatus, SubmissionRecord
-from cvgrader.classwriters import CLASS_WRITERS
+from cvgrader.grading.class_results import ClassResults, GradingStatus, SubmissionRecord
+from cvgrader.outputs.classwriters import CLASS_WRITERS
 
 from hostile import PAYLOADS, small_bank
 

@@ -10,10 +10,11 @@ from pathlib import Path
 import pytest
 from click.testing import CliRunner
 
-from cvgrader import api, formatting
+from cvgrader import api
+from cvgrader.core import formatting
 from cvgrader.cli import main
-from cvgrader.course import CourseConfigError, load_course
-from cvgrader.writers import WRITERS
+from cvgrader.io.course import CourseConfigError, load_course
+from cvgrader.outputs.writers import WRITERS
 
 from hostile import cvgrade
 

@@ -11,7 +11,7 @@ import math
 import pytest
 
 from cvgrader import api
-from cvgrader.writers import WRITERS, OutputOptions
+from cvgrader.outputs.writers import WRITERS, OutputOptions
 
 from hostile import FIXTURES, small_bank
 

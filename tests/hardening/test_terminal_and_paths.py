@@ -10,7 +10,7 @@ import pytest
 from click.testing import CliRunner
 
 from cvgrader.cli import main
-from cvgrader.sheets import sheet_file_name
+from cvgrader.outputs.sheets import sheet_file_name
 
 from hostile import cvgrade, small_bank
 

@@ -11,8 +11,8 @@ import pytest
 import sympy
 import yaml
 
-from cvgrader.kinds import KINDS
-from cvgrader.kinds.calibration import calibrate
+from cvgrader.engine.kinds import KINDS
+from cvgrader.engine.kinds.calibration import calibrate
 from cvgrader.spec import load_exercise
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 import sympy
 
-from cvgrader.kinds import KINDS
-from cvgrader.kinds.decomposition import decompose
+from cvgrader.engine.kinds import KINDS
+from cvgrader.engine.kinds.decomposition import decompose
 
 # Rotations with rational entries (from Pythagorean quadruples via the Euler-Rodrigues formula), so
 # that a camera built from them has an exact matrix the decomposition must recover exactly.

@@ -10,7 +10,7 @@ import sympy
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from cvgrader.kinds import KINDS
+from cvgrader.engine.kinds import KINDS
 
 small = st.integers(min_value=-20, max_value=20)
 nonzero = small.filter(lambda value: value != 0)

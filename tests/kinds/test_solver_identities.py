@@ -8,9 +8,9 @@ import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from cvgrader.kinds import KINDS
-from cvgrader.kinds.transform2d import product_matrix, rotation, scaling, translation
-from cvgrader.values import Factor, Product
+from cvgrader.engine.kinds import KINDS
+from cvgrader.engine.kinds.transform2d import product_matrix, rotation, scaling, translation
+from cvgrader.core.values import Factor, Product
 
 small = st.integers(min_value=-20, max_value=20)
 nonzero = small.filter(lambda value: value != 0)

@@ -8,9 +8,9 @@ from sympy import Integer as I
 from sympy import Rational as Q
 from sympy import sqrt
 
-from cvgrader.kinds import KINDS
-from cvgrader.kinds.camera import P, R, T
-from cvgrader.values import Dimensions, Factor, Product
+from cvgrader.engine.kinds import KINDS
+from cvgrader.engine.kinds.camera import P, R, T
+from cvgrader.core.values import Dimensions, Factor, Product
 
 
 def solve(kind: str, **params):

@@ -1,6 +1,6 @@
 """No answer hangs, crashes or fools the grader: a table of hostile answers, and properties over random ones.
 
-Every answer is graded through cvgrader.grading.grade_exercise on the real bundled exercises, so
+Every answer is graded through cvgrader.grading.submission.grade_exercise on the real bundled exercises, so
 reading, comparing and every detector run. Work is bounded by counts (the evaluator's steps), and
 nothing here reads a clock; bench/bench_hostile_answers.py times the table by hand.
 """
@@ -18,11 +18,11 @@ from hypothesis import strategies as st
 
 from cvgrader.answers import ANSWER_TYPES as REGISTERED
 from cvgrader.api import load_assignment
-from cvgrader.engine import solve
-from cvgrader.grading import grade_exercise
+from cvgrader.engine.solve import solve
+from cvgrader.grading.submission import grade_exercise
 from cvgrader.parsing import FormatFailure, evaluate, parse_expression, parse_matrix_expression, parse_value
 from cvgrader.parsing.expression import FUNCTIONS
-from cvgrader.results import Status
+from cvgrader.core.results import Status
 from cvgrader.spec import load_exercise
 
 ROOT = Path(__file__).resolve().parents[2]

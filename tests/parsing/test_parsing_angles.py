@@ -5,7 +5,7 @@ import sympy
 
 from cvgrader.parsing import (RADIANS_READING, AngleReading, AngleUnit, FormatFailure, parse_matrix_expression,
                               parse_product, parse_value, parse_with_angles)
-from cvgrader.transforms import ELEMENTARY
+from cvgrader.core.transforms import ELEMENTARY
 
 DEG, RAD = AngleUnit.DEGREES, AngleUnit.RADIANS
 TRIG_IN_DEGREES = AngleReading(trig=DEG)  # an exercise whose angles are in degrees

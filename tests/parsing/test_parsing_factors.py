@@ -7,12 +7,13 @@ from pathlib import Path
 import pytest
 import sympy
 
-from cvgrader import api, paths
-from cvgrader.engine import solve
+from cvgrader import api
+from cvgrader.io import paths
+from cvgrader.engine.solve import solve
 from cvgrader.parsing import FormatFailure, parse_product
 from cvgrader.spec import load_exercise
-from cvgrader.transforms import ELEMENTARY_ARITY
-from cvgrader.values import Factor, Product
+from cvgrader.core.transforms import ELEMENTARY_ARITY
+from cvgrader.core.values import Factor, Product
 
 R45_T12 = Product((Factor("R", (sympy.Integer(45),)), Factor("T", (sympy.Integer(1), sympy.Integer(2)))))
 

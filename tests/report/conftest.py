@@ -9,10 +9,10 @@ import pytest
 import sympy
 
 from cvgrader.api import load_assignment
-from cvgrader.model import AnswerSettings, Exercise
-from cvgrader.parsing.failure import FormatFailure
+from cvgrader.core.model import AnswerSettings, Exercise
+from cvgrader.core.failure import FormatFailure
 from cvgrader.answers.bounds import UNDECIDED_FEEDBACK
-from cvgrader.results import EntryVerdict, GradedSubmission, ItemResult, PartResult, Shown, Status, Verdict
+from cvgrader.core.results import EntryVerdict, GradedSubmission, ItemResult, PartResult, Shown, Status, Verdict
 
 HOSTILE_NAME = "<script>alert(1)</script>"
 HOSTILE_ANSWER = "<img src=x onerror=alert(1)>"
@@ -106,7 +106,7 @@ def submission(exercises: dict[str, Exercise]) -> GradedSubmission:
 
 @pytest.fixture(scope="session")
 def rendered(submission: GradedSubmission) -> str:
-    from cvgrader.report.html import render_html
+    from cvgrader.outputs.report.html import render_html
 
     return render_html(submission)
 

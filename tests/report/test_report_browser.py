@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from cvgrader.results import GradedSubmission, Status
+from cvgrader.core.results import GradedSubmission, Status
 
 from browser import look_at
 

@@ -15,9 +15,9 @@ from typing import Any
 import pytest
 import sympy
 
-from cvgrader import formatting
+from cvgrader.core import formatting
 from cvgrader.api import key
-from cvgrader.report import mathml
+from cvgrader.outputs.report import mathml
 
 x, theta = sympy.symbols("x theta")
 ENTRIES: list[Any] = [

@@ -7,8 +7,8 @@ from pathlib import Path
 import pytest
 from jinja2 import UndefinedError
 
-from cvgrader.report.html import Cell, entry_grid, points, render_html
-from cvgrader.results import GradedSubmission, Status
+from cvgrader.outputs.report.html import Cell, entry_grid, points, render_html
+from cvgrader.core.results import GradedSubmission, Status
 
 
 def section(page: str, exercise_id: str) -> str:
@@ -148,6 +148,6 @@ def test_points(value: float, shown: str) -> None:
 
 
 def test_status_labels_cover_every_status(rendered: str) -> None:
-    from cvgrader.report.html import STATUS_LABELS
+    from cvgrader.outputs.report.html import STATUS_LABELS
 
     assert set(STATUS_LABELS) == set(Status)

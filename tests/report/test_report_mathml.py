@@ -7,7 +7,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from cvgrader.api import key
-from cvgrader.report.mathml import latex_to_mathml, markdown_to_html
+from cvgrader.outputs.report.mathml import latex_to_mathml, markdown_to_html
 
 MATHML = {"math", "mrow", "mi", "mn", "mo", "ms", "mtext", "mspace", "msub", "msup", "msubsup", "mfrac", "msqrt",
           "mroot", "mstyle", "merror", "mpadded", "mphantom", "mover", "munder", "munderover", "mtable", "mtr",
@@ -93,7 +93,7 @@ def test_markdown_escapes_raw_html_and_drops_images(parse) -> None:
 
 
 def test_every_prompt_of_assignment_1_renders_its_math(exercises, parse) -> None:
-    from cvgrader.prompts import render_prompt
+    from cvgrader.engine.prompts import render_prompt
 
     for exercise in exercises.values():
         out = markdown_to_html(render_prompt(exercise))

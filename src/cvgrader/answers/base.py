@@ -6,12 +6,12 @@ from collections.abc import Callable, Collection, Iterator, Mapping
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
-from .. import formatting
-from ..model import AnswerSettings, Exercise, LiteralAnswer, Mistake, Tolerance
-from ..parsing import AngleReading, AngleUnit, FormatFailure
-from ..registry import Registry
-from ..results import EntryVerdict, Shown, Status, Verdict
-from .bounds import UNDECIDED_FEEDBACK, Undecided
+from cvgrader.core import formatting
+from cvgrader.core.model import AnswerSettings, Exercise, LiteralAnswer, Mistake, Tolerance
+from cvgrader.parsing import AngleReading, AngleUnit, FormatFailure
+from cvgrader.core.registry import Registry
+from cvgrader.core.results import EntryVerdict, Shown, Status, Verdict
+from cvgrader.answers.bounds import UNDECIDED_FEEDBACK, Undecided
 
 
 @dataclass(frozen=True, slots=True)

@@ -6,11 +6,11 @@ import re
 from collections.abc import Collection
 from typing import Any
 
-from ..parsing import FormatFailure, describe_raw
-from ..results import Shown, Status, Verdict
-from ..formatting import latex
-from ..model import AnswerSettings
-from .base import RIGHT, AnswerType, Context, Match, ShapeError, answer_type
+from cvgrader.parsing import FormatFailure, describe_raw
+from cvgrader.core.results import Shown, Status, Verdict
+from cvgrader.core.formatting import latex
+from cvgrader.core.model import AnswerSettings
+from cvgrader.answers.base import RIGHT, AnswerType, Context, Match, ShapeError, answer_type
 
 MAX_CHOICES = 32
 

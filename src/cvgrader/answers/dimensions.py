@@ -5,10 +5,10 @@ from __future__ import annotations
 import re
 from typing import Any
 
-from ..model import AnswerSettings
-from ..parsing import FormatFailure, describe_raw
-from ..values import Dimensions
-from .base import AnswerType, Context, Diagnosis, Match, ShapeError, answer_type
+from cvgrader.core.model import AnswerSettings
+from cvgrader.parsing import FormatFailure, describe_raw
+from cvgrader.core.values import Dimensions
+from cvgrader.answers.base import AnswerType, Context, Diagnosis, Match, ShapeError, answer_type
 
 _DIMENSIONS = re.compile(r"^\s*\(?\s*(\d{1,4})\s*(?:x|X|×|\*|by|,)\s*(\d{1,4})\s*\)?\s*$")
 

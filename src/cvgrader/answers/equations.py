@@ -6,10 +6,10 @@ from typing import Any
 
 import sympy
 
-from ..results import EntryVerdict
-from .base import GENERIC, Context, Match, answer_type
-from .matrix import MatrixAnswer
-from .numeric import same, scale_between
+from cvgrader.core.results import EntryVerdict
+from cvgrader.answers.base import GENERIC, Context, Match, answer_type
+from cvgrader.answers.matrix import MatrixAnswer
+from cvgrader.answers.numeric import same, scale_between
 
 
 @answer_type

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from .base import Context, Match, answer_type
-from .hints import expression_relation
-from .number import NumberAnswer, shows_key
+from cvgrader.answers.base import Context, Match, answer_type
+from cvgrader.answers.hints import expression_relation
+from cvgrader.answers.number import NumberAnswer, shows_key
 
 
 @answer_type

@@ -13,14 +13,14 @@ from typing import Any
 
 import sympy
 
-from ..formatting import plain
-from ..parsing import DEFAULT_LIMITS, FormatFailure, parse_product
-from ..parsing.failure import Refused
-from ..parsing.lexer import TokenType
-from ..parsing.lexer import tokenize
-from ..registry import Registry
-from ..transforms import ELEMENTARY_ARITY
-from .base import Context
+from cvgrader.core.formatting import plain
+from cvgrader.parsing import DEFAULT_LIMITS, FormatFailure, parse_product
+from cvgrader.core.failure import Refused
+from cvgrader.parsing.lexer import TokenType
+from cvgrader.parsing.lexer import tokenize
+from cvgrader.core.registry import Registry
+from cvgrader.core.transforms import ELEMENTARY_ARITY
+from cvgrader.answers.base import Context
 
 
 @dataclass(frozen=True, slots=True)

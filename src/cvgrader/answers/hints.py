@@ -13,9 +13,9 @@ from collections.abc import Sequence
 
 import sympy
 
-from ..model import Tolerance
-from ..results import EntryVerdict
-from . import tolerance as tol
+from cvgrader.core.model import Tolerance
+from cvgrader.core.results import EntryVerdict
+from cvgrader.answers import tolerance as tol
 
 _FACTORS = {2: "twice", 3: "three times", 4: "four times", 10: "ten times", 100: "a hundred times",
             1000: "a thousand times"}

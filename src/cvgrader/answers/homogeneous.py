@@ -5,10 +5,10 @@ from __future__ import annotations
 from collections.abc import Collection
 from typing import Any
 
-from ..results import Status, Verdict
-from .base import AnswerType, Context, Match, answer_type, noted
-from ..model import AnswerSettings
-from .numeric import ANGLES_SETTING, VECTOR_SCHEMA, conform_vector, example_numbers, read_with_notes, same, scale_between
+from cvgrader.core.results import Status, Verdict
+from cvgrader.answers.base import AnswerType, Context, Match, answer_type, noted
+from cvgrader.core.model import AnswerSettings
+from cvgrader.answers.numeric import ANGLES_SETTING, VECTOR_SCHEMA, conform_vector, example_numbers, read_with_notes, same, scale_between
 
 
 class _UpToScale(AnswerType):

@@ -6,12 +6,12 @@ from typing import Any
 
 import sympy
 
-from ..parsing import FormatFailure
-from ..results import EntryVerdict, Shown
-from ..model import AnswerSettings
-from .base import GENERIC, AnswerType, Context, Match, ShapeError, answer_type, noted
-from .hints import entries_feedback
-from .numeric import (ANGLES_SETTING, MATRIX_SCHEMA, UNIT_SETTING, common_detectors, example_numbers, flat,
+from cvgrader.parsing import FormatFailure
+from cvgrader.core.results import EntryVerdict, Shown
+from cvgrader.core.model import AnswerSettings
+from cvgrader.answers.base import GENERIC, AnswerType, Context, Match, ShapeError, answer_type, noted
+from cvgrader.answers.hints import entries_feedback
+from cvgrader.answers.numeric import (ANGLES_SETTING, MATRIX_SCHEMA, UNIT_SETTING, common_detectors, example_numbers, flat,
                       read_with_notes, same, scale_between)
 
 

@@ -4,12 +4,12 @@ from __future__ import annotations
 
 from typing import Any
 
-from .base import AnswerType, Context, Match, answer_type, noted
-from ..model import AnswerSettings
-from ..parsing import AngleUnit, FormatFailure, parse_expression
-from ..parsing.angles import convert
-from .bounds import Undecided
-from .numeric import (ANGLES_SETTING, SCALAR_SCHEMA, UNIT_SETTING, common_detectors, conform_scalar, read_with_notes,
+from cvgrader.answers.base import AnswerType, Context, Match, answer_type, noted
+from cvgrader.core.model import AnswerSettings
+from cvgrader.parsing import AngleUnit, FormatFailure, parse_expression
+from cvgrader.core.angles import convert
+from cvgrader.answers.bounds import Undecided
+from cvgrader.answers.numeric import (ANGLES_SETTING, SCALAR_SCHEMA, UNIT_SETTING, common_detectors, conform_scalar, read_with_notes,
                       same)
 
 # Examples of a number's form, tried in turn: the first that is not the key is shown.

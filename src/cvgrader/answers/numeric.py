@@ -11,11 +11,11 @@ from typing import Any
 import mpmath
 import sympy
 
-from ..model import Tolerance
-from ..parsing import DEFAULT_LIMITS, AngleUnit, Expecting, FormatFailure, describe_raw, evaluate, parse_with_angles
-from ..results import EntryVerdict
-from . import tolerance as tol
-from .base import GENERIC, Context, ShapeError, Undecided
+from cvgrader.core.model import Tolerance
+from cvgrader.parsing import DEFAULT_LIMITS, AngleUnit, Expecting, FormatFailure, describe_raw, evaluate, parse_with_angles
+from cvgrader.core.results import EntryVerdict
+from cvgrader.answers import tolerance as tol
+from cvgrader.answers.base import GENERIC, Context, ShapeError, Undecided
 
 
 # What an editor can check of an answer before cvgrader reads it: the YAML shapes parse_value takes.

@@ -5,10 +5,10 @@ from __future__ import annotations
 from collections.abc import Collection
 from typing import Any
 
-from ..parsing import FormatFailure, describe_raw
-from ..results import Shown, Status, Verdict
-from ..model import AnswerSettings
-from .base import AnswerType, Context, Match, ShapeError, answer_type
+from cvgrader.parsing import FormatFailure, describe_raw
+from cvgrader.core.results import Shown, Status, Verdict
+from cvgrader.core.model import AnswerSettings
+from cvgrader.answers.base import AnswerType, Context, Match, ShapeError, answer_type
 
 MAX_TEXT = 5000
 

@@ -9,10 +9,10 @@ import random
 import mpmath
 import sympy
 
-from ..model import Tolerance, ToleranceMode
-from ..parsing import evaluate
-from ..parsing.evaluate import is_real
-from .bounds import Undecided
+from cvgrader.core.model import Tolerance, ToleranceMode
+from cvgrader.parsing import evaluate
+from cvgrader.parsing.evaluate import is_real
+from cvgrader.answers.bounds import Undecided
 
 # Expressions with free symbols are compared at seeded random points: a fixed number that must
 # agree, out of a fixed number tried, so a verdict is the same on every machine however loaded.

@@ -9,16 +9,16 @@ from typing import Any
 
 import sympy
 
-from ..parsing import Expecting, FormatFailure, degrees_argument, describe_raw, evaluate, parse_matrix_expression
-from ..parsing.held import Held
-from ..transforms import ELEMENTARY, rotation, scaling, translation
-from ..results import Shown
-from ..model import AnswerSettings
-from ..values import Factor, Product
-from . import tolerance as tol
-from .base import GENERIC, AnswerType, Context, Match, ShapeError, answer_type
-from .bounds import Undecided
-from .numeric import TEXT_SCHEMA
+from cvgrader.parsing import Expecting, FormatFailure, degrees_argument, describe_raw, evaluate, parse_matrix_expression
+from cvgrader.parsing.held import Held
+from cvgrader.core.transforms import ELEMENTARY, rotation, scaling, translation
+from cvgrader.core.results import Shown
+from cvgrader.core.model import AnswerSettings
+from cvgrader.core.values import Factor, Product
+from cvgrader.answers import tolerance as tol
+from cvgrader.answers.base import GENERIC, AnswerType, Context, Match, ShapeError, answer_type
+from cvgrader.answers.bounds import Undecided
+from cvgrader.answers.numeric import TEXT_SCHEMA
 
 TRIALS = 3
 # Constructors a student may write; R takes degrees whether or not the student adds a ° sign.

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from typing import Any
 
-from ..model import AnswerSettings
-from .base import GENERIC, AnswerType, Context, Match, answer_type, noted
-from .hints import entries_feedback
-from .numeric import (ANGLES_SETTING, UNIT_SETTING, VECTOR_SCHEMA, common_detectors, conform_vector, entrywise,
+from cvgrader.core.model import AnswerSettings
+from cvgrader.answers.base import GENERIC, AnswerType, Context, Match, answer_type, noted
+from cvgrader.answers.hints import entries_feedback
+from cvgrader.answers.numeric import (ANGLES_SETTING, UNIT_SETTING, VECTOR_SCHEMA, common_detectors, conform_vector, entrywise,
                       example_numbers, read_with_notes, same, scale_between)
 
 

@@ -10,14 +10,14 @@ import json
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
-from ..paths import assignment_title
-from ..classresults import ClassResults, GradingStatus, SubmissionRecord
-from ..formatting import points
-from ..model import Exercise
-from ..results import GradedSubmission, ItemResult, PartResult, Shown, Status, Verdict
-from ..roster import Roster
-from ..writers import atomic_text
-from .gradebook import Attempt, Gradebook
+from cvgrader.io.paths import assignment_title
+from cvgrader.grading.class_results import ClassResults, GradingStatus, SubmissionRecord
+from cvgrader.core.formatting import points
+from cvgrader.core.model import Exercise
+from cvgrader.core.results import GradedSubmission, ItemResult, PartResult, Shown, Status, Verdict
+from cvgrader.io.roster import Roster
+from cvgrader.outputs.writers import atomic_text
+from cvgrader.batch.gradebook import Attempt, Gradebook
 
 
 def class_results(book: Gradebook, bank: Sequence[Exercise], *, policy: str, assignment: str,
@@ -117,20 +117,20 @@ class _Rebuilt:
 def class_files(out: Path) -> list[Path]:
     """The class-level files a run writes into `out` (see write_class_outputs)."""
     try:
-        module = importlib.import_module("cvgrader.classwriters")
+        module = importlib.import_module("cvgrader.outputs.classwriters")
     except ImportError:
         return [out / GRADES_FILE]
     return [out / module.CLASS_WRITERS[name].filename for name in module.CLASS_WRITERS]
 
 
 def write_class_outputs(results: ClassResults, out: Path, *, templates: Path | None = None) -> tuple[list[Path], list[str]]:
-    """Every class-level file in `out`: each writer of cvgrader.classwriters' registry (grades.csv,
+    """Every class-level file in `out`: each writer of cvgrader.outputs.classwriters' registry (grades.csv,
     the LMS exports, the class report) where that package is installed, else grades.csv alone,
     written here. Returns the files written and the notes for the instructor (students left out
     of an export, and why; a file a writer could not make with these settings, the others being
     written all the same). Raises OutputError for a destination behind a link."""
     try:
-        module = importlib.import_module("cvgrader.classwriters")
+        module = importlib.import_module("cvgrader.outputs.classwriters")
     except ImportError:
         return [write_grades_csv(results, out)], []
     options = module.ClassOutputOptions(templates=templates)
@@ -153,7 +153,7 @@ def check_class_outputs(results: ClassResults) -> None:
     Raises ClassOutputError naming the file and the setting.
     """
     try:
-        module = importlib.import_module("cvgrader.classwriters")
+        module = importlib.import_module("cvgrader.outputs.classwriters")
     except ImportError:
         return
     empty = dataclasses.replace(results, records=())
@@ -170,7 +170,7 @@ def class_output_notes(results: ClassResults, *, templates: Path | None = None) 
     """The notes write_class_outputs would give (students left out of an export, and why), with
     nothing written: a rerun that changes no file still tells the instructor before an upload."""
     try:
-        module = importlib.import_module("cvgrader.classwriters")
+        module = importlib.import_module("cvgrader.outputs.classwriters")
     except ImportError:
         return []
     options = module.ClassOutputOptions(templates=templates)

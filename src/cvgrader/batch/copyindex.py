@@ -17,8 +17,8 @@ from typing import Any
 
 import sympy
 
-from ..answers.tolerance import numeric
-from ..model import AnswerSettings, Exercise, Tolerance, ToleranceMode
+from cvgrader.answers.tolerance import numeric
+from cvgrader.core.model import AnswerSettings, Exercise, Tolerance, ToleranceMode
 
 NUMERIC_TYPES = frozenset({"number", "vector", "matrix", "homogeneous", "direction"})
 SCALE_FREE_TYPES = frozenset({"homogeneous", "direction"})

@@ -11,8 +11,8 @@ from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
 
-from ..answers_file import MAX_BYTES
-from ..paths import display_path
+from cvgrader.io.answers_file import MAX_BYTES
+from cvgrader.io.paths import display_path
 
 ANSWERS_NAME = "answers.yaml"  # the file a per-student folder (a student's repository) holds
 _UNSAFE = re.compile(r"[^A-Za-z0-9._-]")

@@ -22,7 +22,7 @@ try:
 except ImportError:  # pragma: no cover - Windows: SQLite's own locking still keeps the file whole
     fcntl = None  # type: ignore[assignment]
 
-from ..paths import display_path
+from cvgrader.io.paths import display_path
 
 SCHEMA_VERSION = "1"
 POLICIES = ("best", "last", "first")

@@ -11,26 +11,27 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from .. import __version__, bankcache
-from ..answers import ANSWER_TYPES
-from ..answers_file import AnswersFile, AnswersFileError, read_answers
-from ..classresults import GradingStatus
-from ..course import Course, load_course
-from ..engine import solve
-from ..extensions import load_extensions
-from ..formatting import points
-from ..grading import item_result, unknown_answers
-from ..paths import assignment_title
-from ..model import Exercise
-from ..results import GradedSubmission, ItemResult, Status, Verdict
-from ..roster import read_roster
-from ..spec import SpecError, load_exercises
-from ..variants import Variant, for_student
-from ..writers import WRITERS, OutputOptions
-from . import copyindex
-from .discovery import Submission, file_hash, safe_id, submitted_time
-from .gradebook import StoredAttempt, now
-from .memo import ItemMemo, remembering_reads
+from cvgrader import __version__
+from cvgrader.spec import cache as bankcache
+from cvgrader.answers import ANSWER_TYPES
+from cvgrader.io.answers_file import AnswersFile, AnswersFileError, read_answers
+from cvgrader.grading.class_results import GradingStatus
+from cvgrader.io.course import Course, load_course
+from cvgrader.engine.solve import solve
+from cvgrader.spec.extensions import load_extensions
+from cvgrader.core.formatting import points
+from cvgrader.grading.submission import item_result, unknown_answers
+from cvgrader.io.paths import assignment_title
+from cvgrader.core.model import Exercise
+from cvgrader.core.results import GradedSubmission, ItemResult, Status, Verdict
+from cvgrader.io.roster import read_roster
+from cvgrader.spec import SpecError, load_exercises
+from cvgrader.engine.variants import Variant, for_student
+from cvgrader.outputs.writers import WRITERS, OutputOptions
+from cvgrader.batch import copyindex
+from cvgrader.batch.discovery import Submission, file_hash, safe_id, submitted_time
+from cvgrader.batch.gradebook import StoredAttempt, now
+from cvgrader.batch.memo import ItemMemo, remembering_reads
 
 GRADED, UNREADABLE, ERROR = (status.value for status in GradingStatus)  # as the gradebook stores them
 

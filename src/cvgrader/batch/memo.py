@@ -12,11 +12,11 @@ import json
 from collections import OrderedDict
 from typing import Any
 
-from ..answers import ANSWER_TYPES, AnswerType, Context
-from ..grading import grade_isolated
-from ..registry import Registry
-from ..results import ItemResult
-from ..variants import Variant
+from cvgrader.answers import ANSWER_TYPES, AnswerType, Context
+from cvgrader.grading.submission import grade_isolated
+from cvgrader.core.registry import Registry
+from cvgrader.core.results import ItemResult
+from cvgrader.engine.variants import Variant
 
 
 def canonical(raw: Any) -> str | None:

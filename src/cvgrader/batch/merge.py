@@ -5,14 +5,14 @@ from __future__ import annotations
 from collections.abc import Sequence
 from pathlib import Path
 
-from ..course import LmsSettings
-from ..paths import display_path
-from .classexport import check_class_outputs, write_if_changed
-from .gradebook import Gradebook, GradebookError
-from .grader import GRADED
-from .runner import (REPORT, RESULTS, BatchSummary, _grader_for, check_copies, refresh, student_folder,
+from cvgrader.io.course import LmsSettings
+from cvgrader.io.paths import display_path
+from cvgrader.batch.classexport import check_class_outputs, write_if_changed
+from cvgrader.batch.gradebook import Gradebook, GradebookError
+from cvgrader.batch.grader import GRADED
+from cvgrader.batch.runner import (REPORT, RESULTS, BatchSummary, _grader_for, check_copies, refresh, student_folder,
                      summarise)
-from .settings import Options, class_export, memory, settings_for
+from cvgrader.batch.settings import Options, class_export, memory, settings_for
 
 GRADEBOOK = "gradebook.sqlite"
 _COPIED_META = ("assignment", "exercises", "config", "spec_hash", "policy", "roster", "lms")

@@ -6,12 +6,12 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..course import LmsSettings
-from .classexport import check_class_outputs
-from .gradebook import Gradebook
-from .grader import GRADED, Setup
-from .runner import BatchSummary, _grader_for, check_copies, refresh, regraded, summarise
-from .settings import Options, class_export, memory, settings_for
+from cvgrader.io.course import LmsSettings
+from cvgrader.batch.classexport import check_class_outputs
+from cvgrader.batch.gradebook import Gradebook
+from cvgrader.batch.grader import GRADED, Setup
+from cvgrader.batch.runner import BatchSummary, _grader_for, check_copies, refresh, regraded, summarise
+from cvgrader.batch.settings import Options, class_export, memory, settings_for
 
 
 @dataclass(frozen=True, slots=True)

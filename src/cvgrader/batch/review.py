@@ -11,13 +11,13 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..course import LmsSettings
-from ..paths import display_path
-from .classexport import check_class_outputs, write_if_changed
-from .gradebook import Gradebook, now
-from .grader import GRADED
-from .runner import BatchSummary, _grader_for, refresh, summarise
-from .settings import Options, class_export, memory, settings_for
+from cvgrader.io.course import LmsSettings
+from cvgrader.io.paths import display_path
+from cvgrader.batch.classexport import check_class_outputs, write_if_changed
+from cvgrader.batch.gradebook import Gradebook, now
+from cvgrader.batch.grader import GRADED
+from cvgrader.batch.runner import BatchSummary, _grader_for, refresh, summarise
+from cvgrader.batch.settings import Options, class_export, memory, settings_for
 
 NEEDS_A_PERSON = ("manual", "undecided", "error")
 # How an earlier review page is known, so that `review export` writes over nothing else.

@@ -15,19 +15,19 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from .. import __version__
-from ..copies import explained_by_mistakes, right_for
-from ..course import LmsSettings
-from ..results import Status
-from ..variants import for_student
-from ..writers import OutputError, OutputOptions
-from . import copyindex
-from .classexport import (check_class_outputs, class_files, class_output_notes, class_results, write_class_outputs,
+from cvgrader import __version__
+from cvgrader.grading.copies import explained_by_mistakes, right_for
+from cvgrader.io.course import LmsSettings
+from cvgrader.core.results import Status
+from cvgrader.engine.variants import for_student
+from cvgrader.outputs.writers import OutputError, OutputOptions
+from cvgrader.batch import copyindex
+from cvgrader.batch.classexport import (check_class_outputs, class_files, class_output_notes, class_results, write_class_outputs,
                           write_if_changed)
-from .discovery import Submission, discover, in_shard
-from .gradebook import Attempt, Gradebook, choose
-from .grader import GRADED, Grader, Outcome, Setup, inputs_hash, item_rows, render, varies, with_lateness, with_reviews_and_matches
-from .settings import ClassExport, Options, class_export, memory, memory_at, remembered_lms, settings_for
+from cvgrader.batch.discovery import Submission, discover, in_shard
+from cvgrader.batch.gradebook import Attempt, Gradebook, choose
+from cvgrader.batch.grader import GRADED, Grader, Outcome, Setup, inputs_hash, item_rows, render, varies, with_lateness, with_reviews_and_matches
+from cvgrader.batch.settings import ClassExport, Options, class_export, memory, memory_at, remembered_lms, settings_for
 
 Progress = Callable[[int, int], None]
 REPORT, RESULTS = "report.html", "results.json"

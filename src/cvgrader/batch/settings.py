@@ -9,14 +9,14 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..classresults import ClassResults, SubmissionRecord
-from ..course import LmsSettings, find_config
-from ..paths import display_path
-from ..roster import Roster, read_roster, roster_of_ids
-from .classexport import default_title
-from .discovery import safe_id
-from .gradebook import Gradebook
-from .grader import Grader, Setup, spec_hash
+from cvgrader.grading.class_results import ClassResults, SubmissionRecord
+from cvgrader.io.course import LmsSettings, find_config
+from cvgrader.io.paths import display_path
+from cvgrader.io.roster import Roster, read_roster, roster_of_ids
+from cvgrader.batch.classexport import default_title
+from cvgrader.batch.discovery import safe_id
+from cvgrader.batch.gradebook import Gradebook
+from cvgrader.batch.grader import Grader, Setup, spec_hash
 
 # The gradebook's meta keys a run leaves for the next: what graded it, the exports' settings given on
 # a command line (those of the course config are read from it afresh each time), and a hash of all

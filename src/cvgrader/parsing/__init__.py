@@ -1,13 +1,13 @@
 """Allow-list parsing of student answers into exact SymPy values, without ever evaluating code."""
 
-from . import evaluate
-from .angles import RADIANS_READING, AngleReading, AngleUnit
-from .expression import Value, describe_raw, parse_expression, parse_value, parse_with_angles
-from .factors import parse_product
-from .failure import FormatFailure
-from .limits import DEFAULT_LIMITS, Limits
-from .parser import Expecting
-from .products import degrees_argument, parse_matrix_expression
+from cvgrader.parsing import evaluate
+from cvgrader.core.angles import RADIANS_READING, AngleReading, AngleUnit
+from cvgrader.parsing.expression import Value, describe_raw, parse_expression, parse_value, parse_with_angles
+from cvgrader.parsing.factors import parse_product
+from cvgrader.core.failure import FormatFailure
+from cvgrader.parsing.limits import DEFAULT_LIMITS, Limits
+from cvgrader.parsing.parser import Expecting
+from cvgrader.parsing.products import degrees_argument, parse_matrix_expression
 
 __all__ = [
     "AngleReading",

@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 import mpmath
 import sympy
 
-from .held import Held
+from cvgrader.parsing.held import Held
 
 # Two fixed precisions: a value is trusted only where both agree, so a cancellation that a fixed
 # precision gets wrong is noticed instead of being graded (SymPy's evalf would raise its precision

@@ -10,13 +10,13 @@ from typing import TypeAlias
 import mpmath
 import sympy
 
-from . import evaluate
-from .angles import RADIANS_READING, AngleReading, AngleUnit, convert
-from .evaluate import MAX_TRIG_ARGUMENT
-from .failure import FormatFailure, Refused
-from .held import Held
-from .limits import DEFAULT_LIMITS, Limits
-from .parser import Expecting, NameRole, Operand, decimal_comma, parse
+from cvgrader.parsing import evaluate
+from cvgrader.core.angles import RADIANS_READING, AngleReading, AngleUnit, convert
+from cvgrader.parsing.evaluate import MAX_TRIG_ARGUMENT
+from cvgrader.core.failure import FormatFailure, Refused
+from cvgrader.parsing.held import Held
+from cvgrader.parsing.limits import DEFAULT_LIMITS, Limits
+from cvgrader.parsing.parser import Expecting, NameRole, Operand, decimal_comma, parse
 
 Value: TypeAlias = sympy.Expr | tuple
 """A scalar Expr, a vector (tuple of Expr) or a matrix (tuple of equally long row tuples of Expr)."""

@@ -11,12 +11,12 @@ from collections.abc import Mapping
 
 import sympy
 
-from ..values import Factor, Product
-from .expression import NO_SYMBOLS, ScalarAlgebra, check_defined
-from .failure import FormatFailure, Refused
-from .limits import DEFAULT_LIMITS, Limits
-from .parser import NameRole, Operand, parse
-from .products import degrees_argument
+from cvgrader.core.values import Factor, Product
+from cvgrader.parsing.expression import NO_SYMBOLS, ScalarAlgebra, check_defined
+from cvgrader.core.failure import FormatFailure, Refused
+from cvgrader.parsing.limits import DEFAULT_LIMITS, Limits
+from cvgrader.parsing.parser import NameRole, Operand, parse
+from cvgrader.parsing.products import degrees_argument
 
 _EXAMPLE = "Write a product of transforms such as R(45) T(1, 2), or T(-1, -2)^-1."
 

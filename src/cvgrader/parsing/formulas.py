@@ -10,14 +10,14 @@ from typing import Any
 
 import sympy
 
-from ..transforms import rotation, scaling, translation
-from .evaluate import MAX_TRIG_ARGUMENT
-from .expression import CONSTANTS, FUNCTIONS, NO_SYMBOLS, check_defined
-from .failure import FormatFailure, Refused
-from .limits import Limits
-from .parser import NameRole, Operand, parse
-from .held import Held
-from .products import MatrixAlgebra, degrees_argument
+from cvgrader.core.transforms import rotation, scaling, translation
+from cvgrader.parsing.evaluate import MAX_TRIG_ARGUMENT
+from cvgrader.parsing.expression import CONSTANTS, FUNCTIONS, NO_SYMBOLS, check_defined
+from cvgrader.core.failure import FormatFailure, Refused
+from cvgrader.parsing.limits import Limits
+from cvgrader.parsing.parser import NameRole, Operand, parse
+from cvgrader.parsing.held import Held
+from cvgrader.parsing.products import MatrixAlgebra, degrees_argument
 
 # A spec's formula is longer than a student's answer (a DLT system is an 8×9 matrix written out),
 # but still bounded: its author is trusted with the numbers, not with unbounded work.

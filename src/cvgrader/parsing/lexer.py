@@ -7,8 +7,8 @@ from enum import Enum
 
 import sympy
 
-from .failure import FormatFailure, Refused
-from .limits import Limits
+from cvgrader.core.failure import FormatFailure, Refused
+from cvgrader.parsing.limits import Limits
 
 
 class TokenType(Enum):

@@ -8,9 +8,9 @@ from typing import Literal, Protocol
 
 import sympy
 
-from .failure import FormatFailure, Refused
-from .lexer import TokenType, Token, tokenize
-from .limits import Limits
+from cvgrader.core.failure import FormatFailure, Refused
+from cvgrader.parsing.lexer import TokenType, Token, tokenize
+from cvgrader.parsing.limits import Limits
 
 # Binding powers: higher binds tighter. Unary minus sits below power so that -2^2 == -4.
 _ADD, _MUL, _UNARY, _POW, _TIGHT, _POSTFIX = 10, 20, 30, 40, 45, 50

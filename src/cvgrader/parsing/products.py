@@ -9,12 +9,12 @@ from types import MappingProxyType
 
 import sympy
 
-from . import evaluate
-from .expression import CONSTANTS, FUNCTIONS, NO_SYMBOLS, ScalarAlgebra, check_defined, sympy_call
-from .failure import FormatFailure, Refused
-from .held import Held, held
-from .limits import DEFAULT_LIMITS, Limits
-from .parser import Expecting, NameRole, Operand, parse
+from cvgrader.parsing import evaluate
+from cvgrader.parsing.expression import CONSTANTS, FUNCTIONS, NO_SYMBOLS, ScalarAlgebra, check_defined, sympy_call
+from cvgrader.core.failure import FormatFailure, Refused
+from cvgrader.parsing.held import Held, held
+from cvgrader.parsing.limits import DEFAULT_LIMITS, Limits
+from cvgrader.parsing.parser import Expecting, NameRole, Operand, parse
 
 MatrixFunction = Callable[..., sympy.ImmutableMatrix]
 _NO_FUNCTIONS: Mapping[str, MatrixFunction] = MappingProxyType({})

@@ -11,20 +11,20 @@ from typing import Any
 
 import sympy
 
-from ..answers import ANSWER_TYPES, AnswerType
-from ..answers.base import GENERIC
-from ..answers.forms import FORMS
-from ..kinds.formula import FORMULA
-from ..model import (AnswerSettings, ChoiceOption, Exercise, Kind, Mistake, Param, ParamType, Reveal, Tolerance,
+from cvgrader.answers import ANSWER_TYPES, AnswerType
+from cvgrader.answers.base import GENERIC
+from cvgrader.answers.forms import FORMS
+from cvgrader.engine.kinds.formula import FORMULA
+from cvgrader.core.model import (AnswerSettings, ChoiceOption, Exercise, Kind, Mistake, Param, ParamType, Reveal, Tolerance,
                      ToleranceMode, VariantRules)
-from ..parameters import convert_params
-from ..parsing import AngleUnit
-from ..prompts import placeholders
-from ..registry import Registry
-from ..variants.distributions import check_distribution, drawn_shape
-from .declared import check_printed, finished_kind, provisional_kind, refuse_formula_keys
-from .messages import did_you_mean
-from .problems import Collector
+from cvgrader.engine.parameters import convert_params
+from cvgrader.parsing import AngleUnit
+from cvgrader.engine.prompts import placeholders
+from cvgrader.core.registry import Registry
+from cvgrader.engine.variants.distributions import check_distribution, drawn_shape
+from cvgrader.spec.declared import check_printed, finished_kind, provisional_kind, refuse_formula_keys
+from cvgrader.spec.messages import did_you_mean
+from cvgrader.spec.problems import Collector
 
 # Keys every answer (or part) may carry, whatever its type; the rest belong to the type.
 COMMON_SETTINGS = ("type", "label", "tolerance", "form", "formula")

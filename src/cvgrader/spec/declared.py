@@ -15,13 +15,13 @@ from typing import Any
 
 import sympy
 
-from ..answers import AnswerType
-from ..kinds.formula import (FormulaProblem, Program, declared_param, describe_shape, program_kind, reserved, shape_of,
+from cvgrader.answers import AnswerType
+from cvgrader.engine.kinds.formula import (FormulaProblem, Program, declared_param, describe_shape, program_kind, reserved, shape_of,
                              shape_problem, solver_of)
-from ..model import Kind, Param
-from ..registry import Registry
-from .messages import did_you_mean
-from .problems import Collector
+from cvgrader.core.model import Kind, Param
+from cvgrader.core.registry import Registry
+from cvgrader.spec.messages import did_you_mean
+from cvgrader.spec.problems import Collector
 
 # A single number is graded as a number, or as an expression where the spec's type says so.
 _SCALAR_SHAPES = ("number", "expression")

@@ -9,21 +9,22 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-from .. import exact, formatting
-from ..answers import ANSWER_TYPES, AnswerType, Context
-from ..answers.base import ShapeError, read_and_match
-from ..engine import Solution, solve, solve_with
-from ..kinds import KINDS
-from ..model import Exercise, Kind, LiteralAnswer, Mistake, VariantRules
-from ..parsing import FormatFailure
-from ..paths import display_path
-from ..registry import Registry
-from ..variants import MIN_ACCEPTANCE, VariantError, acceptance, satisfies, variant
-from ..yamlio import YamlError, load_file
-from .build import build_exercise, kept_mistakes
-from .messages import schema_messages
-from .problems import Collector, Problem, SpecError
-from .schema import exercise_schema
+from cvgrader.engine import exact
+from cvgrader.core import formatting
+from cvgrader.answers import ANSWER_TYPES, AnswerType, Context
+from cvgrader.answers.base import ShapeError, read_and_match
+from cvgrader.engine.solve import Solution, solve, solve_with
+from cvgrader.engine.kinds import KINDS
+from cvgrader.core.model import Exercise, Kind, LiteralAnswer, Mistake, VariantRules
+from cvgrader.parsing import FormatFailure
+from cvgrader.io.paths import display_path
+from cvgrader.core.registry import Registry
+from cvgrader.engine.variants import MIN_ACCEPTANCE, VariantError, acceptance, satisfies, variant
+from cvgrader.io.yamlio import YamlError, load_file
+from cvgrader.spec.build import build_exercise, kept_mistakes
+from cvgrader.spec.messages import schema_messages
+from cvgrader.spec.problems import Collector, Problem, SpecError
+from cvgrader.spec.schema import exercise_schema
 
 
 # Problems in these sections leave nothing sound to solve; problems elsewhere (a mistake, the

@@ -6,9 +6,9 @@ import difflib
 from collections.abc import Collection, Iterable
 from typing import Any
 
-from .. import exact
-from ..model import Kind
-from ..registry import Registry
+from cvgrader.engine import exact
+from cvgrader.core.model import Kind
+from cvgrader.core.registry import Registry
 
 
 _TYPE_NAMES = {"number": "a number", "string": "text", "array": "a list", "object": "a mapping",

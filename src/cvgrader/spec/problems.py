@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..yamlio import Located
+from cvgrader.io.yamlio import Located
 
 
 @dataclass(frozen=True, slots=True)

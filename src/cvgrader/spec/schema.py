@@ -5,14 +5,14 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from ..answers import ANSWER_TYPES, AnswerType
-from ..answers.base import GENERIC
-from ..answers.forms import FORMS
-from ..kinds import KINDS
-from ..kinds.formula import FORMULA
-from ..model import Kind, Param, ParamType, Reveal, ToleranceMode
-from ..parsing import AngleUnit
-from ..registry import Registry
+from cvgrader.answers import ANSWER_TYPES, AnswerType
+from cvgrader.answers.base import GENERIC
+from cvgrader.answers.forms import FORMS
+from cvgrader.engine.kinds import KINDS
+from cvgrader.engine.kinds.formula import FORMULA
+from cvgrader.core.model import Kind, Param, ParamType, Reveal, ToleranceMode
+from cvgrader.parsing import AngleUnit
+from cvgrader.core.registry import Registry
 
 SCHEMA_ID = "https://cvgrader.invalid/schema/exercise.schema.json"
 

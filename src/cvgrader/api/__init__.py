@@ -1,0 +1,677 @@
+"""The operations cvgrader offers, as keyword-only functions; the CLI is a thin layer over these."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import sys
+import tempfile
+import traceback
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from cvgrader.spec import cache as bankcache
+from cvgrader.core import formatting
+from cvgrader.outputs import gradescope_package as gradescope
+from cvgrader.grading import identity
+from cvgrader.io import paths
+from cvgrader.io.answers_file import AnswersFile, AnswersFileError, read_answers
+from cvgrader.api.checks import CheckReport, check_sets, codequality
+from cvgrader.grading.copies import note_other_variants
+from cvgrader.io.course import Course, CourseConfigError, LmsSettings, load_course
+from cvgrader.engine.solve import solve
+from cvgrader.spec.extensions import ExtensionError, load_extensions
+from cvgrader.grading.submission import error_item, grade_submission
+from cvgrader.core.model import Exercise
+from cvgrader.io.paths import assignment_title, display_path
+from cvgrader.core.results import GradedSubmission, ItemResult
+from cvgrader.spec.soundness import VariantCheck, check_spec
+from cvgrader.spec import Problem, SpecError, load_exercise, load_exercises, schema_json
+from cvgrader.engine.variants import Variant, for_student
+from cvgrader.engine.variants.options import shuffle_options
+from cvgrader.outputs.writers import STDOUT, WRITERS, OutputError, OutputOptions, Writer
+from cvgrader.core.registry import Registry
+from cvgrader.io.roster import RosterError
+from cvgrader.spec.skeleton import SkeletonError, write_skeleton
+from cvgrader.outputs.gradescope_package import GradescopeError
+
+if TYPE_CHECKING:
+    from cvgrader.batch import BatchSummary
+    from cvgrader.batch.regrade import RegradeResult
+    from cvgrader.batch.review import ImportResult
+    from cvgrader.outputs.preview import SpecPreview
+
+__all__ = ["AnswersFileError", "CheckReport", "CourseConfigError", "ExtensionError", "GradescopeError", "KeyEntry",
+           "LmsSettings", "NewSpec", "OutputError", "RosterError", "Sheet", "SkeletonError", "SpecError",
+           "ValidationResult", "VariantCheck",
+           "answers_schema", "below", "check", "check_variants", "codequality_json", "exercise_sets", "grade",
+           "graded_student", "gradescope_build", "gradescope_run", "key", "load_assignment", "merge", "new_spec",
+           "platform_failure", "platform_outputs", "preview", "preview_pages", "regrade", "review_export",
+           "review_import", "schema", "sheet", "student_variants", "submit", "validate", "write_outputs"]
+
+
+
+@dataclass(frozen=True, slots=True)
+class ValidationResult:
+    exercises: list[Exercise]
+    problems: list[Problem]
+
+    @property
+    def ok(self) -> bool:
+        return not self.problems
+
+
+def exercise_sets(directory: Path | None = None) -> list[Path]:
+    """The exercise folders under `directory`: itself if it holds specs, else each subfolder that does."""
+    root = directory if directory is not None else paths.bundled("exercises")
+    if any(root.glob("*.yaml")) or not root.is_dir():
+        return [root]
+    # A folder with no specs, in it or below it, is reported as such by load_exercises: a CI gate
+    # on a mistyped path must fail, not pass on nothing.
+    return sorted(folder for folder in root.iterdir() if folder.is_dir() and any(folder.glob("*.yaml"))) or [root]
+
+
+def validate(*, exercises: Path | None = None, config: Path | None = None) -> ValidationResult:
+    """Load every spec under `exercises` (default: the bundled bank) and collect every problem.
+
+    Raises CourseConfigError or ExtensionError when the course config or its extensions are unusable.
+    """
+    load_extensions(load_course(config))
+    loaded: list[Exercise] = []
+    problems: list[Problem] = []
+    for folder in exercise_sets(exercises):
+        found, trouble = load_exercises(folder)
+        loaded += found
+        problems += trouble
+    return ValidationResult(loaded, problems)
+
+
+def load_assignment(*, exercises: Path | None = None, course: Course | None = None) -> list[Exercise]:
+    """The exercises of one assignment folder (default: the bundled Assignment 1), with the course's
+    extensions loaded first. Raises SpecError for a broken bank, ExtensionError for a broken extension."""
+    sources = load_extensions(course if course is not None else Course())
+    folder = exercises if exercises is not None else paths.assignment_dir()
+    cached = bankcache.load(folder, sources)
+    if cached is not None:
+        return cached
+    found, problems = load_exercises(folder)
+    if problems:
+        raise SpecError(problems)
+    bankcache.store(folder, found, sources)
+    return found
+
+
+@dataclass(frozen=True, slots=True)
+class KeyEntry:
+    exercise: Exercise
+    expected: Any  # exact value, or part name -> exact value
+    drawn: dict[str, Any] = dataclasses.field(default_factory=dict)  # a student's drawn parameters, as written
+
+    def as_dict(self) -> dict[str, Any]:
+        entry = {
+            "id": self.exercise.id,
+            "title": self.exercise.title,
+            "kind": self.exercise.kind.name,
+            "points": self.exercise.points,
+            "answer": _single_or_parts(formatting.describe_solution(self.exercise, self.expected)),
+        }
+        if self.drawn:
+            entry["params"] = _json_ready(self.drawn)
+        return entry
+
+
+def _json_ready(value: Any) -> Any:
+    """Drawn parameters for JSON: exact fractions as text ("3/10"), lists and mappings kept."""
+    if isinstance(value, dict):
+        return {name: _json_ready(entry) for name, entry in value.items()}
+    if isinstance(value, list):
+        return [_json_ready(entry) for entry in value]
+    return value if isinstance(value, (int, float, str)) else str(value)
+
+
+def _single_or_parts(described: dict[str | None, Any]) -> dict[str, Any]:
+    return described[None] if None in described else {"parts": described}
+
+
+def key(*, exercises: Path | None = None, student: str | None = None, config: Path | None = None) -> list[KeyEntry]:
+    """Each exercise's exact expected answer; with `student`, for that student's own numbers."""
+    course = load_course(config)
+    bank = load_assignment(exercises=exercises, course=course)
+    if student is None:
+        return [KeyEntry(exercise, solve(exercise).expected) for exercise in bank]
+    return [KeyEntry(v.exercise, v.solution.expected, v.drawn)
+            for v in student_variants(bank, student=student, course=course)]
+
+
+@dataclass(frozen=True, slots=True)
+class Sheet:
+    text: str  # the personal assignment, in the format asked for
+    answers_template: str  # an answers.yaml with every id and part name
+
+
+def sheet(*, student: str, exercises: Path | None = None, config: Path | None = None, format: str = "md") -> Sheet:
+    """A student's personal assignment (their numbers in every prompt) and their answers.yaml template."""
+    from cvgrader.outputs.sheets import answers_template, sheet_document  # lazy for start-up: Markdown and MathML
+
+    folder = exercises if exercises is not None else paths.assignment_dir()
+    course = load_course(config)
+    mine = [v.exercise for v in student_variants(load_assignment(exercises=folder, course=course), student=student,
+                                                  course=course)]
+    return Sheet(sheet_document(mine, student=student, assignment=folder.name, fmt=format),
+                 answers_template(mine, student=student))
+
+
+def check_variants(*, exercises: Path | None = None, samples: int = 100, secret: str = "check-variants",
+                   config: Path | None = None) -> list[VariantCheck]:
+    """Draw `samples` variants of every spec: each must solve, meet its constraints, and keep every
+    mistake distinguishable from the right answer. Returns one check per spec; raises SpecError
+    when a spec does not even load (or a folder holds none)."""
+    load_extensions(load_course(config))
+    checks = []
+    for folder in exercise_sets(exercises):
+        found, problems = load_exercises(folder)
+        if problems:
+            raise SpecError(problems)
+        checks += [check_spec(exercise, samples=samples, secret=secret) for exercise in found]
+    return checks
+
+
+def submit(*, answers: Path, exercises: Path | None = None, outputs: Mapping[str, Path | str] | None = None,
+           templates: Path | None = None, config: Path | None = None,
+           writers: Registry[Writer] = WRITERS, student: str | None = None,
+           environ: Mapping[str, str] | None = None, extra: Mapping[str, Any] | None = None,
+           force: bool = False, instructor: bool = False) -> GradedSubmission:
+    """Grade an answers file against an assignment and write each output asked for.
+
+    `outputs` maps a writer's name (html, json, table, junit, gradescope, summary, annotations,
+    classroom, or a course's own) to a destination: a path, or "-" for standard output. With a
+    course config that turns variants on, each answer is graded against the student's own
+    numbers. Who is graded: `student` when given, else the platform identity found in `environ`
+    (GitHub Actions), else the answers file's `student:`. `extra` reaches the writers (e.g.
+    Gradescope notes). With `instructor` (an instructor's own run, never one whose outputs a student
+    sees), the JSON also names the classmates whose numbers a wrong answer is right for; the
+    returned submission always holds them (ItemResult.matches_variant_of).
+
+    Returns the graded submission (an item cvgrader failed to grade has status error). Raises
+    AnswersFileError for an unusable answers file or one whose `student:` is not the student
+    graded, SpecError for a broken bank, CourseConfigError for a broken course config,
+    ExtensionError for a broken extension, OutputError for a destination that would overwrite the
+    answers or go through a symlink, or over (or onto the end of) a file that output's writer does
+    not recognise as its own earlier output (unless `force`; the platform's own step files are
+    always added to).
+    """
+    answers_file = read_answers(answers)
+    course = load_course(config)
+    folder = exercises if exercises is not None else paths.assignment_dir()
+    outputs = dict(outputs or {})
+    _check_destinations(outputs, answers, writers, force=force, platform_files=_platform_files(environ or {}))
+    who = graded_student(answers_file, student=student, environ=environ, course=course)
+    if course.variants and not who:
+        raise AnswersFileError(display_path(answers), None, "this course gives every student their own numbers: "
+                               "add your student id to the answers file, e.g. student: jdoe")
+    bank = load_assignment(exercises=folder, course=course)
+    mine: list[Variant] = []
+    undrawn: dict[str, ItemResult] = {}
+    for exercise in bank:
+        try:
+            mine.append(student_variant(exercise, student=who, course=course))
+        except Exception as error:  # noqa: BLE001 - no variant for this student: that item only is an error
+            undrawn[exercise.id] = error_item(exercise, answers_file.answers.get(exercise.id), error)
+    timings: dict[str, float] = {}
+    graded = grade_submission([v.exercise for v in mine], answers_file.answers, student=who,
+                              assignment=answers_file.assignment or folder.name,
+                              solutions={v.exercise.id: v.solution for v in mine}, timings=timings)
+    if undrawn:
+        by_id = {item.exercise.id: item for item in graded.items} | undrawn
+        graded = dataclasses.replace(graded, items=tuple(by_id[exercise.id] for exercise in bank))
+    graded = dataclasses.replace(graded, title=assignment_title(answers_file.assignment or folder.name))
+    if course.variants and course.roster:
+        assert course.secret is not None
+        graded = note_other_variants(graded, answers_file.answers, bank, roster=course.roster, secret=course.secret)
+        if who not in course.roster:
+            # A mistyped id draws someone else's numbers: every answer would look wrong.
+            graded = dataclasses.replace(graded, warnings=(*graded.warnings, (
+                f"The student id {who!r} is not on the class roster, so these numbers may not "
+                "be the ones on your sheet; check the student: line of your answers file.")))
+    settings = {"timings": timings, "gradescope": {"visibility": course.gradescope.visibility},
+                "annotation_path": _workspace_path(answers, environ or {}), "instructor": instructor,
+                **(extra or {})}
+    write_outputs(graded, outputs, OutputOptions(templates=templates, answers_path=answers, lines=answers_file.lines,
+                                                 extra=settings), writers=writers)
+    return graded
+
+
+def write_outputs(graded: GradedSubmission, outputs: Mapping[str, Path | str], options: OutputOptions | None = None,
+                  *, writers: Registry[Writer] = WRITERS) -> None:
+    """Write `graded` with each named writer to its destination ("-": standard output).
+
+    Raises RegistryError for an unknown output format, OutputError for a refused destination,
+    OSError when a file cannot be written.
+    """
+    for name, destination in outputs.items():
+        writers[name].write_to(graded, destination, options)
+
+
+GENERATOR_MARKS = (b'<meta name="generator" content="cvgrader">', b"<!-- generator: cvgrader -->")
+_MARK_WINDOW = 4096  # bytes at the start of a file where the mark is looked for
+
+
+def _head(path: Path) -> bytes:
+    """The start of a file, where an output's own mark or header is; empty when it cannot be read."""
+    try:
+        with path.open("rb") as stream:
+            return stream.read(_MARK_WINDOW)
+    except OSError:
+        return b""
+
+
+def made_by_cvgrader(path: Path) -> bool:
+    """Whether `path` starts like a report, sheet or preview cvgrader wrote (the generator mark in its head)."""
+    head = _head(path)
+    return any(mark in head for mark in GENERATOR_MARKS)
+
+
+def check_overwrite(path: Path, *, what: str, force: bool = False,
+                    recognises: Callable[[Path], bool] = made_by_cvgrader) -> None:
+    """Refuse to write `what` to `path` through a symbolic link, or over a file that `recognises`
+    (default: the generator mark of reports, sheets and previews) does not take for cvgrader's own
+    earlier `what`, unless `force`. Raises OutputError saying what to do."""
+    if path.is_symlink():
+        raise OutputError(f"{display_path(path)} is a symbolic link; cvgrader does not write through links")
+    if path.exists() and not force and not recognises(path):
+        raise OutputError(f"{display_path(path)} exists and is not {_a(what)} cvgrader wrote; choose another file, "
+                          "or pass --force to overwrite it")
+
+
+def _a(noun: str) -> str:
+    return f"{'an' if noun[:1].lower() in 'aeiou' else 'a'} {noun}"
+
+
+def _platform_files(environ: Mapping[str, str]) -> frozenset[str]:
+    """The files a CI platform makes for each step to add to ($GITHUB_STEP_SUMMARY, $GITHUB_OUTPUT):
+    what other commands wrote there belongs there too."""
+    return frozenset(environ[name] for name in ("GITHUB_STEP_SUMMARY", "GITHUB_OUTPUT") if environ.get(name))
+
+
+def _check_destinations(outputs: Mapping[str, Path | str], answers: Path, writers: Registry[Writer], *,
+                        force: bool = False, platform_files: frozenset[str] = frozenset()) -> None:
+    """Refuse, before grading, what could only fail or destroy work afterwards."""
+    to_stdout = [name for name, destination in outputs.items() if str(destination) == STDOUT]
+    if len(to_stdout) > 1:
+        raise OutputError(f"only one output can go to standard output, not {' and '.join(to_stdout)}")
+    for name, destination in outputs.items():
+        writers[name]  # an unknown format is refused before any work
+        if str(destination) == STDOUT:
+            continue
+        path = Path(destination)
+        if path.exists() and answers.exists() and path.resolve() == answers.resolve():
+            raise OutputError(f"the {name} output {display_path(path)} is the answers file being graded; "
+                              "choose another file")
+        if path.is_symlink():
+            raise OutputError(f"{display_path(path)} is a symbolic link; cvgrader does not write through links")
+        output = writers[name]
+        if not force and str(destination) not in platform_files and not output.may_overwrite(path):
+            verb = "add to" if output.append else "overwrite"
+            raise OutputError(f"{display_path(path)} exists and is not {_a(output.noun or f'{name} output')} "
+                              f"cvgrader wrote; choose another file, or pass --force to {verb} it")
+
+
+def student_variants(exercises: list[Exercise], *, student: str | None, course: Course) -> list[Variant]:
+    """Each exercise as `student` gets it: their own numbers where the course turns variants on, and
+    choice options in their own order (drawn from the course secret where there is one).
+
+    Raises VariantError when a spec's constraints leave this student no variant (validation makes
+    that all but impossible: see variants.MIN_ACCEPTANCE).
+    """
+    return [student_variant(exercise, student=student, course=course) for exercise in exercises]
+
+
+def student_variant(exercise: Exercise, *, student: str | None, course: Course) -> Variant:
+    """One exercise as `student` gets it (see student_variants)."""
+    mine = for_student(exercise, student, course.secret if course.variants else None)
+    return dataclasses.replace(mine, exercise=shuffle_options(mine.exercise, student, course.secret))
+
+
+def schema() -> str:
+    """The JSON Schema of exercise spec files, as JSON text."""
+    return schema_json()
+
+
+@dataclass(frozen=True, slots=True)
+class NewSpec:
+    path: Path  # the skeleton written
+    problems: list[Problem]  # what validating it found: none for the built-in kinds
+
+
+def new_spec(*, exercise_id: str, kind: str = "formula", folder: Path = Path("."), force: bool = False,
+             config: Path | None = None) -> NewSpec:
+    """Write the skeleton of a new spec, FOLDER/ID.yaml, with every field its kind needs, and validate it.
+
+    Raises SkeletonError for an id or kind that cannot be, FileExistsError for an existing file
+    (without `force`), CourseConfigError or ExtensionError for a broken course config.
+    """
+    load_extensions(load_course(config))  # a course's own kinds can have skeletons too
+    path = write_skeleton(exercise_id, kind, folder, force=force)
+    try:
+        load_exercise(path)
+    except SpecError as error:
+        return NewSpec(path, list(error.problems))
+    return NewSpec(path, [])
+
+
+def preview(*, specs: list[Path], student: str | None = None, config: Path | None = None) -> list[SpecPreview]:
+    """Each spec (a folder: each spec in it) as the preview page shows it: the prompt as `student` (or
+    every student) sees it, the key, each mistake's value and feedback, the generic detectors that
+    apply, three sample variants. A spec that does not load comes back with its problems.
+
+    Raises CourseConfigError or ExtensionError for a broken course config.
+    """
+    from cvgrader.outputs.preview import preview_spec  # lazy for start-up: Jinja2 and MathML
+
+    course = load_course(config)
+    load_extensions(course)
+    secret = course.secret if course.variants else None
+    files = [file for spec in specs for file in (sorted(spec.glob("*.yaml")) if spec.is_dir() else [spec])]
+    return [preview_spec(file, student=student, secret=secret) for file in files]
+
+
+def preview_pages(previews: list[SpecPreview], output: Path | str) -> dict[str, str]:
+    """The pages to write: one page with every spec at `output` (a file, or "-"), or, when `output` is a
+    folder, one page per spec in it (ID.html). Returns destination -> HTML."""
+    from cvgrader.outputs.preview import render_preview  # lazy for start-up: Jinja2 and MathML
+
+    if str(output) != STDOUT and Path(output).is_dir():
+        return {str(Path(output) / f"{item.exercise.id if item.exercise else Path(item.file).stem}.html"):
+                render_preview([item]) for item in previews}
+    return {str(output): render_preview(previews)}
+# --- who is graded, and the CI platforms ------------------------------------------------------
+
+def graded_student(answers_file: AnswersFile, *, student: str | None = None, environ: Mapping[str, str] | None = None,
+                   course: Course | None = None) -> str | None:
+    """The id graded: `student` when the caller binds one, else the platform's (GitHub Actions, from
+    `environ`), else the file's `student:`. A file's `student:` never picks the numbers when an
+    identity is bound: one that disagrees raises AnswersFileError, since its numbers are another's."""
+    course = course or Course()
+    who = identity.bound(student) if student else identity.from_github(
+        environ or {}, repository_prefix=course.github.repository_prefix)
+    if who is None:
+        return answers_file.student
+    if answers_file.student is not None and answers_file.student != who.student:
+        raise AnswersFileError(display_path(answers_file.path), None, (
+            f"this answers file says student: {answers_file.student}, but you are graded as {who.student} "
+            f"(from {who.source}). Write student: {who.student}, or delete the student: line; if your sheet "
+            f"was made for {answers_file.student}, ask your teacher for the sheet of {who.student}."))
+    return who.student
+
+
+def _workspace_path(answers: Path, environ: Mapping[str, str]) -> str:
+    """The answers file as GitHub annotations name it: relative to the workspace, where it lies inside."""
+    workspace = environ.get("GITHUB_WORKSPACE")
+    if workspace:
+        try:
+            return answers.resolve().relative_to(Path(workspace).resolve()).as_posix()
+        except ValueError:
+            pass
+    return Path(display_path(answers)).as_posix()
+
+
+def platform_outputs(environ: Mapping[str, str], *, classroom: bool, stdout_free: bool) -> dict[str, str]:
+    """The outputs a CI platform asks for, from its environment: under GitHub Actions the step summary
+    and annotations (on standard output, when free); with `classroom`, the Classroom result in
+    $GITHUB_OUTPUT (or on standard output outside GitHub Actions). Raises OutputError when the
+    Classroom result has nowhere to go."""
+    outputs: dict[str, str] = {}
+    in_actions = environ.get("GITHUB_ACTIONS") == "true"
+    if in_actions and environ.get("GITHUB_STEP_SUMMARY"):
+        outputs["summary"] = environ["GITHUB_STEP_SUMMARY"]
+    if classroom:
+        if environ.get("GITHUB_OUTPUT"):
+            outputs["classroom"] = environ["GITHUB_OUTPUT"]
+        elif stdout_free:
+            outputs["classroom"] = STDOUT
+            stdout_free = False
+        else:
+            raise OutputError("--classroom writes to $GITHUB_OUTPUT, which is not set, and standard output is taken")
+    if in_actions and stdout_free:
+        outputs["annotations"] = STDOUT
+    return outputs
+
+
+def platform_failure(error: AnswersFileError, *, environ: Mapping[str, str], classroom: bool) -> list[str]:
+    """When an answers file cannot be graded: append a Classroom result saying why (with `classroom`),
+    and return the error annotation to print under GitHub Actions. Raises OSError when
+    $GITHUB_OUTPUT cannot be written."""
+    from cvgrader.outputs.writers import github  # lazy for start-up time: only a failed run in CI needs it
+
+    if classroom and environ.get("GITHUB_OUTPUT"):
+        with Path(environ["GITHUB_OUTPUT"]).open("a", encoding="utf-8") as stream:
+            stream.write(github.output_line("result", github.classroom_failure(str(error), Path(error.file).name)))
+    if environ.get("GITHUB_ACTIONS") != "true":
+        return []
+    return [github.command("error", error.message, {"file": Path(error.file).as_posix(), "line": error.line,
+                                                    "title": "cvgrade: the answers file cannot be graded"})]
+
+
+def below(graded: GradedSubmission, percent: float) -> bool:
+    """Whether the score is below `percent` of the points (an empty assignment is at 100 %)."""
+    return graded.max_score > 0 and graded.score * 100 < percent * graded.max_score
+
+
+# --- for students' editors, and for exercise repositories ------------------------------------
+
+def answers_schema(*, exercises: Path | None = None, config: Path | None = None) -> str:
+    """The JSON Schema of an answers file for one assignment (its ids, part names, value shapes), as JSON text.
+
+    Raises SpecError for a broken bank, CourseConfigError or ExtensionError for a broken course.
+    """
+    from cvgrader.outputs.answers_schema import answers_schema as build  # lazy for start-up time: only this command needs it
+
+    folder = exercises if exercises is not None else paths.assignment_dir()
+    bank = load_assignment(exercises=folder, course=load_course(config))
+    return json.dumps(build(bank, assignment=folder.name), indent=2, ensure_ascii=False, allow_nan=False) + "\n"
+
+
+def check(*, directory: Path | None = None, solutions: Path | None = None, samples: int = 20,
+          config: Path | None = None) -> CheckReport:
+    """Every check an exercise repository's CI runs (see cvgrader.api.checks) on the sets under `directory`
+    (default: ./exercises where there is one, else the bundled bank), with keys in `solutions`
+    (default: the solutions folder beside the exercises folder, e.g. exercises/../solutions).
+    Returns the findings; raises CourseConfigError or ExtensionError for a broken course."""
+    load_extensions(load_course(config))
+    top = directory if directory is not None else (
+        Path("exercises") if Path("exercises").is_dir() else paths.bundled("exercises"))
+    folders = exercise_sets(top)
+    if solutions is None:
+        exercises_root = top.parent if folders == [top] else top
+        solutions = exercises_root.parent / "solutions"
+    return check_sets(folders, solutions=solutions, samples=samples, secret="cvgrade-check")
+
+
+def check_annotations(report: CheckReport, environ: Mapping[str, str]) -> list[str]:
+    """The findings as GitHub annotations at their files and lines (none outside GitHub Actions)."""
+    from cvgrader.outputs.writers import github  # lazy for start-up time: only a check in CI needs it
+
+    if environ.get("GITHUB_ACTIONS") != "true":
+        return []
+    kinds = {"info": "notice", "minor": "warning"}
+    entries = [(kinds.get(finding.severity, "error"), f"{finding.file}:{finding.line or ''}", finding.message,
+                {"file": finding.file, "line": finding.line, "title": f"cvgrade check: {finding.check}"})
+               for finding in report.findings]
+    return github.capped(entries, lambda kind, names: github.command(
+        kind, f"{len(names)} more problems: {', '.join(names)}. The log lists each.", {"title": "cvgrade check"}))
+
+
+def codequality_json(report: CheckReport) -> str:
+    """The findings as GitLab Code Quality JSON text."""
+    return json.dumps(codequality(report.findings), indent=2, ensure_ascii=False, allow_nan=False) + "\n"
+
+
+def is_codequality_report(path: Path) -> bool:
+    """Whether `path` is Code Quality JSON as codequality_json writes it: a list of cvgrade-* issues. Raises nothing."""
+    try:
+        with path.open("rb") as stream:
+            head = stream.read(_MARK_WINDOW).decode("utf-8", "replace")
+    except OSError:
+        return False
+    return head.strip() == "[]" or (head.startswith('[\n  {\n    "description": ')
+                                    and '\n    "check_name": "cvgrade-' in head)
+
+
+# --- Gradescope -------------------------------------------------------------------------------
+
+def gradescope_build(*, output: Path, exercises: Path | None = None, config: Path | None = None,
+                     wheel: Path | None = None, dependencies: Path | None = None, force: bool = False) -> list[str]:
+    """Write the Gradescope autograder zip for one assignment folder; returns notes for the instructor.
+
+    The zip carries a cvgrader wheel (`wheel`, or one built from this checkout), the set, and the
+    course config with its secret and roster written in; `dependencies`, a folder of wheels, makes
+    setup.sh install without a package index. Raises SpecError for a broken set, CourseConfigError
+    or ExtensionError for a broken course, GradescopeError when no wheel can be had, OutputError for
+    an `output` that is a link or a file other than an autograder zip (unless `force`), OSError when
+    a file cannot be read or written.
+    """
+    check_overwrite(output, what="autograder zip", force=force, recognises=gradescope.is_autograder_zip)
+    course = load_course(config)
+    folder = exercises if exercises is not None else paths.assignment_dir()
+    load_assignment(exercises=folder, course=course)  # a set that does not load must not reach students
+    extra = sorted(dependencies.glob("*.whl")) if dependencies is not None else []
+    notes = []
+    with tempfile.TemporaryDirectory() as scratch:
+        built = wheel if wheel is not None else gradescope.build_wheel(Path(scratch))
+        gradescope.build_zip(output, exercises=folder, course=course, wheels=[built, *extra], offline=bool(extra))
+    if not extra:
+        notes.append("setup.sh installs cvgrader's dependencies from the package index; pass --dependencies DIR "
+                     "(pip download -d DIR cvgrader's wheel) to carry them in the zip")
+    if course.variants:
+        notes.append("the zip holds the variants secret: upload it to Gradescope and share it with no one else")
+    if course.gradescope.visibility == "hidden":
+        notes.append("gradescope.visibility is hidden: students see no test, and no total, until you change it")
+    return notes
+
+
+def gradescope_run(*, root: Path) -> dict[str, Any]:
+    """Grade a Gradescope submission: root/submission/answers.yaml into root/results/results.json.
+
+    The student and due date come from root/submission_metadata.json. Returns the results written;
+    never raises for a submission: a missing or unusable one gets a results file that says what to do.
+    Raises OSError only when results.json itself cannot be written.
+    """
+    results = root / "results" / "results.json"
+    visibility = "visible"
+    try:
+        package = gradescope.load_package(root)
+        course = load_course(package.config)
+        visibility = course.gradescope.visibility
+        metadata = identity.read_gradescope_metadata(root / "submission_metadata.json",
+                                                     field=course.gradescope.student)
+        answers = gradescope.find_answers(root / "submission")
+        if answers is None:
+            written = gradescope.failure_results(
+                f"Your submission has no {gradescope.ANSWERS_NAME} (or has several): upload your answers file, "
+                f"named {gradescope.ANSWERS_NAME}, and submit again.", visibility=visibility)
+            gradescope.write_results(results, written)
+            return written
+        notes = []
+        if metadata.late:
+            notes.append(f"You submitted after the due date ({metadata.due_date:%Y-%m-%d %H:%M %Z}); cvgrader "
+                         "applies no late penalty itself: your course's policy does.")
+        if len(metadata.group) > 1:
+            notes.append(f"A group submission: graded with the numbers of {metadata.group[0]}.")
+        # The platform's own results file: whatever an earlier step left there is replaced.
+        submit(answers=answers, exercises=package.exercises, config=package.config, outputs={"gradescope": results},
+               student=metadata.student.student, extra={"gradescope": {"visibility": visibility, "notes": notes}},
+               force=True)
+        return json.loads(results.read_text(encoding="utf-8"))
+    except AnswersFileError as error:
+        message = f"Your answers file could not be graded: {str(error).rstrip('.')}. Fix it and submit again."
+    except (identity.IdentityError, gradescope.GradescopeError, SpecError, CourseConfigError, ExtensionError,
+            OutputError, OSError) as error:
+        print(f"cvgrader: the autograder is misconfigured: {error}", file=sys.stderr)
+        message = ("The autograder could not grade your submission because of its own setup, not because of "
+                   "your answers. Your teacher has been told; you do not need to submit again.")
+    except Exception:  # noqa: BLE001 - a student must get a results file, never a traceback
+        traceback.print_exc()  # Gradescope shows standard error to instructors only
+        message = ("The autograder failed while grading, through a fault of its own, not of your answers. "
+                   "Your teacher has been told; you do not need to submit again.")
+    written = gradescope.failure_results(message, visibility=visibility)
+    gradescope.write_results(results, written)
+    return written
+
+
+# --- a whole class (cvgrader.batch) ---------------------------------------------------------------
+
+def grade(*, submissions: list[Path], out: Path, db: Path | None = None, workers: int = 1, policy: str = "best",
+          exercises: Path | None = None, config: Path | None = None, templates: Path | None = None,
+          shard: tuple[int, int] | None = None, dask: str | None = None,
+          progress: Callable[[int, int], None] | None = None, roster: Path | None = None,
+          lms: LmsSettings | None = None, ids: str = "name") -> BatchSummary:
+    """Grade a class's submissions into a gradebook (default OUT/gradebook.sqlite), each student's
+    report.html and results.json under OUT/<id>/, and the class files (grades.csv, the LMS exports
+    and the class report).
+
+    `workers` processes grade (the parent alone writes); `dask` names a Dask scheduler to send
+    chunks to instead; `shard` (i, N) grades the i-th of N shares; `roster` (a roster CSV) and
+    `lms` (over the course config's [lms]) go to the exports. `ids` says who each submission is:
+    "name", its folder's or file's name (a `student:` that disagrees is graded as the name, with
+    the name's numbers, and reported), or "file", its `student:`. The exercises, config, roster and
+    settings not given are those the gradebook remembers of its last run (else the bundled
+    Assignment 1); the summary's notes say so. Returns the run's BatchSummary. Raises
+    DiscoveryError for a missing input, SpecError, CourseConfigError or ExtensionError for an
+    unusable bank or course, RosterError, GradebookBusy when another run holds the gradebook,
+    OutputError (ClassOutputError: settings an export cannot use), ValueError.
+    """
+    from cvgrader.batch import grade_class  # lazy for start-up time: sqlite3 and multiprocessing
+
+    return grade_class(submissions=submissions, out=out, db=db, workers=workers, policy=policy, exercises=exercises,
+                       config=config, templates=templates, shard=shard, dask=dask, progress=progress, roster=roster,
+                       lms=lms, default_exercises=paths.assignment_dir(), ids=ids)
+
+
+def regrade(*, db: Path, exercises: Path | None = None, config: Path | None = None, write: bool = False,
+            out: Path | None = None, roster: Path | None = None, lms: LmsSettings | None = None) -> RegradeResult:
+    """Grade every stored answer again (with the exercises the gradebook remembers, unless others are
+    given); returns a RegradeResult (whose score changes, by how much, and notes on the exercises
+    used). Only with `write` are the results stored and the reports and class files rewritten.
+    Raises GradebookBusy, GradebookError, FileNotFoundError, SpecError, CourseConfigError,
+    RosterError, OutputError, ValueError."""
+    from cvgrader.batch.regrade import regrade as run  # lazy for start-up time: sqlite3 and multiprocessing
+
+    return run(db=db, exercises=exercises, config=config, write=write, out=out, roster=roster, lms=lms)
+
+
+def review_export(*, db: Path, out: Path, force: bool = False) -> tuple[Path, Path, int]:
+    """Write the review CSV (and a readable .html beside it) of the items that need a person.
+    Returns both paths and the number of rows. Raises GradebookError, FileNotFoundError, and
+    OutputError for a file at either place that is not an earlier review (unless `force`)."""
+    from cvgrader.batch.review import COLUMNS, REVIEW_PAGE_MARK, export  # lazy for start-up time: sqlite3
+
+    header, mark = ",".join(COLUMNS).encode(), REVIEW_PAGE_MARK.encode()
+    check_overwrite(out, what="review CSV", force=force,
+                    recognises=lambda path: (head := _head(path)).startswith(header) or not head)
+    check_overwrite(out.with_suffix(".html"), what="review page", force=force,
+                    recognises=lambda path: mark in (head := _head(path)) or not head)
+    return export(db=db, out=out)
+
+
+def review_import(*, review: Path, db: Path, out: Path | None = None, exercises: Path | None = None,
+                  config: Path | None = None, roster: Path | None = None,
+                  lms: LmsSettings | None = None) -> ImportResult:
+    """Bring a filled-in review CSV back: returns an ImportResult; totals, reports and class files
+    follow (with the exercises, roster and exports' settings the gradebook remembers, unless others
+    are given). Raises ReviewError (every problem, nothing changed), GradebookBusy, GradebookError,
+    RosterError, OutputError, ValueError."""
+    from cvgrader.batch.review import import_reviews  # lazy for start-up time: sqlite3
+
+    return import_reviews(review=review, db=db, out=out, exercises=exercises, config=config, roster=roster, lms=lms)
+
+
+def merge(*, shards: list[Path], out: Path, exercises: Path | None = None, config: Path | None = None,
+          roster: Path | None = None, lms: LmsSettings | None = None) -> BatchSummary:
+    """Combine shards' gradebooks and reports into OUT, check copies across them and write the class
+    files (with `roster` and `lms`, else those remembered); returns a BatchSummary. Raises
+    GradebookError, GradebookBusy, OutputError, RosterError, ValueError."""
+    from cvgrader.batch.merge import merge as run  # lazy for start-up time: sqlite3 and multiprocessing
+
+    return run(shards=shards, out=out, exercises=exercises, config=config, roster=roster, lms=lms)

@@ -1,0 +1,657 @@
+"""The `cvgrade` command: argument handling and printing only; the work is done in cvgrader.api."""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+from pathlib import Path
+
+import click
+
+from cvgrader import api
+from cvgrader.core import formatting
+from cvgrader.core.results import Status
+from cvgrader.outputs.writers import WRITERS, OutputOptions
+from cvgrader.outputs.writers.base import atomic_text
+
+_DIR = click.Path(exists=True, file_okay=False, path_type=Path)
+_CONFIG = click.option("--config", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+                       help="The course config (default: cvgrade.toml or cvgrade.yaml here, if any).")
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(package_name="cvgrader")
+def main() -> None:
+    """Grade computer-vision exercises exactly, and say what went wrong."""
+
+
+@main.command()
+@click.argument("directory", required=False, type=_DIR)
+@_CONFIG
+def validate(directory: Path | None, config: Path | None) -> None:
+    """Check every exercise spec in DIRECTORY (default: the bundled bank); exit 1 if any is invalid."""
+    try:
+        result = api.validate(exercises=directory, config=config)
+    except (api.CourseConfigError, api.ExtensionError) as error:
+        _fail(error, 1)
+    for problem in result.problems:
+        click.echo(str(problem), err=True)
+    files = len(result.exercises) + len({problem.file for problem in result.problems})
+    if result.ok:
+        click.echo(f"{len(result.exercises)} exercise specs are valid.")
+    else:
+        bad = len({problem.file for problem in result.problems})
+        click.echo(f"{bad} of {files} spec files have problems ({len(result.problems)} in all).", err=True)
+        sys.exit(1)
+
+
+
+
+def _fail(error: Exception, code: int) -> None:
+    problems = getattr(error, "problems", None)
+    for line in ([str(problem) for problem in problems] if problems else [f"error: {error}"]):
+        click.echo(line, err=True)
+    sys.exit(code)
+
+
+@main.command()
+@click.option("--exercises", "directory", type=_DIR, help="An assignment folder of specs (default: Assignment 1).")
+@click.option("--student", help="Show this student's own parameters and answers (variants).")
+@_CONFIG
+@click.option("--json", "as_json", is_flag=True, help="Print the key as JSON.")
+def key(directory: Path | None, student: str | None, config: Path | None, as_json: bool) -> None:
+    """Print each exercise's exact expected answer, with LaTeX and decimal forms."""
+    try:
+        entries = api.key(exercises=directory, student=student, config=config)
+    except (api.SpecError, api.CourseConfigError, api.ExtensionError) as error:
+        _fail(error, 1)
+    if as_json:
+        click.echo(json.dumps([entry.as_dict() for entry in entries], indent=2, ensure_ascii=False, allow_nan=False))
+        return
+    for entry in entries:
+        click.echo(f"{entry.exercise.id:>4}  {entry.exercise.title}")
+        if entry.drawn:
+            click.echo("      params: " + ", ".join(f"{name} = {value}" for name, value in entry.drawn.items()))
+        for name, forms in formatting.describe_solution(entry.exercise, entry.expected).items():
+            label = f"{name}: " if name is not None else ""
+            line = f"      {label}{forms['text']}"
+            if forms["decimal"] is not None and forms["decimal"] != forms["text"]:
+                line += f"  ≈ {forms['decimal']}"
+            if forms.get("options"):
+                line += "  (" + "; ".join(forms["options"].values()) + ")"
+            click.echo(line)
+            if forms["latex"] != forms["text"] and "options" not in forms:
+                click.echo(f"      {' ' * len(label)}LaTeX: {forms['latex']}")
+
+
+EXIT_GRADED, EXIT_BELOW_GATE, EXIT_UNUSABLE, EXIT_GRADER_FAULT = 0, 1, 2, 3
+
+
+class _Destination(click.ParamType):
+    """A file path, "-" for standard output, or "none" for no output."""
+
+    name = "PATH|-|none"
+
+    def convert(self, value, param, ctx):  # noqa: ANN001, ANN201 - click's signature
+        if isinstance(value, Path) or value is None:
+            return value
+        if value.lower() == "none":
+            return None
+        return value if value == "-" else Path(value)
+
+
+@main.command()
+@click.argument("answers", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--exercises", "directory", type=_DIR, help="An assignment folder of specs (default: Assignment 1).")
+@click.option("--report", type=_Destination(), default="report.html", show_default=True,
+              help="Where to write the HTML feedback report: a file, - for standard output, or none.")
+@click.option("--json", "json_path", type=_Destination(), help="Also write the results as JSON to this file, or - "
+              "for standard output.")
+@click.option("--junit", "junit_path", type=_Destination(), help="Also write JUnit XML (GitLab, GitHub reporters).")
+@click.option("--gradescope", "gradescope_path", type=_Destination(), help="Also write Gradescope's results.json.")
+@click.option("--classroom", is_flag=True, help="Write the GitHub Classroom grader result (`result`) to "
+              "$GITHUB_OUTPUT, or to standard output where that is not set.")
+@click.option("--fail-under", type=click.FloatRange(0, 100), metavar="PCT",
+              help="Exit 1 when the score is below PCT percent of the points (a CI gate).")
+@click.option("--student", help="Grade as this student id; a different student: in the file is an error.")
+@click.option("--templates", type=_DIR, help="A folder of report templates that override the bundled ones.")
+@click.option("--force", is_flag=True, help="Let each output overwrite (or add to) a file that is not that output as "
+              "cvgrader wrote it before.")
+@click.option("--instructor", is_flag=True, help="Name in the JSON the classmates whose numbers a wrong answer is "
+              "right for (copy checks). For your own runs only: never for a file a student sees.")
+@_CONFIG
+def submit(answers: Path, directory: Path | None, report: Path | str | None, json_path: Path | str | None,
+           junit_path: Path | str | None, gradescope_path: Path | str | None, classroom: bool,
+           fail_under: float | None, student: str | None, templates: Path | None, force: bool, instructor: bool,
+           config: Path | None) -> None:
+    """Grade ANSWERS (an answers.yaml) and write a feedback report.
+
+    \b
+    Who is graded: --student, else under GitHub Actions the student of the repository
+    (<assignment>-<login>, see the README) or the account that started the run, else the
+    answers file's student:. A student: that disagrees with the first two is an error.
+    Under GitHub Actions a summary goes to $GITHUB_STEP_SUMMARY and annotations to the log.
+
+    \b
+    Exit status:
+      0  graded (at or above --fail-under, when given)
+      1  graded, but the score is below --fail-under
+      2  the answers file (or the bank, or the course config) is unusable
+      3  cvgrader failed to grade some answer (its fault: see the table and the JSON)
+    """
+    outputs = {name: destination for name, destination in (("html", report), ("json", json_path),
+                                                           ("junit", junit_path), ("gradescope", gradescope_path))
+               if destination is not None}
+    # The table goes to standard output unless another output does; then to standard error.
+    table_stream = sys.stderr if any(str(d) == "-" for d in outputs.values()) else sys.stdout
+    try:
+        outputs |= api.platform_outputs(os.environ, classroom=classroom,
+                                        stdout_free=not any(str(d) == "-" for d in outputs.values()))
+        graded = api.submit(answers=answers, exercises=directory, outputs=outputs, templates=templates, config=config,
+                            student=student, environ=os.environ, force=force, instructor=instructor)
+    except api.AnswersFileError as error:
+        for line in api.platform_failure(error, environ=os.environ, classroom=classroom):
+            click.echo(line)
+        _fail(error, EXIT_UNUSABLE)
+    except (api.SpecError, api.CourseConfigError, api.ExtensionError, api.OutputError) as error:
+        _fail(error, EXIT_UNUSABLE)
+    except OSError as error:
+        _fail(error, EXIT_UNUSABLE)
+    if outputs.get("classroom") == "-":
+        table_stream = sys.stderr
+    WRITERS["table"].write(graded, table_stream, OutputOptions())
+    if isinstance(report, Path):
+        click.echo(f"Report: {report}", err=table_stream is sys.stderr)
+    if any(item.status is Status.ERROR for item in graded.items):
+        click.echo("error: cvgrader failed to grade some answers (status error); tell your teacher", err=True)
+        sys.exit(EXIT_GRADER_FAULT)
+    if fail_under is not None and api.below(graded, fail_under):
+        click.echo(f"Below the pass mark: {formatting.points(graded.score)} of {formatting.points(graded.max_score)} "
+                   f"points is under {fail_under:g} %.", err=True)
+        sys.exit(EXIT_BELOW_GATE)
+
+
+@main.command()
+@click.option("--student", required=True, help="The student whose assignment to render.")
+@click.option("--format", "fmt", type=click.Choice(["md", "html"]), default="md", show_default=True)
+@click.option("--exercises", "directory", type=_DIR, help="An assignment folder of specs (default: Assignment 1).")
+@click.option("--output", type=click.Path(dir_okay=False, allow_dash=True, path_type=Path),
+              help="Where to write the sheet (default: sheet-STUDENT.md or .html; - for standard output).")
+@click.option("--answers", "answers_path", type=click.Path(dir_okay=False, path_type=Path), default=Path("answers.yaml"),
+              show_default=True, help="Where to write the answers template.")
+@click.option("--force", is_flag=True, help="Overwrite an existing answers template, and a sheet file cvgrader did "
+              "not write.")
+@_CONFIG
+def sheet(student: str, fmt: str, directory: Path | None, output: Path | None, answers_path: Path, force: bool,
+          config: Path | None) -> None:
+    """Render a student's personal assignment and write their answers.yaml template."""
+    from cvgrader.outputs.sheets import sheet_file_name  # lazy for start-up: it brings Markdown and MathML
+    from cvgrader.outputs.writers.base import atomic_text  # lazy for start-up time, as above
+
+    # The default name is built from the id, which may hold / or ..: it must stay in this folder.
+    output = output or Path(sheet_file_name(student, fmt))
+    if answers_path.is_symlink():
+        _fail(api.OutputError(f"{answers_path} is a symbolic link; cvgrader does not write through links"), 1)
+    if answers_path.exists() and not force:
+        # A filled-in answers file is a student's work: never overwrite it silently.
+        click.echo(f"error: {answers_path} exists; pass --force to overwrite it, or --answers PATH", err=True)
+        sys.exit(1)
+    if str(output) != "-":
+        if output.absolute() == answers_path.absolute():
+            _fail(api.OutputError(f"--output and --answers are both {output}; give them different files"), 1)
+        try:
+            api.check_overwrite(output, what="sheet", force=force)
+        except api.OutputError as error:
+            _fail(error, 1)
+    try:
+        made = api.sheet(student=student, exercises=directory, config=config, format=fmt)
+    except (api.SpecError, api.CourseConfigError, api.ExtensionError) as error:
+        _fail(error, 1)
+    try:
+        if str(output) == "-":
+            click.echo(made.text, nl=False)
+        else:
+            with atomic_text(output) as stream:
+                stream.write(made.text)
+            click.echo(f"Sheet: {output}", err=True)
+        with atomic_text(answers_path) as stream:
+            stream.write(made.answers_template)
+    except (api.OutputError, OSError) as error:
+        _fail(error, 1)
+    click.echo(f"Answers template: {answers_path}", err=True)
+
+
+@main.command("check-variants")
+@click.argument("directory", required=False, type=_DIR)
+@click.option("--samples", type=click.IntRange(1, 100_000), default=100, show_default=True,
+              help="Variants to draw per spec.")
+@_CONFIG
+def check_variants(directory: Path | None, samples: int, config: Path | None) -> None:
+    """Draw variants of every spec and prove each solvable, within its constraints, and each mistake distinguishable."""
+    try:
+        checks = api.check_variants(exercises=directory, samples=samples, config=config)
+    except (api.SpecError, api.CourseConfigError, api.ExtensionError) as error:
+        _fail(error, 1)
+    bad = [check for check in checks if check.problems]
+    for check in bad:
+        for problem in check.problems:
+            click.echo(f"{check.exercise_id}: {problem}", err=True)
+    varying = sum(check.samples > 1 for check in checks)
+    click.echo(f"{len(checks)} specs checked, {varying} with variants ({samples} drawn each): "
+               f"{'all sound' if not bad else f'{len(bad)} with problems'}.")
+    if bad:
+        sys.exit(1)
+
+
+@main.command()
+@click.option("--answers", "for_answers", is_flag=True,
+              help="Print the JSON Schema of an assignment's answers file instead (its ids, parts and value shapes).")
+@click.option("--exercises", "directory", type=_DIR, help="With --answers: the assignment folder (default: Assignment 1).")
+@_CONFIG
+def schema(for_answers: bool, directory: Path | None, config: Path | None) -> None:
+    """Print the JSON Schema of exercise spec files (or, with --answers, of an answers file), for editors."""
+    if not for_answers:
+        click.echo(api.schema(), nl=False)
+        return
+    try:
+        click.echo(api.answers_schema(exercises=directory, config=config), nl=False)
+    except (api.SpecError, api.CourseConfigError, api.ExtensionError) as error:
+        _fail(error, 1)
+
+
+@main.command()
+@click.argument("directory", required=False, type=_DIR)
+@click.option("--solutions", type=_DIR, help="The folder of keys, <set>.yaml (default: solutions/ beside the "
+              "exercises folder).")
+@click.option("--samples", type=click.IntRange(1, 10_000), default=20, show_default=True,
+              help="Variants to draw per spec when comparing mistakes with the right answer.")
+@click.option("--codequality", "codequality_path", type=click.Path(dir_okay=False, path_type=Path),
+              help="Also write the problems as GitLab Code Quality JSON to this file.")
+@click.option("--force", is_flag=True, help="Let --codequality overwrite a file that is not a Code Quality report "
+              "cvgrader wrote.")
+@_CONFIG
+def check(directory: Path | None, solutions: Path | None, samples: int, codequality_path: Path | None, force: bool,
+          config: Path | None) -> None:
+    """Check an exercise repository: specs, solutions, mistakes, rendering, choice bias; exit 1 on any problem.
+
+    DIRECTORY is the exercises folder (default: ./exercises if there is one, else the bundled bank).
+    Each problem is printed as file:line: message, and as an annotation under GitHub Actions.
+    """
+    try:
+        if codequality_path is not None:  # before the checks, which take a while
+            api.check_overwrite(codequality_path, what="Code Quality report", force=force,
+                                recognises=api.is_codequality_report)
+        report = api.check(directory=directory, solutions=solutions, samples=samples, config=config)
+    except (api.CourseConfigError, api.ExtensionError, api.OutputError) as error:
+        _fail(error, 1)
+    for line in api.check_annotations(report, os.environ):
+        click.echo(line)
+    for finding in report.findings:
+        click.echo(str(finding), err=True)
+    for sentence in report.checked:
+        click.echo(f"checked: {sentence}")
+    if codequality_path is not None:
+        try:
+            with atomic_text(codequality_path) as stream:
+                stream.write(api.codequality_json(report))
+        except (api.OutputError, OSError) as error:
+            _fail(error, 1)
+    if report.findings:
+        click.echo(f"{len(report.findings)} problems found.", err=True)
+        sys.exit(1)
+    click.echo("No problems found.")
+
+
+@main.group()
+def gradescope() -> None:
+    """Package an assignment as a Gradescope autograder, and run it there."""
+
+
+@gradescope.command("build")
+@click.option("--exercises", "directory", type=_DIR, help="The assignment folder (default: Assignment 1).")
+@_CONFIG
+@click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path), default=Path("autograder.zip"),
+              show_default=True, help="The zip to upload to Gradescope.")
+@click.option("--wheel", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              help="A cvgrader wheel to carry (default: one built from this checkout).")
+@click.option("--dependencies", type=_DIR, help="A folder of dependency wheels to carry, so setup.sh needs no index.")
+@click.option("--force", is_flag=True, help="Overwrite a file that is not an autograder zip cvgrader built.")
+def gradescope_build(directory: Path | None, config: Path | None, output: Path, wheel: Path | None,
+                     dependencies: Path | None, force: bool) -> None:
+    """Write autograder.zip: setup.sh and run_autograder, a cvgrader wheel, the set and the course config."""
+    try:
+        notes = api.gradescope_build(output=output, exercises=directory, config=config, wheel=wheel,
+                                     dependencies=dependencies, force=force)
+    except (api.SpecError, api.CourseConfigError, api.ExtensionError, api.GradescopeError, api.OutputError,
+            OSError) as error:
+        _fail(error, 1)
+    for note in notes:
+        click.echo(f"note: {note}", err=True)
+    click.echo(f"Autograder: {output}")
+
+
+@gradescope.command("run")
+@click.option("--root", type=click.Path(file_okay=False, path_type=Path),
+              default=lambda: Path(os.environ.get("CVGRADER_AUTOGRADER_ROOT", "/autograder")),
+              help="The autograder tree (default: $CVGRADER_AUTOGRADER_ROOT or /autograder).")
+def gradescope_run(root: Path) -> None:
+    """Grade root/submission/answers.yaml into root/results/results.json (what run_autograder calls)."""
+    results = api.gradescope_run(root=root)
+    click.echo(f"score: {results.get('score')}; results: {root / 'results' / 'results.json'}")
+
+
+@main.command()
+@click.argument("exercise_id", metavar="ID")
+@click.option("--kind", default="formula", show_default=True,
+              help="The exercise kind (cvgrade schema lists them); formula writes the answer as formulas.")
+@click.option("--set", "folder", type=click.Path(file_okay=False, path_type=Path), default=Path("."),
+              show_default=True, help="The exercise set's folder to write ID.yaml into (made if missing).")
+@click.option("--force", is_flag=True, help="Overwrite an existing ID.yaml.")
+@_CONFIG
+def new(exercise_id: str, kind: str, folder: Path, force: bool, config: Path | None) -> None:
+    """Write the skeleton of a new exercise spec, every field its kind needs, commented."""
+    try:
+        made = api.new_spec(exercise_id=exercise_id, kind=kind, folder=folder, force=force, config=config)
+    except (api.SkeletonError, FileExistsError, api.CourseConfigError, api.ExtensionError) as error:
+        _fail(error, 1)
+    for problem in made.problems:
+        click.echo(str(problem), err=True)
+    click.echo(f"Wrote {made.path}; see it as a student will with: cvgrade preview {made.path}")
+    if made.problems:
+        sys.exit(1)
+
+
+@main.command()
+@click.argument("specs", nargs=-1, required=True, type=click.Path(exists=True, path_type=Path))
+@click.option("--student", help="Show the prompt and key as this student gets them (their own numbers, with "
+              "a course config that turns variants on).")
+@click.option("--output", type=click.Path(allow_dash=True, path_type=Path), default=Path("preview.html"),
+              show_default=True, help="The page to write (- for standard output), or an existing folder for "
+              "one page per spec.")
+@click.option("--force", is_flag=True, help="Overwrite a file that is not a preview cvgrader wrote.")
+@_CONFIG
+def preview(specs: tuple[Path, ...], student: str | None, output: Path, force: bool, config: Path | None) -> None:
+    """Write a page showing each SPEC (a file or a folder of them) as its author needs to see it: the prompt
+    a student sees, the key, every mistake's value and feedback, the generic detectors, three sample
+    variants. Exit 1 when a spec does not load (the page shows why)."""
+    try:
+        previews = api.preview(specs=list(specs), student=student, config=config)
+    except (api.CourseConfigError, api.ExtensionError) as error:
+        _fail(error, 1)
+    pages = api.preview_pages(previews, output)
+    try:
+        for destination in pages:
+            if destination != "-":
+                api.check_overwrite(Path(destination), what="preview", force=force)
+    except api.OutputError as error:
+        _fail(error, 1)
+    for destination, page in pages.items():
+        if destination == "-":
+            click.echo(page, nl=False)
+        else:
+            with atomic_text(Path(destination)) as stream:
+                stream.write(page)
+            click.echo(f"Preview: {destination}", err=True)
+    broken = [item for item in previews if not item.ok]
+    for item in broken:
+        for problem in item.problems:
+            click.echo(str(problem), err=True)
+    if broken:
+        sys.exit(1)
+
+
+# --- a whole class ----------------------------------------------------------------------------------
+
+EXIT_BUSY = 4  # another run holds the gradebook
+
+
+class _Shard(click.ParamType):
+    """i/N: the i-th (1..N) of N shares."""
+
+    name = "i/N"
+
+    def convert(self, value, param, ctx):  # noqa: ANN001, ANN201 - click's signature
+        if isinstance(value, tuple):
+            return value
+        try:
+            index, count = (int(part) for part in str(value).split("/"))
+        except ValueError:
+            self.fail(f"{value!r} is not i/N, e.g. 2/4", param, ctx)
+        if not 1 <= index <= count:
+            self.fail(f"{value!r}: i must be from 1 to N, e.g. 2/4", param, ctx)
+        return index, count
+
+
+def _export_options(command):  # noqa: ANN001, ANN201 - a click command
+    """The options of the commands that write a class's LMS exports: the roster and each LMS's settings.
+    Each is remembered by the gradebook for the commands after it; an empty value ("") drops one."""
+    options = [
+        click.option("--roster", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+                     help="The class roster CSV (student, name, canvas_id, sis_user_id, sis_login_id, section, "
+                          "username, idnumber, email, excused): whom the LMS exports list and how they name them."),
+        click.option("--title", help="The assignment's name in the exports' columns (default: from the exercises "
+                                     "folder, e.g. Assignment 1)."),
+        click.option("--canvas-assignment-id", metavar="N",
+                     help="The number in the assignment's Canvas address (…/assignments/N)."),
+        click.option("--moodle-identifier", type=click.Choice(["username", "idnumber", "email", ""]),
+                     metavar="[username|idnumber|email]",
+                     help="The roster column Moodle matches students by (default: username)."),
+        click.option("--moodle-item", metavar="NAME", help="The grade item's name as Moodle's gradebook shows it "
+                                                           "(default: Assignment: <title>)."),
+        click.option("--blackboard-column", metavar="NAME", help="The Grade Center column's name (default: the title)."),
+        click.option("--blackboard-column-id", metavar="N", help="Its Column ID, the number after '|' in a Grade "
+                                                                 "Center download's header."),
+        click.option("--excused", metavar="ID", multiple=True,
+                     help="A student excused from this assignment (EX in Canvas); repeat for more."),
+    ]
+    for option in reversed(options):
+        command = option(command)
+    return command
+
+
+def _lms(title: str | None, canvas_assignment_id: str | None, moodle_identifier: str | None,
+         moodle_item: str | None, blackboard_column: str | None, blackboard_column_id: str | None,
+         excused: tuple[str, ...]) -> api.LmsSettings:
+    named = tuple(student for student in excused if student.strip())
+    return api.LmsSettings(title=title, canvas_assignment_id=canvas_assignment_id,
+                           moodle_identifier=moodle_identifier, moodle_item=moodle_item,
+                           blackboard_column=blackboard_column, blackboard_column_id=blackboard_column_id,
+                           excused=(named if excused else None))
+
+
+def _batch_errors() -> tuple[type[Exception], ...]:
+    from cvgrader.batch import DiscoveryError, GradebookError  # lazy for start-up time: sqlite3
+
+    return (DiscoveryError, GradebookError, api.SpecError, api.CourseConfigError, api.ExtensionError, api.OutputError,
+            FileNotFoundError, ValueError)
+
+
+def _run_batch(work):  # noqa: ANN001, ANN202 - a thunk of an api call
+    """Call `work`, turning the errors a batch command can meet into a message and an exit status."""
+    from cvgrader.batch import GradebookBusy  # lazy for start-up time: sqlite3
+
+    try:
+        return work()
+    except GradebookBusy as error:
+        _fail(error, EXIT_BUSY)
+    except _batch_errors() as error:
+        _fail(error, EXIT_UNUSABLE)
+    except OSError as error:
+        _fail(error, EXIT_UNUSABLE)
+
+
+def _counted(names: tuple[str, ...], noun: str) -> str:
+    return f"{len(names)} {noun}{'' if len(names) == 1 else 's'}"
+
+
+def _named(names: tuple[str, ...], shown: int = 20) -> str:
+    return ", ".join(names[:shown]) + (f" and {len(names) - shown} more" if len(names) > shown else "")
+
+
+def _print_summary(summary) -> None:  # noqa: ANN001 - a batch.BatchSummary
+    out = click.echo
+    mean = "–" if summary.mean is None else f"{formatting.points(round(summary.mean, 2))} / " \
+                                           f"{formatting.points(summary.max_score)}"
+    out(f"Graded {summary.graded} students ({summary.graded_now} submissions new in this run, "
+        f"{summary.found} found); {len(summary.failed)} could not be graded. Mean score: {mean}.")
+    if summary.hardest:
+        out("Hardest items: " + ", ".join(f"{exercise} ({round(100 * share)}%)" for exercise, share in summary.hardest))
+    for student, source, reason in summary.failed:
+        out(f"  not graded: {student} ({source}): {reason}", err=True)
+    for warning in summary.id_warnings:
+        out(f"  warning: {warning}", err=True)
+    for note in summary.notes:
+        out(f"  note: {note}", err=True)
+    if summary.off_roster:
+        out(f"  note: {_counted(summary.off_roster, 'submission')} of students not on the roster, so in no LMS "
+            f"export: {_named(summary.off_roster)}; add them to the roster, or correct the student: line of their "
+            "answers file", err=True)
+    if summary.absent:
+        out(f"  note: {_counted(summary.absent, 'student')} on the roster handed nothing in (a blank grade in the LMS "
+            f"exports, EX in Canvas's for the excused): {_named(summary.absent)}", err=True)
+    if summary.item_errors:
+        out(f"error: cvgrader failed to grade {summary.item_errors} answers (status error); see the review export",
+            err=True)
+    out(f"Reports: {summary.out}/<student>/report.html; gradebook: {summary.db}; class files: "
+        + ", ".join(path.name for path in summary.outputs))
+
+
+@main.command()
+@click.argument("submissions", nargs=-1, required=True, type=click.Path(exists=True, path_type=Path))
+@click.option("--out", required=True, type=click.Path(file_okay=False, path_type=Path),
+              help="The folder for every report, the class files and (by default) the gradebook.")
+@click.option("--db", type=click.Path(dir_okay=False, path_type=Path), help="The gradebook (default OUT/gradebook.sqlite).")
+@click.option("--workers", type=click.IntRange(1, 256), default=1, show_default=True, help="Processes that grade.")
+@click.option("--policy", type=click.Choice(["best", "last", "first"]), default="best", show_default=True,
+              help="Which of a student's attempts counts.")
+@click.option("--exercises", "directory", type=_DIR, help="An assignment folder of specs (default: the one this "
+              "gradebook remembers, else Assignment 1).")
+@click.option("--templates", type=_DIR, help="A folder of report templates that override the bundled ones.")
+@_CONFIG
+@click.option("--shard", type=_Shard(), help="Grade only the i-th of N shares (1/4 ... 4/4), for a CI matrix.")
+@click.option("--dask", "dask_address", metavar="ADDRESS", help="Send the grading to this Dask scheduler.")
+@click.option("--quiet", is_flag=True, help="No progress bar (a CI log).")
+@click.option("--ids", type=click.Choice(["name", "file"]), default="name", show_default=True,
+              help="Who a submission is: its folder's or file's name (a student: line that disagrees is reported, "
+                   "not believed), or the file's student: line, where the names say nothing.")
+@_export_options
+def grade(submissions: tuple[Path, ...], out: Path, db: Path | None, workers: int, policy: str,
+          directory: Path | None, templates: Path | None, config: Path | None, shard: tuple[int, int] | None,
+          dask_address: str | None, quiet: bool, ids: str, roster: Path | None,
+          **lms: str | tuple[str, ...] | None) -> None:
+    """Grade a class: SUBMISSIONS is a folder of answers files, a folder of per-student folders each
+    holding answers.yaml, or answers files. Unchanged submissions already in the gradebook are not
+    graded again. --exercises, --config, --roster and the LMS options not given are those the
+    gradebook remembers of its last run.
+
+    Exit status: 0 once the class is graded (submissions that could not be read are listed), 2 for
+    unusable input, 3 when cvgrader failed on some answer, 4 when another run holds the gradebook.
+    """
+    from rich.console import Console  # lazy for start-up time: only a terminal's progress bar
+    from rich.progress import MofNCompleteColumn, Progress
+
+    # Refreshed by hand, not by a thread of its own: worker processes are forked while it runs.
+    bar = None if quiet or not sys.stderr.isatty() else Progress(
+        *Progress.get_default_columns(), MofNCompleteColumn(), console=Console(stderr=True), transient=True,
+        auto_refresh=False)
+    task = bar.add_task("Grading", total=None) if bar is not None else None
+
+    def progress(done: int, total: int) -> None:
+        if bar is not None:
+            bar.update(task, completed=done, total=total)
+            bar.refresh()
+
+    if bar is not None:
+        bar.start()
+    try:
+        summary = _run_batch(lambda: api.grade(
+            submissions=list(submissions), out=out, db=db, workers=workers, policy=policy, exercises=directory,
+            config=config, templates=templates, shard=shard, dask=dask_address, progress=progress, roster=roster,
+            lms=_lms(**lms), ids=ids))
+    finally:
+        if bar is not None:
+            bar.stop()
+    _print_summary(summary)
+    if summary.item_errors or summary.errors:
+        sys.exit(EXIT_GRADER_FAULT)
+
+
+@main.command()
+@click.option("--db", required=True, type=click.Path(exists=True, dir_okay=False, path_type=Path), help="The gradebook.")
+@click.option("--exercises", "directory", type=_DIR, help="The fixed exercises (default: those that graded it).")
+@_CONFIG
+@click.option("--out", type=click.Path(file_okay=False, path_type=Path), help="Where the reports are (default: the "
+              "gradebook's folder).")
+@click.option("--yes", is_flag=True, help="Store the new results; without it, only show what would change.")
+@_export_options
+def regrade(db: Path, directory: Path | None, config: Path | None, out: Path | None, yes: bool, roster: Path | None,
+            **lms: str | tuple[str, ...] | None) -> None:
+    """Grade every stored answer again (after an exercise is fixed) and show whose score changes and by
+    how much; with --yes, store it and rewrite the reports and class files."""
+    from cvgrader.batch.regrade import changes_table  # lazy for start-up time: sqlite3
+
+    result = _run_batch(lambda: api.regrade(db=db, exercises=directory, config=config, write=yes, out=out,
+                                            roster=roster, lms=_lms(**lms)))
+    if not yes:
+        for note in result.notes:
+            click.echo(f"  note: {note}", err=True)
+    for line in changes_table(result.changes):
+        click.echo(line)
+    click.echo(f"{len(result.changes)} of {result.attempts} graded attempts change score.")
+    if not yes:
+        click.echo("Nothing was written: run again with --yes to store these results." if result.changes else
+                   "Nothing to write.")
+    elif result.summary is not None:
+        _print_summary(result.summary)
+
+
+@main.group()
+def review() -> None:
+    """The answers a person should grade or check: export them, fill in scores, import them back."""
+
+
+@review.command("export")
+@click.option("--db", required=True, type=click.Path(exists=True, dir_okay=False, path_type=Path), help="The gradebook.")
+@click.option("--out", required=True, type=click.Path(dir_okay=False, path_type=Path), help="The CSV to write "
+              "(a readable .html is written beside it).")
+@click.option("--force", is_flag=True, help="Overwrite files there that are not an earlier review export.")
+def review_export(db: Path, out: Path, force: bool) -> None:
+    """Write the items that need a person (free text, undecided, grader faults, possible copies)."""
+    csv_path, page, count = _run_batch(lambda: api.review_export(db=db, out=out, force=force))
+    click.echo(f"{count} answers to review: {csv_path} (fill in score and comment), {page} (to read).")
+
+
+@review.command("import")
+@click.argument("review_csv", type=click.Path(exists=True, dir_okay=False, path_type=Path))
+@click.option("--db", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              help="The gradebook (default: gradebook.sqlite beside the CSV).")
+@click.option("--out", type=click.Path(file_okay=False, path_type=Path), help="Where the reports are (default: the "
+              "gradebook's folder).")
+@click.option("--exercises", "directory", type=_DIR, help="The exercises (default: those that graded it).")
+@_CONFIG
+@_export_options
+def review_import(review_csv: Path, db: Path | None, out: Path | None, directory: Path | None, config: Path | None,
+                  roster: Path | None, **lms: str | tuple[str, ...] | None) -> None:
+    """Bring REVIEW_CSV's scores and comments into the gradebook; totals, reports and exports follow."""
+    db = db if db is not None else review_csv.parent / "gradebook.sqlite"
+    result = _run_batch(lambda: api.review_import(review=review_csv, db=db, out=out, exercises=directory,
+                                                  config=config, roster=roster, lms=_lms(**lms)))
+    click.echo(f"{result.changed} reviewed answers changed"
+               + (f", for {', '.join(result.students)}." if result.students else "."))
+    if result.summary is not None:
+        _print_summary(result.summary)
+
+
+@main.command()
+@click.argument("shards", nargs=-1, required=True, type=_DIR)
+@click.option("--out", required=True, type=click.Path(file_okay=False, path_type=Path), help="The merged folder.")
+@click.option("--exercises", "directory", type=_DIR, help="The exercises (default: those that graded the shards).")
+@_CONFIG
+@_export_options
+def merge(shards: tuple[Path, ...], out: Path, directory: Path | None, config: Path | None, roster: Path | None,
+          **lms: str | tuple[str, ...] | None) -> None:
+    """Combine the folders of `cvgrade grade --shard` runs into one gradebook, reports and class files."""
+    summary = _run_batch(lambda: api.merge(shards=list(shards), out=out, exercises=directory, config=config,
+                                           roster=roster, lms=_lms(**lms)))
+    _print_summary(summary)

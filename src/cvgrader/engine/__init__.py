@@ -1,0 +1,1 @@
+"""The reference engine: exercise kinds, exact solving, per-student variants and prompts."""

@@ -1,0 +1,94 @@
+"""Per-student variants: parameters drawn from a spec's distributions, deterministically from a course secret.
+
+A variant is a pure function of (course secret, student id, exercise id): see `stream`. The
+modules: `stream` (the HMAC stream), `distributions` (drawing one value), `constraints` (the
+spec's conditions on a draw), `templates` (solving once, substituting per student).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from cvgrader.engine import exact
+from cvgrader.engine.solve import Solution, solve
+from cvgrader.core.model import Exercise, VariantRules
+from cvgrader.engine.parameters import convert_params
+from cvgrader.engine.variants.constraints import satisfies
+from cvgrader.engine.variants.distributions import READABLE_ANGLES, draw_value
+from cvgrader.engine.variants.stream import Stream, VariantError
+from cvgrader.engine.variants.templates import Template, cached_template, remember_template, solution_for, substitute, template_for
+
+__all__ = ["MAX_ATTEMPTS", "MIN_ACCEPTANCE", "READABLE_ANGLES", "Stream", "Template", "Variant", "VariantError", "VariantRules",
+           "acceptance", "cached_template", "default_variant", "draw_value", "for_student", "remember_template", "satisfies",
+           "solution_for", "substitute", "template_for", "variant"]
+
+MAX_ATTEMPTS = 200  # draws tried before a spec's constraints are declared unsatisfiable
+# A spec must accept at least this share of draws, so that MAX_ATTEMPTS fail for one student in
+# about a million: (1 - 0.07)^200 ≈ 5e-7.
+MIN_ACCEPTANCE = 0.07
+
+
+@dataclass(frozen=True, slots=True)
+class Variant:
+    """An exercise as one student sees it: their parameters, and the exact answers for them."""
+
+    exercise: Exercise  # the spec with this student's parameters in place of the printed ones
+    solution: Solution
+    drawn: Mapping[str, Any]  # the raw values drawn for this student (empty: the printed numbers)
+
+
+def default_variant(exercise: Exercise) -> Variant:
+    """The exercise with its printed numbers, as every student gets it when nothing varies."""
+    return Variant(exercise, solve(exercise), {})
+
+
+def for_student(exercise: Exercise, student: str | None, secret: str | None) -> Variant:
+    """The variant a student gets: their own numbers when a secret is given and the spec varies."""
+    if student is None or secret is None or exercise.variants is None or not exercise.variants.varies:
+        return default_variant(exercise)
+    return variant(exercise, student=student, secret=secret, template=cached_template(exercise))
+
+
+def variant(exercise: Exercise, *, student: str, secret: str, template: Template | None = None) -> Variant:
+    """The student's variant of an exercise; raises VariantError if no draw meets the constraints."""
+    rules = exercise.variants
+    if rules is None or not rules.varies:
+        return default_variant(exercise)
+    refused = "the spec's constraints"
+    for attempt in range(MAX_ATTEMPTS):
+        stream = Stream(secret, student, exercise.id, attempt)
+        drawn = {name: draw_value(distribution, stream) for name, distribution in rules.draw.items()}
+        try:
+            params = convert_params(exercise.kind, {**exercise.raw_params, **drawn}, exercise.symbols)
+        except exact.ValueProblem as problem:
+            refused = str(problem)  # the kind's own check refused this draw (a zero depth, a singular matrix)
+            continue
+        assert params is not None
+        mine = dataclasses.replace(exercise, params=params, raw_params={**exercise.raw_params, **drawn})
+        if not satisfies(mine, rules):
+            refused = "the spec's constraints"
+            continue
+        return Variant(mine, solution_for(mine, params, template), drawn)
+    raise VariantError(f"{exercise.id}: no draw in {MAX_ATTEMPTS} met the constraints (last refusal: {refused})")
+
+
+def acceptance(exercise: Exercise, *, attempts: int = 60, secret: str = "acceptance-check") -> float:
+    """The share of raw draws that meet the kind's checks and the spec's constraints (1.0 if nothing is drawn)."""
+    rules = exercise.variants
+    if rules is None or not rules.varies:
+        return 1.0
+    accepted = 0
+    for attempt in range(attempts):
+        stream = Stream(secret, "acceptance", exercise.id, attempt)
+        drawn = {name: draw_value(distribution, stream) for name, distribution in rules.draw.items()}
+        try:
+            params = convert_params(exercise.kind, {**exercise.raw_params, **drawn}, exercise.symbols)
+        except exact.ValueProblem:
+            continue
+        assert params is not None
+        mine = dataclasses.replace(exercise, params=params, raw_params={**exercise.raw_params, **drawn})
+        accepted += satisfies(mine, rules)
+    return accepted / attempts

@@ -1,0 +1,1 @@
+"""Grading: one submission, copy checks, who is graded, a class's records."""

@@ -1,0 +1,1 @@
+"""Files in and out: YAML read safely, answers files, the course config, the roster, paths, the cache."""

@@ -1,0 +1,279 @@
+"""The course configuration (cvgrade.toml or cvgrade.yaml): variants and their secret, the roster, extensions, the deadline, the LMS exports."""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import tomllib
+from dataclasses import dataclass
+from datetime import date, datetime, timedelta
+from pathlib import Path
+from typing import Any
+
+from cvgrader.io.paths import display_path
+from cvgrader.io.roster import RosterError, read_roster
+from cvgrader.io.yamlio import YamlError, load_file
+
+CONFIG_NAMES = ("cvgrade.toml", "cvgrade.yaml")
+_MODULE_NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*$")
+MIN_SECRET_LENGTH = 16  # a short secret can be brute-forced from one student's sheet
+
+
+class CourseConfigError(ValueError):
+    """A course configuration that cannot be used; str() names the file."""
+
+
+VISIBILITIES = ("visible", "after_due_date", "after_published", "hidden")  # Gradescope's words
+GRADESCOPE_ID_FIELDS = ("email", "sid", "id", "name")  # fields of a user in submission_metadata.json
+
+
+@dataclass(frozen=True, slots=True)
+class GradescopeSettings:
+    """How results appear on Gradescope, and which field of a submitter is their student id."""
+
+    visibility: str = "visible"
+    student: str = "email"
+
+
+@dataclass(frozen=True, slots=True)
+class GitHubSettings:
+    """GitHub Classroom names each student's repository <prefix>-<login>; the prefix, where a course sets it."""
+
+    repository_prefix: str | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Deadline:
+    """When work is due, and the fraction of its score taken off for each day (or part of one) it is late."""
+
+    due: datetime  # with its time zone: a deadline must not move with the machine grading it
+    penalty_per_day: float = 0.0
+
+    def late_days(self, submitted: datetime) -> int:
+        """Whole days, each begun counting as one, from the deadline to `submitted`; 0 when on time."""
+        late = submitted - self.due
+        return 0 if late <= timedelta(0) else math.ceil(late / timedelta(days=1))
+
+    def penalty(self, submitted: datetime) -> float:
+        """The fraction of the score taken off, 0..1."""
+        return min(1.0, self.late_days(submitted) * self.penalty_per_day)
+
+
+MOODLE_IDENTIFIERS = ("username", "idnumber", "email")  # the user fields Moodle's CSV grade import matches on
+_LMS_TEXT = ("title", "canvas_assignment_id", "moodle_identifier", "moodle_item", "blackboard_column",
+             "blackboard_column_id")
+
+
+@dataclass(frozen=True, slots=True)
+class LmsSettings:
+    """How a class's LMS exports name the assignment and whom they excuse: the course config's [lms], or
+    command-line options. None is a setting not given; the exports' writers check each value."""
+
+    title: str | None = None  # the assignment's name in the exports' columns, e.g. Assignment 1
+    canvas_assignment_id: str | None = None  # the number in the assignment's Canvas address
+    moodle_identifier: str | None = None  # one of MOODLE_IDENTIFIERS
+    moodle_item: str | None = None  # the grade item's name as Moodle's gradebook shows it
+    blackboard_column: str | None = None  # the Grade Center column's name
+    blackboard_column_id: str | None = None  # its Column ID, from a Grade Center download
+    excused: tuple[str, ...] | None = None  # student ids excused from the assignment
+
+    def over(self, base: LmsSettings) -> LmsSettings:
+        """These settings where given, `base`'s elsewhere; an empty value ("" or no ids) takes one back
+        to unset, so that a command line can drop a value an earlier one gave."""
+        chosen = {}
+        for name in (*_LMS_TEXT, "excused"):
+            mine = getattr(self, name)
+            chosen[name] = getattr(base, name) if mine is None else mine or None
+        return LmsSettings(**chosen)
+
+    def given(self) -> dict[str, str | list[str]]:
+        """The settings given, by name (excused as a list): what a gradebook remembers of a command line."""
+        found: dict[str, str | list[str]] = {name: value for name in _LMS_TEXT if (value := getattr(self, name)) is not None}
+        if self.excused is not None:
+            found["excused"] = list(self.excused)
+        return found
+
+
+@dataclass(frozen=True, slots=True)
+class Course:
+    """What a course has set. Without a config file, variants are off: everyone gets the printed numbers."""
+
+    variants: bool = False
+    secret: str | None = None
+    roster: tuple[str, ...] = ()  # student ids, for noting answers that fit another student's variant
+    path: Path | None = None
+    # Python modules of the course's own kinds and answer types, imported from the course folder.
+    extensions: tuple[str, ...] = ()
+    gradescope: GradescopeSettings = GradescopeSettings()
+    github: GitHubSettings = GitHubSettings()
+    deadline: Deadline | None = None
+    lms: LmsSettings = LmsSettings()
+    roster_csv: Path | None = None  # class.roster_file when it is a CSV roster with LMS ids (roster.read_roster)
+
+    @property
+    def folder(self) -> Path | None:
+        return self.path.parent if self.path is not None else None
+
+
+def find_config(start: Path | None = None) -> Path | None:
+    """cvgrade.toml or cvgrade.yaml in `start` (default: the working directory), or None."""
+    folder = (start or Path.cwd()).resolve()
+    for name in CONFIG_NAMES:
+        if (folder / name).is_file():
+            return folder / name
+    return None
+
+
+def load_course(path: Path | None = None) -> Course:
+    """The course at `path`, or in cvgrade.toml / cvgrade.yaml of the working directory, or no course."""
+    path = path if path is not None else find_config()
+    if path is None:
+        return Course()
+    where = display_path(path)
+    data = _read(path, where)
+    unknown = sorted(set(data) - {"variants", "class", "extensions", "gradescope", "github", "deadline", "lms"})
+    if unknown:
+        raise CourseConfigError(f"{where}: unknown section {unknown[0]!r}; expected: variants, class, extensions, "
+                                "gradescope, github, deadline, lms")
+    extensions = data.get("extensions", [])
+    if not isinstance(extensions, list) or not all(isinstance(name, str) and _MODULE_NAME.match(name)
+                                                   for name in extensions):
+        raise CourseConfigError(f"{where}: extensions: expected a list of Python module names, "
+                                'e.g. extensions = ["course_kinds"]')
+    variants = _section(data, "variants", {"enabled", "secret", "secret_env"}, where)
+    roster_section = _section(data, "class", {"roster", "roster_file"}, where)
+    enabled = variants.get("enabled", False)
+    if not isinstance(enabled, bool):
+        raise CourseConfigError(f"{where}: variants.enabled: expected true or false")
+    secret = variants.get("secret")
+    # Messages name the setting the config used, and never the secret's value.
+    setting = "variants.secret"
+    if "secret_env" in variants:
+        variable = str(variants["secret_env"])
+        setting = f"variants.secret_env (the environment variable {variable})"
+        secret = os.environ.get(variable)
+        if enabled and secret is None:
+            raise CourseConfigError(f"{where}: variants.secret_env: the environment variable {variable} is not set")
+    if secret is not None:
+        secret = str(secret)
+    if enabled and secret is None:
+        raise CourseConfigError(f"{where}: variants are enabled but there is no secret; set variants.secret "
+                                "or variants.secret_env")
+    if secret is not None and len(secret) < MIN_SECRET_LENGTH:
+        state = "is empty" if not secret else "is too short"
+        raise CourseConfigError(f"{where}: {setting} {state}; use at least {MIN_SECRET_LENGTH} characters")
+    roster, roster_csv = _roster(roster_section, path, where)
+    return Course(enabled, secret, roster, path,
+                  tuple(extensions), _gradescope(data, where), _github(data, where),
+                  _deadline(_section(data, "deadline", {"due", "penalty_per_day"}, where), where),
+                  _lms(_section(data, "lms", {*_LMS_TEXT, "excused"}, where), where), roster_csv)
+
+
+def _lms(section: dict[str, Any], where: str) -> LmsSettings:
+    values: dict[str, Any] = {}
+    for name in _LMS_TEXT:
+        value = section.get(name)
+        if value is None:
+            continue
+        if isinstance(value, bool) or not isinstance(value, (str, int)) or not str(value).strip():
+            raise CourseConfigError(f"{where}: lms.{name}: expected text, e.g. {name} = \"{_LMS_EXAMPLES[name]}\"")
+        values[name] = str(value).strip()  # an LMS id written as a number is still an id
+    if values.get("moodle_identifier", "username") not in MOODLE_IDENTIFIERS:
+        raise CourseConfigError(f"{where}: lms.moodle_identifier: expected one of {', '.join(MOODLE_IDENTIFIERS)}")
+    excused = section.get("excused")
+    if excused is not None:
+        if not isinstance(excused, list) or not all(isinstance(student, str) and student.strip() for student in excused):
+            raise CourseConfigError(f'{where}: lms.excused: expected a list of student ids, e.g. excused = ["jdoe"]')
+        values["excused"] = tuple(student.strip() for student in excused)
+    return LmsSettings(**values)
+
+
+_LMS_EXAMPLES = {"title": "Assignment 1", "canvas_assignment_id": "4321", "moodle_identifier": "username",
+                 "moodle_item": "Assignment: Assignment 1", "blackboard_column": "Assignment 1",
+                 "blackboard_column_id": "664617"}
+
+
+def _deadline(section: dict[str, Any], where: str) -> Deadline | None:
+    if not section:
+        return None
+    due = section.get("due")
+    if isinstance(due, str):
+        try:
+            due = datetime.fromisoformat(due.strip())
+        except ValueError:
+            due = None
+    if isinstance(due, date) and not isinstance(due, datetime):
+        due = None  # a day alone leaves the hour and the time zone to guess
+    if not isinstance(due, datetime) or due.tzinfo is None:
+        raise CourseConfigError(f"{where}: deadline.due: give a date and time with its time zone, "
+                                "e.g. due = 2026-03-01T23:59:00+01:00")
+    penalty = section.get("penalty_per_day", 0.0)
+    if isinstance(penalty, bool) or not isinstance(penalty, (int, float)) or not 0 <= penalty <= 1:
+        raise CourseConfigError(f"{where}: deadline.penalty_per_day: expected a fraction from 0 to 1, e.g. 0.1")
+    return Deadline(due, float(penalty))
+
+
+def _read(path: Path, where: str) -> dict[str, Any]:
+    if path.suffix == ".toml":
+        try:
+            data = tomllib.loads(path.read_text(encoding="utf-8"))
+        except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as error:
+            raise CourseConfigError(f"{where}: {error}") from None
+    else:
+        try:
+            data = load_file(path).data or {}
+        except YamlError as error:
+            raise CourseConfigError(f"{where}:{error.line}: {error.message}" if error.line else f"{where}: {error.message}") from None
+    if not isinstance(data, dict):
+        raise CourseConfigError(f"{where}: expected sections such as [variants]")
+    return data
+
+
+def _section(data: dict[str, Any], name: str, keys: set[str], where: str) -> dict[str, Any]:
+    section = data.get(name, {})
+    if not isinstance(section, dict):
+        raise CourseConfigError(f"{where}: {name}: expected a section")
+    unknown = sorted(set(section) - keys)
+    if unknown:
+        raise CourseConfigError(f"{where}: {name}.{unknown[0]}: unknown key; expected one of: {', '.join(sorted(keys))}")
+    return section
+
+
+def _gradescope(data: dict[str, Any], where: str) -> GradescopeSettings:
+    section = _section(data, "gradescope", {"visibility", "student"}, where)
+    settings = GradescopeSettings(**section)
+    if settings.visibility not in VISIBILITIES:
+        raise CourseConfigError(f"{where}: gradescope.visibility: expected one of {', '.join(VISIBILITIES)}")
+    if settings.student not in GRADESCOPE_ID_FIELDS:
+        raise CourseConfigError(f"{where}: gradescope.student: expected one of {', '.join(GRADESCOPE_ID_FIELDS)}")
+    return settings
+
+
+def _github(data: dict[str, Any], where: str) -> GitHubSettings:
+    section = _section(data, "github", {"repository_prefix"}, where)
+    prefix = section.get("repository_prefix")
+    if prefix is not None and (not isinstance(prefix, str) or not prefix.strip()):
+        raise CourseConfigError(f"{where}: github.repository_prefix: expected the start of the repository names, "
+                                'e.g. "assignment-1"')
+    return GitHubSettings(prefix.strip() if prefix else None)
+
+
+def _roster(section: dict[str, Any], path: Path, where: str) -> tuple[tuple[str, ...], Path | None]:
+    """The roster's ids, and the roster file when it is a CSV roster (which also gives the LMS exports their ids)."""
+    if "roster_file" in section:
+        file = path.parent / str(section["roster_file"])
+        if file.suffix.casefold() == ".csv":
+            try:
+                return tuple(entry.student for entry in read_roster(file)), file
+            except RosterError as error:
+                raise CourseConfigError(f"{where}: class.roster_file: {error}") from None
+        try:
+            lines = file.read_text(encoding="utf-8").splitlines()
+        except (OSError, UnicodeDecodeError) as error:
+            raise CourseConfigError(f"{where}: class.roster_file: cannot read {file}: {error}") from None
+        return tuple(line.strip() for line in lines if line.strip() and not line.startswith("#")), None
+    roster = section.get("roster", [])
+    if not isinstance(roster, list):
+        raise CourseConfigError(f"{where}: class.roster: expected a list of student ids")
+    return tuple(str(student) for student in roster), None

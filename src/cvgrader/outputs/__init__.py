@@ -1,0 +1,1 @@
+"""What people read: writers, the HTML report, class writers, sheets, previews, packages."""

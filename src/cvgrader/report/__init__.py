@@ -1,6 +1,0 @@
-"""The HTML feedback report: a graded submission as a self-contained page, its math as MathML."""
-
-from .html import render_html
-from .mathml import latex_to_mathml, markdown_to_html
-
-__all__ = ["latex_to_mathml", "markdown_to_html", "render_html"]
