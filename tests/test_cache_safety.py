@@ -32,7 +32,7 @@ from cvgrader.core.results import Status
 
 POSIX = pytest.mark.skipif(not hasattr(os, "getuid"), reason="POSIX owners and modes")
 SPECS = ("1a", "2a", "2c", "3b")  # a small bank: numbers, a surd, a product of matrix symbols
-SRC = Path(api.__file__).resolve().parents[1]
+SRC = Path(api.__file__).resolve().parents[2]
 
 
 @pytest.fixture()

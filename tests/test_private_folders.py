@@ -30,7 +30,7 @@ def test_a_subprocess_inherits_them(private_folders):
     code = ("import json, pathlib, tempfile, cvgrader.spec.cache as b; "
             "print(json.dumps([str(pathlib.Path.home()), str(b.cache_dir()), tempfile.gettempdir()]))")
     seen = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
-                          env={**os.environ, "PYTHONPATH": str(Path(api.__file__).parents[1])})
+                          env={**os.environ, "PYTHONPATH": str(Path(api.__file__).parents[2])})
     assert json.loads(seen.stdout) == [str(private_folders.home), str(private_folders.cache), str(private_folders.tmp)]
 
 

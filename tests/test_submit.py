@@ -74,7 +74,7 @@ def test_terminal_table_as_printed(tmp_path):
     process = subprocess.run([sys.executable, "-m", "cvgrader", "submit", str(FIXTURES / "wrong-answers.yaml"),
                               "--report", str(tmp_path / "r.html")], capture_output=True, text=True,
                              env={"COLUMNS": "120", "PATH": "/usr/bin:/bin",
-                                  "PYTHONPATH": str(Path(api.__file__).parents[1]),
+                                  "PYTHONPATH": str(Path(api.__file__).parents[2]),
                                   **{name: os.environ[name] for name in PRIVATE_FOLDERS}})
     assert process.returncode == 0, process.stderr
     out = process.stdout

@@ -59,7 +59,7 @@ def test_the_stream_is_a_pure_function_of_secret_student_and_exercise():
 @pytest.mark.slow
 def test_variants_are_the_same_in_another_process(course):
     ours = [entry.as_dict() for entry in api.key(student="alice")]
-    env = {**os.environ, "PYTHONPATH": str(Path(api.__file__).parents[1]), "CVGRADER_NO_CACHE": "1",
+    env = {**os.environ, "PYTHONPATH": str(Path(api.__file__).parents[2]), "CVGRADER_NO_CACHE": "1",
            "PYTHONHASHSEED": "12345"}
     theirs = subprocess.run([sys.executable, "-m", "cvgrader", "key", "--student", "alice", "--json"],
                             capture_output=True, text=True, env=env, cwd=course.parent, check=True)

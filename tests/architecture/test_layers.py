@@ -9,19 +9,24 @@ import pytest
 
 PACKAGE = Path(__file__).resolve().parents[2] / "src" / "cvgrader"
 
-# Bottom to top. A module may import its own layer and the ones below it, never one above.
+# Bottom to top, one folder a layer. A module may import its own layer and the ones below it, never
+# one above. The package root holds only the package's own marker and `python -m cvgrader`.
 LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
-    ("values", ("__init__", "registry", "paths", "yamlio", "values", "transforms", "exact", "cachedir", "course",
-                "parsing", "roster")),
-    ("model", ("model", "parameters", "results", "classresults", "formatting", "prompts")),
-    ("kinds and engine", ("kinds", "engine", "variants")),
+    ("the package", ("__init__",)),
+    ("core values and the model", ("core",)),
+    ("files in and out", ("io",)),
+    ("parsing student answers", ("parsing",)),
+    ("the reference engine", ("engine",)),
     ("answer types", ("answers",)),
-    ("specs and grading", ("spec", "bankcache", "grading", "copies", "soundness", "answers_file", "identity",
-                           "answers_schema", "skeleton")),
-    ("outputs", ("writers", "report", "sheets", "classwriters", "preview")),
-    ("api", ("api", "extensions", "checks", "gradescope", "batch")),
-    ("cli", ("cli", "__main__")),
+    ("exercise specs and the bank", ("spec",)),
+    ("grading", ("grading",)),
+    ("outputs", ("outputs",)),
+    ("batch grading", ("batch",)),
+    ("the API", ("api",)),
+    ("the course server", ("server",)),
+    ("the command line", ("cli", "__main__")),
 )
+ROOT_MODULES_AT_MOST = 6
 LAYER_OF = {top: index for index, (_, tops) in enumerate(LAYERS) for top in tops}
 
 
@@ -57,9 +62,16 @@ def _top(module: str) -> str:
     return module.split(".")[0] if module else "__init__"
 
 
+def test_every_folder_of_the_package_is_a_layer_and_the_root_is_nearly_empty() -> None:
+    folders = {path.name for path in PACKAGE.iterdir() if (path / "__init__.py").is_file()}
+    assert folders <= set(LAYER_OF), f"folders that are no layer: {sorted(folders - set(LAYER_OF))}"
+    root_modules = sorted(path.name for path in PACKAGE.glob("*.py"))
+    assert len(root_modules) <= ROOT_MODULES_AT_MOST, root_modules
+
+
 @pytest.mark.parametrize("module, path", _modules(), ids=[name for name, _ in _modules()])
 def test_module_imports_only_its_own_layer_and_below(module: str, path: Path) -> None:
-    assert _top(module) in LAYER_OF, f"{module} belongs to no layer: add it to LAYERS (and the README's table)"
+    assert _top(module) in LAYER_OF, f"{module} belongs to no layer: add its folder to LAYERS (and to docs/architecture.md)"
     mine = LAYER_OF[_top(module)]
     upward = [(target, line) for target, line in _imports(module, path)
               if LAYER_OF.get(_top(target), -1) > mine]

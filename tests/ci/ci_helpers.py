@@ -12,7 +12,7 @@ from pathlib import Path
 
 from cvgrader import api
 
-SRC = Path(api.__file__).resolve().parents[1]
+SRC = Path(api.__file__).resolve().parents[2]
 REPO = SRC.parent
 FIXTURES = REPO / "tests" / "fixtures"
 EXAMPLES = REPO / "examples"

@@ -11,7 +11,7 @@ from pathlib import Path
 from cvgrader import api
 from cvgrader.io import paths
 
-SRC = Path(api.__file__).resolve().parents[1]
+SRC = Path(api.__file__).resolve().parents[2]
 FIXTURES = Path(__file__).resolve().parent.parent / "fixtures"
 # Numbers, a surd, a product of matrix symbols, a choice, and free text (the fixture's 1b).
 SPECS = ("1a", "2a", "3b", "1g")

@@ -10,7 +10,7 @@ from typing import Any
 import sympy
 
 from cvgrader.core.model import AnswerSettings, Exercise
-from cvgrader.parsing import FormatFailure
+from cvgrader.core.failure import FormatFailure
 
 
 class Status(Enum):

@@ -95,7 +95,7 @@ class Package:
 
 def checkout() -> Path | None:
     """The source checkout cvgrader runs from, or None for an installed cvgrader."""
-    top = Path(paths.__file__).resolve().parents[2]
+    top = Path(paths.__file__).resolve().parents[3]
     return top if (top / "pyproject.toml").is_file() and (top / "src" / "cvgrader").is_dir() else None
 
 

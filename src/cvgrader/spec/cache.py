@@ -33,7 +33,7 @@ from cvgrader.engine.variants import Template, cached_template, remember_templat
 
 __all__ = ["cache_dir", "fingerprint", "load", "store"]
 
-_PACKAGE = Path(__file__).resolve().parent
+_PACKAGE = Path(__file__).resolve().parents[1]
 
 # The only classes outside cvgrader that a bank pickles by reference (found by listing the globals
 # of the bundled banks' pickles); SymPy values go through _sympy_from instead.
