@@ -8,6 +8,7 @@ import pytest
 
 from cvgrader import api
 from cvgrader.spec import cache as bankcache
+from cvgrader.spec.bank import fingerprint
 from cvgrader.io import paths
 from cvgrader.engine.solve import solve
 
@@ -22,7 +23,7 @@ def bank(tmp_path, monkeypatch):
 
 def test_second_load_comes_from_the_cache_with_the_same_answers(bank):
     first = api.load_assignment(exercises=bank)
-    assert bankcache.load(bank) is not None
+    assert bankcache.load(fingerprint(bank)) is not None
     second = api.load_assignment(exercises=bank)
     assert [e.id for e in second] == [e.id for e in first]
     assert second[0] is not first[0]  # read back, not the same objects
@@ -33,7 +34,7 @@ def test_an_edited_spec_is_not_served_from_the_cache(bank):
     api.load_assignment(exercises=bank)
     spec = bank / "2a.yaml"
     spec.write_text(spec.read_text(encoding="utf-8").replace("t: [2, 3]", "t: [5, 3]"), encoding="utf-8")
-    assert bankcache.load(bank) is None
+    assert bankcache.load(fingerprint(bank)) is None
     exercise = next(e for e in api.load_assignment(exercises=bank) if e.id == "2a")
     assert solve(exercise).expected == (6, 4)
 
@@ -49,7 +50,7 @@ def test_a_corrupt_cache_file_is_ignored(bank, tmp_path):
     api.load_assignment(exercises=bank)
     for file in (tmp_path / "cache").glob("*.pickle"):
         file.write_bytes(b"not a pickle")
-    assert bankcache.load(bank) is None
+    assert bankcache.load(fingerprint(bank)) is None
     assert len(api.load_assignment(exercises=bank)) == 37
 
 
@@ -60,10 +61,10 @@ def test_the_cache_can_be_turned_off(bank, tmp_path, monkeypatch):
 
 
 def test_variants_from_cached_templates_equal_fresh_ones(bank):
-    from cvgrader.engine.variants import for_student
-
-    fresh = [for_student(e, "alice", "a-secret-of-sixteen+") for e in api.load_assignment(exercises=bank)]
-    cached = [for_student(e, "alice", "a-secret-of-sixteen+") for e in api.load_assignment(exercises=bank)]
+    first, second = api.load_assignment(exercises=bank), api.load_assignment(exercises=bank)
+    assert second.templates and all(second.template(e) is second.templates[e.id] for e in second if e.id in second.templates)
+    fresh = first.variants("alice", "a-secret-of-sixteen+")
+    cached = second.variants("alice", "a-secret-of-sixteen+")
     assert [v.drawn for v in cached] == [v.drawn for v in fresh]
     assert [v.solution.expected for v in cached] == [v.solution.expected for v in fresh]
     assert sum(bool(v.drawn) for v in cached) >= 15

@@ -25,6 +25,7 @@ from jinja2.bccache import Bucket, bc_magic
 
 from cvgrader import api
 from cvgrader.spec import cache as bankcache
+from cvgrader.spec.bank import fingerprint
 from cvgrader.io import cachedir
 from cvgrader.io import paths
 from cvgrader.outputs.report import html
@@ -59,16 +60,14 @@ def graded_right(bank: Path) -> bool:
 
     Each call starts like a new process: the report's template environment, which a class's batch
     shares in memory, is built afresh, so its compiled code comes from the cache folder."""
-    from cvgrader.outputs.report import html as report_html
 
-    report_html._environment_for.cache_clear()
     report = bank.parent / "report.html"
     graded = api.submit(answers=bank.parent / "answers.yaml", exercises=bank, outputs={"html": report})
     return report.stat().st_size > 1000 and [item.status for item in graded.items] == [Status.CORRECT] * len(SPECS)
 
 
 def entry(bank: Path, cache: Path) -> Path:
-    return cache / f"{bankcache.fingerprint(bank)}.pickle"
+    return cache / f"{fingerprint(bank)}.pickle"
 
 
 def plant(path: Path, payload: bytes, *, signed: bool) -> None:
@@ -132,7 +131,7 @@ def test_a_pickle_planted_in_a_folder_others_can_write_is_ignored(bank, cache, t
     entry(bank, cache).write_bytes(payload)
 
     assert graded_right(bank)
-    assert bankcache.load(bank) is None
+    assert bankcache.load(fingerprint(bank)) is None
     assert not marker.exists()
     assert entry(bank, cache).read_bytes() == payload  # not read, and not written either
     assert list(cache.iterdir()) == [entry(bank, cache)]  # no templates/ folder made in it
@@ -164,11 +163,11 @@ def test_a_file_others_can_write_in_a_safe_folder_is_not_read_and_is_replaced(ba
     entry(bank, cache).write_bytes(payload)
     entry(bank, cache).chmod(0o666)
 
-    assert bankcache.load(bank) is None
+    assert bankcache.load(fingerprint(bank)) is None
     assert graded_right(bank)
     assert not marker.exists()
     assert entry(bank, cache).stat().st_mode & 0o077 == 0
-    assert bankcache.load(bank) is not None
+    assert bankcache.load(fingerprint(bank)) is not None
 
 
 def test_a_cache_path_that_is_a_file_turns_caching_off_with_one_warning(bank, cache, capsys):
@@ -211,7 +210,7 @@ def test_without_posix_owners_the_folder_is_used_and_the_unpickler_still_guards(
     assert cachedir.cache_dir() == cache.resolve()
     assert graded_right(bank)
     assert not marker.exists()
-    assert bankcache.load(bank) is not None
+    assert bankcache.load(fingerprint(bank)) is not None
 
 
 # A folder that passes the checks: the restricted unpickler ---------------------------------------
@@ -226,10 +225,10 @@ def test_a_planted_pickle_in_a_safe_folder_is_refused_and_replaced(bank, cache, 
     cache.mkdir(mode=0o700)
     plant(entry(bank, cache), payload, signed=signed)
 
-    assert bankcache.load(bank) is None
+    assert bankcache.load(fingerprint(bank)) is None
     assert graded_right(bank)
     assert not marker.exists()
-    assert bankcache.load(bank) is not None  # the next store rewrote the entry
+    assert bankcache.load(fingerprint(bank)) is not None  # the next store rewrote the entry
 
 
 # Damaged entries ----------------------------------------------------------------------------------
@@ -289,10 +288,10 @@ def test_a_damaged_entry_is_a_miss_and_is_rewritten(bank, cache, kind):
             pickle.loads(bad)
     plant(entry(bank, cache), bad, signed=True)  # signed, so that the unpickler meets it
 
-    assert bankcache.load(bank) is None
+    assert bankcache.load(fingerprint(bank)) is None
     assert graded_right(bank)
     assert cachedir.read(entry(bank, cache)) == good
-    assert bankcache.load(bank) is not None
+    assert bankcache.load(fingerprint(bank)) is not None
 
 
 @pytest.mark.parametrize("damage", ["cut short", "one bit flipped", "signature only", "empty", "another key"])
@@ -313,7 +312,7 @@ def test_an_entry_not_signed_with_the_users_key_is_never_unpickled(bank, cache, 
     unpickled = []
     with monkeypatch.context() as spy:
         spy.setattr(bankcache._Unpickler, "load", lambda self: unpickled.append(self) or [])
-        assert bankcache.load(bank) is None
+        assert bankcache.load(fingerprint(bank)) is None
     assert unpickled == []
     assert graded_right(bank)
     assert entry(bank, cache).read_bytes() == signed  # rewritten, signed again with the user's key
@@ -349,7 +348,7 @@ def test_a_deep_pickle_planted_in_a_safe_folder_is_a_miss_not_a_crash(bank, cach
     assert json.loads(planted_run.stdout) == json.loads(alone.stdout)
     assert {item["status"] for item in json.loads(planted_run.stdout)["items"]} == {"correct"}
     assert cachedir.read(entry(bank, cache)) is not None  # the miss was rewritten, and signed
-    assert bankcache.load(bank) is not None
+    assert bankcache.load(fingerprint(bank)) is not None
 
 
 # The key ----------------------------------------------------------------------------------------
@@ -375,7 +374,6 @@ def test_a_key_others_could_know_or_a_damaged_one_is_replaced_and_old_entries_mi
     api.load_assignment(exercises=bank)
     key = key_path()
     old = key.read_bytes()
-    cachedir._keys.clear()  # as a new process would start
     if fault == "readable by others":
         key.chmod(0o644)
     elif fault == "writable by others":
@@ -389,11 +387,11 @@ def test_a_key_others_could_know_or_a_damaged_one_is_replaced_and_old_entries_mi
         key.unlink()
         key.symlink_to(elsewhere)
 
-    assert bankcache.load(bank) is None  # signed with a key that may be known: not trusted
+    assert bankcache.load(fingerprint(bank)) is None  # signed with a key that may be known: not trusted
     assert key.is_file() and not key.is_symlink() and key.stat().st_mode & 0o777 == 0o600
     assert key.read_bytes() != old and len(key.read_bytes()) == 32
     assert graded_right(bank)
-    assert bankcache.load(bank) is not None
+    assert bankcache.load(fingerprint(bank)) is not None
 
 
 @POSIX
@@ -402,7 +400,7 @@ def test_a_key_folder_others_can_write_turns_the_cache_off_with_one_warning(bank
     folder.mkdir(parents=True, mode=0o700)
     folder.chmod(0o777)
     assert graded_right(bank)
-    assert bankcache.load(bank) is None
+    assert bankcache.load(fingerprint(bank)) is None
     assert not key_path().exists() and not list(cache.glob("*.pickle"))
     warning = capsys.readouterr().err.strip().splitlines()
     assert len(warning) == 1 and "cache key's folder" in warning[0] and "can be written by other users" in warning[0]
@@ -425,21 +423,21 @@ def test_an_entry_that_makes_pickle_run_out_of_memory_is_a_miss(bank, cache):
     try:
         with pytest.raises(MemoryError):
             pickle.loads(bad)
-        missed = bankcache.load(bank) is None
+        missed = bankcache.load(fingerprint(bank)) is None
     finally:
         resource.setrlimit(resource.RLIMIT_AS, (soft, hard))
     assert missed
     assert graded_right(bank)
-    assert bankcache.load(bank) is not None
+    assert bankcache.load(fingerprint(bank)) is not None
 
 
 def test_a_folder_where_an_entry_belongs_is_a_miss_and_is_replaced(bank, cache):
     cache.mkdir(mode=0o700)
     entry(bank, cache).mkdir()
-    assert bankcache.load(bank) is None
+    assert bankcache.load(fingerprint(bank)) is None
     assert graded_right(bank)
     assert entry(bank, cache).is_file()
-    assert bankcache.load(bank) is not None
+    assert bankcache.load(fingerprint(bank)) is not None
 
 
 # The report's Jinja bytecode cache ----------------------------------------------------------------
@@ -451,7 +449,7 @@ def header_length(bytecode: bytes) -> int:
 
 
 def template_bucket() -> tuple[html._CheckedBytecodeCache, Bucket]:
-    env = html._environment(None)
+    env = html.environment(None)
     source, filename, _ = env.loader.get_source(env, html.TEMPLATE)
     return env.bytecode_cache, env.bytecode_cache.get_bucket(env, html.TEMPLATE, filename, source)
 
@@ -492,7 +490,7 @@ def test_template_bytecode_planted_unsigned_in_a_safe_folder_is_not_run(bank, ca
     code = compile(f"open({str(marker)!r}, 'w').close()", "planted", "exec")
     payload = good[:header_length(good)] + marshal.dumps(code)
     # The premise: stock Jinja, given this file, runs it as the template's code.
-    env = html._environment(None)
+    env = html.environment(None)
     source, filename, _ = env.loader.get_source(env, html.TEMPLATE)
     stock = FileSystemBytecodeCache(str(tmp_path / "stock"))
     (tmp_path / "stock").mkdir()
@@ -549,7 +547,8 @@ def test_concurrent_submits_on_a_cold_cache_agree_and_leave_it_readable(bank, ca
 
     assert sorted(path.name for path in cache.iterdir()) == sorted([entry(bank, cache).name, "templates"])
     assert not list((cache / "templates").glob("*.tmp"))
-    fresh = subprocess.run([sys.executable, "-c", "import sys; from pathlib import Path; from cvgrader import bankcache; "
-                            "print(bankcache.load(Path(sys.argv[1])) is not None)", str(bank)],
+    fresh = subprocess.run([sys.executable, "-c", "import sys; from pathlib import Path; from cvgrader.spec import cache; "
+                            "from cvgrader.spec.bank import fingerprint; "
+                            "print(cache.load(fingerprint(Path(sys.argv[1]))) is not None)", str(bank)],
                            env=env, capture_output=True, text=True, check=True)
     assert fresh.stdout.strip() == "True"

@@ -239,15 +239,16 @@ def test_installed_packages_register_kinds_through_an_entry_point(monkeypatch: p
     monkeypatch.syspath_prepend(str(tmp_path))
 
     class EntryPoint:
-        name, value = "plugin", "plugin_kinds"
+        name, value, module = "plugin", "plugin_kinds", "plugin_kinds"
 
         def load(self) -> object:
             import importlib
 
             return importlib.import_module(self.value)
 
-    monkeypatch.setattr(extensions, "_loaded_entry_points", False)
     monkeypatch.setattr(extensions.importlib.metadata, "entry_points",
                         lambda group: [EntryPoint()] if group == "cvgrader.kinds" else [])
-    extensions.load_extensions(Course())
+    sources = extensions.load_extensions(Course())
     assert sys.modules["plugin_kinds"].LOADED
+    # The installed extension's code is part of the bank's fingerprint, as a course's own is.
+    assert module in sources

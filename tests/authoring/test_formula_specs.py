@@ -11,7 +11,8 @@ import sympy
 
 from cvgrader import api
 from cvgrader.spec import cache as bankcache
-from cvgrader.engine.solve import solve, solve_with
+from cvgrader.spec.bank import fingerprint
+from cvgrader.engine.solve import solve
 from cvgrader.grading.submission import grade_exercise
 from cvgrader.spec import SpecError, load_exercise
 from cvgrader.engine.variants import for_student, template_for, variant
@@ -91,7 +92,7 @@ def test_variants_draw_the_declared_parameters_and_keep_the_constraints(tmp_path
     assert template.solution is not None  # solved once with symbols, substituted per student
     for student in ("ada", "grace", "alan", "edsger"):
         mine = variant(exercise, student=student, secret="s" * 16, template=template)
-        fresh = solve_with(mine.exercise)
+        fresh = solve(mine.exercise)
         d = mine.exercise.params["d"]
         assert d[0] != d[1] and mine.solution.expected == fresh.expected
         assert dict(mine.solution.mistakes) == dict(fresh.mistakes)
@@ -125,7 +126,7 @@ def test_a_formula_spec_comes_back_whole_from_the_bank_cache(tmp_path, monkeypat
     folder.mkdir()
     write(folder, VANISHING)
     first = api.load_assignment(exercises=folder)
-    cached = bankcache.load(folder)
+    cached = bankcache.load(fingerprint(folder))
     assert cached is not None and cached[0] is not first[0]
     assert cached[0].kind.params == first[0].kind.params and cached[0].kind.params[0].required
     assert solve(cached[0]).expected == (720, -160)

@@ -245,10 +245,11 @@ def test_an_item_cvgrader_fails_on_is_listed_for_review_and_exits_3(submissions,
 
     real = grading.grade_exercise
 
-    def failing(exercise, raw, solution, answer_types=None):
+    def failing(exercise, raw, solution, answer_types=None, **keywords):
         if exercise.id == "2k":
             raise RuntimeError("a solver bug")
-        return real(exercise, raw, solution) if answer_types is None else real(exercise, raw, solution, answer_types)
+        return real(exercise, raw, solution, **keywords) if answer_types is None else \
+            real(exercise, raw, solution, answer_types, **keywords)
 
     monkeypatch.setattr(grading, "grade_exercise", failing)
     monkeypatch.setattr(runner, "_GRADER", None)  # this process's grader remembers the class's items

@@ -11,6 +11,7 @@ from pathlib import Path
 import pytest
 
 from cvgrader.spec import cache as bankcache
+from cvgrader.spec.bank import fingerprint
 from cvgrader.io import cachedir
 
 from hostile import FIXTURES, environment, small_bank
@@ -59,7 +60,7 @@ def test_twenty_submits_on_one_cold_cache_agree_with_one_run_alone(tmp_path):
         assert (folder / "r.html").stat().st_size > 5_000
 
     names = sorted(path.name for path in cache.iterdir())
-    entry = f"{bankcache.fingerprint(bank)}.pickle"
+    entry = f"{fingerprint(bank)}.pickle"
     assert names == sorted([entry, "templates"])
     assert not [path for path in cache.rglob("*") if path.name.endswith(".tmp")]
     # The first runs made the signing key together: one key, which every entry is signed with.

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import sys
 import tempfile
@@ -12,25 +11,21 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from cvgrader.spec import cache as bankcache
-from cvgrader.core import formatting
 from cvgrader.outputs import gradescope_package as gradescope
 from cvgrader.grading import identity
 from cvgrader.io import paths
 from cvgrader.io.answers_file import AnswersFile, AnswersFileError, read_answers
 from cvgrader.api.checks import CheckReport, check_sets, codequality
-from cvgrader.grading.copies import note_other_variants
 from cvgrader.io.course import Course, CourseConfigError, LmsSettings, load_course
-from cvgrader.engine.solve import solve
 from cvgrader.spec.extensions import ExtensionError, load_extensions
-from cvgrader.grading.submission import error_item, grade_submission
+from cvgrader.spec.bank import Bank, load_bank
+from cvgrader.api.assignment import Assignment, AnswersError, KeyEntry, Sheet
+
 from cvgrader.core.model import Exercise
-from cvgrader.io.paths import assignment_title, display_path
-from cvgrader.core.results import GradedSubmission, ItemResult
+from cvgrader.io.paths import display_path
+from cvgrader.core.results import GradedSubmission
 from cvgrader.spec.soundness import VariantCheck, check_spec
 from cvgrader.spec import Problem, SpecError, load_exercise, load_exercises, schema_json
-from cvgrader.engine.variants import Variant, for_student
-from cvgrader.engine.variants.options import shuffle_options
 from cvgrader.outputs.writers import STDOUT, WRITERS, OutputError, OutputOptions, Writer
 from cvgrader.core.registry import Registry
 from cvgrader.io.roster import RosterError
@@ -45,11 +40,11 @@ if TYPE_CHECKING:
 
 __all__ = ["AnswersFileError", "CheckReport", "CourseConfigError", "ExtensionError", "GradescopeError", "KeyEntry",
            "LmsSettings", "NewSpec", "OutputError", "RosterError", "Sheet", "SkeletonError", "SpecError",
-           "ValidationResult", "VariantCheck",
+           "AnswersError", "Assignment", "ValidationResult", "VariantCheck",
            "answers_schema", "below", "check", "check_variants", "codequality_json", "exercise_sets", "grade",
            "graded_student", "gradescope_build", "gradescope_run", "key", "load_assignment", "merge", "new_spec",
            "platform_failure", "platform_outputs", "preview", "preview_pages", "regrade", "review_export",
-           "review_import", "schema", "sheet", "student_variants", "submit", "validate", "write_outputs"]
+           "review_import", "schema", "sheet", "submit", "validate", "write_outputs"]
 
 
 
@@ -88,79 +83,21 @@ def validate(*, exercises: Path | None = None, config: Path | None = None) -> Va
     return ValidationResult(loaded, problems)
 
 
-def load_assignment(*, exercises: Path | None = None, course: Course | None = None) -> list[Exercise]:
-    """The exercises of one assignment folder (default: the bundled Assignment 1), with the course's
+def load_assignment(*, exercises: Path | None = None, course: Course | None = None,
+                    templates: Path | None = None) -> Bank:
+    """The Bank of one assignment folder (default: the bundled Assignment 1), with the course's
     extensions loaded first. Raises SpecError for a broken bank, ExtensionError for a broken extension."""
-    sources = load_extensions(course if course is not None else Course())
-    folder = exercises if exercises is not None else paths.assignment_dir()
-    cached = bankcache.load(folder, sources)
-    if cached is not None:
-        return cached
-    found, problems = load_exercises(folder)
-    if problems:
-        raise SpecError(problems)
-    bankcache.store(folder, found, sources)
-    return found
-
-
-@dataclass(frozen=True, slots=True)
-class KeyEntry:
-    exercise: Exercise
-    expected: Any  # exact value, or part name -> exact value
-    drawn: dict[str, Any] = dataclasses.field(default_factory=dict)  # a student's drawn parameters, as written
-
-    def as_dict(self) -> dict[str, Any]:
-        entry = {
-            "id": self.exercise.id,
-            "title": self.exercise.title,
-            "kind": self.exercise.kind.name,
-            "points": self.exercise.points,
-            "answer": _single_or_parts(formatting.describe_solution(self.exercise, self.expected)),
-        }
-        if self.drawn:
-            entry["params"] = _json_ready(self.drawn)
-        return entry
-
-
-def _json_ready(value: Any) -> Any:
-    """Drawn parameters for JSON: exact fractions as text ("3/10"), lists and mappings kept."""
-    if isinstance(value, dict):
-        return {name: _json_ready(entry) for name, entry in value.items()}
-    if isinstance(value, list):
-        return [_json_ready(entry) for entry in value]
-    return value if isinstance(value, (int, float, str)) else str(value)
-
-
-def _single_or_parts(described: dict[str | None, Any]) -> dict[str, Any]:
-    return described[None] if None in described else {"parts": described}
+    return load_bank(exercises, course, templates=templates)
 
 
 def key(*, exercises: Path | None = None, student: str | None = None, config: Path | None = None) -> list[KeyEntry]:
     """Each exercise's exact expected answer; with `student`, for that student's own numbers."""
-    course = load_course(config)
-    bank = load_assignment(exercises=exercises, course=course)
-    if student is None:
-        return [KeyEntry(exercise, solve(exercise).expected) for exercise in bank]
-    return [KeyEntry(v.exercise, v.solution.expected, v.drawn)
-            for v in student_variants(bank, student=student, course=course)]
-
-
-@dataclass(frozen=True, slots=True)
-class Sheet:
-    text: str  # the personal assignment, in the format asked for
-    answers_template: str  # an answers.yaml with every id and part name
+    return Assignment.load(exercises=exercises, config=config).key(student)
 
 
 def sheet(*, student: str, exercises: Path | None = None, config: Path | None = None, format: str = "md") -> Sheet:
     """A student's personal assignment (their numbers in every prompt) and their answers.yaml template."""
-    from cvgrader.outputs.sheets import answers_template, sheet_document  # lazy for start-up: Markdown and MathML
-
-    folder = exercises if exercises is not None else paths.assignment_dir()
-    course = load_course(config)
-    mine = [v.exercise for v in student_variants(load_assignment(exercises=folder, course=course), student=student,
-                                                  course=course)]
-    return Sheet(sheet_document(mine, student=student, assignment=folder.name, fmt=format),
-                 answers_template(mine, student=student))
+    return Assignment.load(exercises=exercises, config=config).sheet(student, format=format)
 
 
 def check_variants(*, exercises: Path | None = None, samples: int = 100, secret: str = "check-variants",
@@ -211,30 +148,9 @@ def submit(*, answers: Path, exercises: Path | None = None, outputs: Mapping[str
     if course.variants and not who:
         raise AnswersFileError(display_path(answers), None, "this course gives every student their own numbers: "
                                "add your student id to the answers file, e.g. student: jdoe")
-    bank = load_assignment(exercises=folder, course=course)
-    mine: list[Variant] = []
-    undrawn: dict[str, ItemResult] = {}
-    for exercise in bank:
-        try:
-            mine.append(student_variant(exercise, student=who, course=course))
-        except Exception as error:  # noqa: BLE001 - no variant for this student: that item only is an error
-            undrawn[exercise.id] = error_item(exercise, answers_file.answers.get(exercise.id), error)
+    assignment = Assignment.load(exercises=folder, course=course, templates=templates)
     timings: dict[str, float] = {}
-    graded = grade_submission([v.exercise for v in mine], answers_file.answers, student=who,
-                              assignment=answers_file.assignment or folder.name,
-                              solutions={v.exercise.id: v.solution for v in mine}, timings=timings)
-    if undrawn:
-        by_id = {item.exercise.id: item for item in graded.items} | undrawn
-        graded = dataclasses.replace(graded, items=tuple(by_id[exercise.id] for exercise in bank))
-    graded = dataclasses.replace(graded, title=assignment_title(answers_file.assignment or folder.name))
-    if course.variants and course.roster:
-        assert course.secret is not None
-        graded = note_other_variants(graded, answers_file.answers, bank, roster=course.roster, secret=course.secret)
-        if who not in course.roster:
-            # A mistyped id draws someone else's numbers: every answer would look wrong.
-            graded = dataclasses.replace(graded, warnings=(*graded.warnings, (
-                f"The student id {who!r} is not on the class roster, so these numbers may not "
-                "be the ones on your sheet; check the student: line of your answers file.")))
+    graded = assignment.grade(answers_file.answers, student=who, assignment=answers_file.assignment, timings=timings)
     settings = {"timings": timings, "gradescope": {"visibility": course.gradescope.visibility},
                 "annotation_path": _workspace_path(answers, environ or {}), "instructor": instructor,
                 **(extra or {})}
@@ -316,22 +232,6 @@ def _check_destinations(outputs: Mapping[str, Path | str], answers: Path, writer
             verb = "add to" if output.append else "overwrite"
             raise OutputError(f"{display_path(path)} exists and is not {_a(output.noun or f'{name} output')} "
                               f"cvgrader wrote; choose another file, or pass --force to {verb} it")
-
-
-def student_variants(exercises: list[Exercise], *, student: str | None, course: Course) -> list[Variant]:
-    """Each exercise as `student` gets it: their own numbers where the course turns variants on, and
-    choice options in their own order (drawn from the course secret where there is one).
-
-    Raises VariantError when a spec's constraints leave this student no variant (validation makes
-    that all but impossible: see variants.MIN_ACCEPTANCE).
-    """
-    return [student_variant(exercise, student=student, course=course) for exercise in exercises]
-
-
-def student_variant(exercise: Exercise, *, student: str | None, course: Course) -> Variant:
-    """One exercise as `student` gets it (see student_variants)."""
-    mine = for_student(exercise, student, course.secret if course.variants else None)
-    return dataclasses.replace(mine, exercise=shuffle_options(mine.exercise, student, course.secret))
 
 
 def schema() -> str:

@@ -24,9 +24,10 @@ except ImportError:  # pragma: no cover - Windows: SQLite's own locking still ke
 
 from cvgrader.io.paths import display_path
 
-SCHEMA_VERSION = "1"
 POLICIES = ("best", "last", "first")
-_SCHEMA = """
+# The schema as the first gradebooks had it: every gradebook made before migrations is this one,
+# marked only by meta's schema = 1 (its PRAGMA user_version is still 0).
+_SCHEMA_1 = """
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS students (id TEXT PRIMARY KEY);
 CREATE TABLE IF NOT EXISTS attempts (
@@ -99,6 +100,42 @@ CREATE TABLE IF NOT EXISTS fingerprints (
     PRIMARY KEY (student, exercise, part, spec_hash)
 );
 """
+
+
+@dataclass(frozen=True, slots=True)
+class Migration:
+    """One step of the gradebook's schema: from the version before it to `version`."""
+
+    version: int
+    why: str
+    sql: str
+
+
+# In order; a gradebook at version N is upgraded by every migration after N, all in one transaction,
+# so a gradebook is either wholly upgraded or left as it was. Never edit a migration once released:
+# add the next one.
+MIGRATIONS: tuple[Migration, ...] = (
+    Migration(1, "the first schema", _SCHEMA_1),
+    Migration(2, "reviews say who gave them, and parts are found by question (review export, answer groups)",
+              """
+ALTER TABLE reviews ADD COLUMN reviewer TEXT NOT NULL DEFAULT '';
+CREATE INDEX IF NOT EXISTS parts_by_question ON parts (exercise, part);
+"""),
+)
+SCHEMA_VERSION = MIGRATIONS[-1].version
+
+
+def _statements(sql: str) -> list[str]:
+    """The SQL statements of a migration, one by one (executescript would commit between them)."""
+    statements, pending = [], ""
+    for line in sql.splitlines(keepends=True):
+        pending += line
+        if sqlite3.complete_statement(pending):
+            statements.append(pending.strip())
+            pending = ""
+    if pending.strip():
+        raise ValueError(f"an incomplete statement in a migration: {pending.strip()[:80]}")
+    return [statement for statement in statements if statement]
 
 
 class GradebookBusy(RuntimeError):
@@ -176,17 +213,15 @@ class Gradebook:
                 connection.execute("PRAGMA journal_mode=WAL")
                 connection.execute("PRAGMA synchronous=NORMAL")
                 connection.execute("PRAGMA foreign_keys=ON")
-                if write:
-                    connection.executescript(_SCHEMA)
                 book = cls(path, connection, lock)
-                version = book.meta("schema")
-                if version is None and write:
-                    book.set_meta(schema=SCHEMA_VERSION)
-                elif version is None:
+                version = book.schema_version()
+                if version is None or version == 0 and not write:
                     raise GradebookError(f"{display_path(path)} is not a cvgrader gradebook")
-                elif version != SCHEMA_VERSION:
+                if version > SCHEMA_VERSION:
                     raise GradebookError(f"{display_path(path)} has gradebook schema {version}; this cvgrader "
-                                         f"reads schema {SCHEMA_VERSION}: use the cvgrader that made it")
+                                         f"reads schemas up to {SCHEMA_VERSION}: use a newer cvgrader")
+                if version < SCHEMA_VERSION:
+                    book.migrate(version)
             except sqlite3.DatabaseError as error:
                 connection.close()
                 raise GradebookError(f"{display_path(path)} is not a cvgrader gradebook: {error}") from None
@@ -223,6 +258,49 @@ class Gradebook:
         self.db.execute("COMMIT")
 
     # --- meta ---------------------------------------------------------------------------------
+
+    def schema_version(self) -> int | None:
+        """The gradebook's schema version; 0 for an empty file, None for a database that is not a gradebook."""
+        version = self.db.execute("PRAGMA user_version").fetchone()[0]
+        if version:
+            return int(version)
+        tables = {row[0] for row in self.db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
+        if not tables:
+            return 0
+        marked = self.meta("schema")  # gradebooks made before migrations say so only here
+        return int(marked) if marked is not None and marked.isdigit() else None
+
+    def migrate(self, version: int) -> None:
+        """Upgrade the gradebook from schema `version` to SCHEMA_VERSION, in one transaction.
+
+        A reader upgrades too, holding the writers' lock while it does, so two processes never
+        migrate one file at once.
+        """
+        lock = self._lock if self._lock is not None else _lock(self.path)
+        try:
+            current = self.schema_version() or 0  # another process may have upgraded it while we waited
+            pending = [migration for migration in MIGRATIONS if migration.version > current]
+            if not pending:
+                return
+            self.db.execute("BEGIN IMMEDIATE")
+            try:
+                for migration in pending:
+                    for statement in _statements(migration.sql):
+                        self.db.execute(statement)
+                    # user_version lives in the file's header and is set within the transaction.
+                    self.db.execute(f"PRAGMA user_version = {int(migration.version)}")
+                self.db.execute("INSERT OR REPLACE INTO meta (key, value) VALUES ('schema', ?)", (str(SCHEMA_VERSION),))
+                self.db.execute("COMMIT")
+            except sqlite3.Error as error:
+                self.db.execute("ROLLBACK")
+                raise GradebookError(f"{display_path(self.path)} could not be upgraded from gradebook schema {current} "
+                                     f"to {SCHEMA_VERSION} ({error}); it was left as it was") from None
+            except BaseException:
+                self.db.execute("ROLLBACK")
+                raise
+        finally:
+            if lock is not None and lock is not self._lock:
+                lock.close()
 
     def meta(self, key: str) -> str | None:
         try:

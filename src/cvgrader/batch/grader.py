@@ -6,27 +6,25 @@ import dataclasses
 import hashlib
 import io
 import json
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from cvgrader import __version__
-from cvgrader.spec import cache as bankcache
 from cvgrader.answers import ANSWER_TYPES
 from cvgrader.io.answers_file import AnswersFile, AnswersFileError, read_answers
 from cvgrader.grading.class_results import GradingStatus
-from cvgrader.io.course import Course, load_course
-from cvgrader.engine.solve import solve
-from cvgrader.spec.extensions import load_extensions
+from cvgrader.io.course import load_course
 from cvgrader.core.formatting import points
 from cvgrader.grading.submission import item_result, unknown_answers
 from cvgrader.io.paths import assignment_title
 from cvgrader.core.model import Exercise
 from cvgrader.core.results import GradedSubmission, ItemResult, Status, Verdict
 from cvgrader.io.roster import read_roster
-from cvgrader.spec import SpecError, load_exercises
-from cvgrader.engine.variants import Variant, for_student
+from cvgrader.engine.variants import Variant
+from cvgrader.spec.bank import load_bank
+from cvgrader.outputs.report.html import ReportRenderer
 from cvgrader.outputs.writers import WRITERS, OutputOptions
 from cvgrader.batch import copyindex
 from cvgrader.batch.discovery import Submission, file_hash, safe_id, submitted_time
@@ -51,11 +49,14 @@ class Setup:
     ids: str = "name"
 
 
-def spec_hash(folder: Path) -> str:
-    """A hash of an assignment's spec files: which version of the exercises graded an attempt."""
+def spec_hash(folder: Path, extension_sources: Sequence[Path] = ()) -> str:
+    """A hash of an assignment's spec files and its extensions' code: which version of the exercises
+    graded an attempt (a fixed extension solver is a new version, as a fixed spec is)."""
     digest = hashlib.sha256()
     for spec in sorted(folder.glob("*.yaml")):
         digest.update(spec.name.encode() + b"\0" + spec.read_bytes() + b"\0")
+    for source in extension_sources:
+        digest.update(source.name.encode() + b"\0" + source.read_bytes() + b"\0")
     return digest.hexdigest()[:16]
 
 
@@ -64,19 +65,6 @@ def inputs_hash(setup: Setup) -> str:
     config = setup.config.read_bytes() if setup.config is not None and setup.config.is_file() else b""
     roster = setup.roster.read_bytes() if setup.roster is not None and setup.roster.is_file() else b""
     return spec_hash(setup.exercises) + hashlib.sha256(config + b"\0" + roster).hexdigest()[:16]
-
-
-def load_bank(folder: Path, course: Course) -> list[Exercise]:
-    """The assignment's exercises, from the bank cache when it is current. Raises SpecError."""
-    load_extensions(course)
-    cached = bankcache.load(folder)
-    if cached is not None:
-        return cached
-    found, problems = load_exercises(folder)
-    if problems:
-        raise SpecError(problems)
-    bankcache.store(folder, found)
-    return found
 
 
 def varies(exercise: Exercise) -> bool:
@@ -101,21 +89,20 @@ class Grader:
         # The class's ids: whose numbers copy checks try, and whom a report warns is not on the roster.
         self.roster = frozenset(self.course.roster if setup.roster is None else
                                 (entry.student for entry in read_roster(setup.roster)))
-        self.bank = load_bank(setup.exercises, self.course)
-        self.spec_hash = spec_hash(setup.exercises)
+        self.bank = load_bank(setup.exercises, self.course, templates=setup.templates)
+        self.spec_hash = spec_hash(setup.exercises, self.bank.extension_sources)
         self.inputs = inputs_hash(setup)
         self.assignment = setup.exercises.name
         self.answer_types = remembering_reads(ANSWER_TYPES)  # after the course's extensions registered theirs
-        self.memo = ItemMemo(answer_types=self.answer_types)
-        for exercise in self.bank:
-            solve(exercise)  # the printed keys, before any worker process is made from this one
+        self.memo = ItemMemo(answer_types=self.answer_types, bank=self.bank)
+        self.renderer = ReportRenderer(setup.templates)
 
     @property
     def secret(self) -> str | None:
         return self.course.secret if self.course.variants else None
 
     def variants(self, student: str | None) -> list[Variant]:
-        return [for_student(exercise, student, self.secret) for exercise in self.bank]
+        return self.bank.variants(student, self.secret)
 
     def grade(self, submission: Submission) -> Outcome:
         """Grade one submission; never raises: an unusable file or a fault of cvgrader's becomes its status."""
@@ -167,7 +154,7 @@ class Grader:
         html = json_text = None
         if self.setup.reports:
             options = OutputOptions(templates=self.setup.templates, answers_path=submission.answers,
-                                    lines=answers.lines)
+                                    lines=answers.lines, renderer=self.renderer)
             html, json_text = render(graded, options)
         stored = StoredAttempt(
             student=student, name=submission.name, drawn_for=drawn_for, file_hash=digest, source=submission.source,

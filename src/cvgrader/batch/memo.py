@@ -14,6 +14,7 @@ from typing import Any
 
 from cvgrader.answers import ANSWER_TYPES, AnswerType, Context
 from cvgrader.grading.submission import grade_isolated
+from cvgrader.spec.bank import Bank
 from cvgrader.core.registry import Registry
 from cvgrader.core.results import ItemResult
 from cvgrader.engine.variants import Variant
@@ -31,9 +32,10 @@ def canonical(raw: Any) -> str | None:
 class ItemMemo:
     """Item results by (exercise id, drawn numbers, raw answer), the least recently used dropped first."""
 
-    def __init__(self, size: int = 4096, answer_types: Registry[AnswerType] = ANSWER_TYPES):
+    def __init__(self, size: int = 4096, answer_types: Registry[AnswerType] = ANSWER_TYPES, bank: Bank | None = None):
         self.size = size
         self.answer_types = answer_types
+        self.bank = bank
         self._results: OrderedDict[tuple[str, str, str], ItemResult] = OrderedDict()
         self.hits = self.misses = 0
 
@@ -43,7 +45,7 @@ class ItemMemo:
         drawn = canonical(variant.drawn) if variant.drawn else ""
         if text is None or drawn is None:
             self.misses += 1
-            return grade_isolated(variant.exercise, raw, variant.solution, self.answer_types)
+            return grade_isolated(variant.exercise, raw, variant.solution, self.answer_types, bank=self.bank)
         key = (variant.exercise.id, drawn, text)
         found = self._results.get(key)
         if found is not None:
@@ -51,7 +53,7 @@ class ItemMemo:
             self._results.move_to_end(key)
             return found
         self.misses += 1
-        found = self._results[key] = grade_isolated(variant.exercise, raw, variant.solution, self.answer_types)
+        found = self._results[key] = grade_isolated(variant.exercise, raw, variant.solution, self.answer_types, bank=self.bank)
         if len(self._results) > self.size:
             self._results.popitem(last=False)
         return found

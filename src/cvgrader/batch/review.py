@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import getpass
 import html
 import io
 import json
@@ -24,6 +25,14 @@ NEEDS_A_PERSON = ("manual", "undecided", "error")
 REVIEW_PAGE_MARK = '<meta name="generator" content="cvgrader review export">'
 COLUMNS = ("student", "attempt", "exercise", "part", "reason", "status", "answer", "max_score", "score", "comment")
 MAX_COMMENT = 2000
+
+
+def reviewer() -> str:
+    """Who imports a review, as the gradebook records it: the account that ran the import."""
+    try:
+        return getpass.getuser()
+    except (KeyError, OSError):  # no name for this uid (a container's): the review is kept all the same
+        return ""
 
 
 class ReviewError(ValueError):
@@ -217,9 +226,9 @@ def import_reviews(*, review: Path, db: Path, out: Path | None = None, exercises
         check_class_outputs(export.results(grader, ()))
         with book.transaction() as connection:
             connection.executemany(
-                "INSERT OR REPLACE INTO reviews (attempt, exercise, part, score, comment, reviewed_at) "
-                "VALUES (?, ?, ?, ?, ?, ?)",
-                [(row.attempt, row.exercise, row.part, row.score, row.comment, now()) for row in changed])
+                "INSERT OR REPLACE INTO reviews (attempt, exercise, part, score, comment, reviewed_at, reviewer) "
+                "VALUES (?, ?, ?, ?, ?, ?, ?)",
+                [(row.attempt, row.exercise, row.part, row.score, row.comment, now(), reviewer()) for row in changed])
         book.set_meta(**chosen.to_remember())
         out = out if out is not None else db.parent
         policy = book.meta("policy") or "best"

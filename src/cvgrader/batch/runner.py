@@ -19,7 +19,6 @@ from cvgrader import __version__
 from cvgrader.grading.copies import explained_by_mistakes, right_for
 from cvgrader.io.course import LmsSettings
 from cvgrader.core.results import Status
-from cvgrader.engine.variants import for_student
 from cvgrader.outputs.writers import OutputError, OutputOptions
 from cvgrader.batch import copyindex
 from cvgrader.batch.classexport import (check_class_outputs, class_files, class_output_notes, class_results, write_class_outputs,
@@ -282,7 +281,7 @@ def refresh(book: Gradebook, grader: Grader, attempt: Attempt, out: Path | None,
                        (grader.spec_hash, __version__, attempt.id))
         if out is not None:
             shown = with_lateness(graded, attempt.late_days, attempt.penalty)
-            html, json_text = render(shown, OutputOptions(templates=grader.setup.templates))
+            html, json_text = render(shown, OutputOptions(templates=grader.setup.templates, renderer=grader.renderer))
             write_reports(out, attempt.student, html, json_text)
     return score
 
@@ -383,7 +382,7 @@ def _copy_updates(grader: Grader, index: copyindex.ClassIndex, specs: Mapping[st
 
     def variant_of(student: str, exercise: str) -> Any:
         if (student, exercise) not in theirs:
-            theirs[student, exercise] = for_student(specs[exercise], student, grader.secret)
+            theirs[student, exercise] = grader.bank.variant(specs[exercise], student, grader.secret)
         return theirs[student, exercise]
 
     updates = []

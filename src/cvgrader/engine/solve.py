@@ -8,6 +8,7 @@ from typing import Any
 
 import sympy
 
+from cvgrader.core.memo import BoundedMemo
 from cvgrader.engine import exact
 from cvgrader.core.model import Exercise, LiteralAnswer, Mistake, ParamType
 from cvgrader.engine.parameters import convert_param
@@ -24,36 +25,16 @@ class Solution:
         return self.expected if name is None else self.expected[name]
 
 
-# Loading a spec solves it (a spec that cannot be solved is invalid), and grading needs the same
-# solution again: remember the last few hundred, keyed by identity and holding the exercise so an
-# id cannot be reused while its entry lives.
-_SOLVED: dict[int, tuple[Exercise, Solution]] = {}
-_SOLVED_MAX = 512
-
-
 def solve(exercise: Exercise) -> Solution:
-    """Solve an exercise exactly. Raises exact.ValueProblem for a spec whose mistakes cannot be computed."""
-    cached = _SOLVED.get(id(exercise))
-    if cached is not None and cached[0] is exercise:
-        return cached[1]
-    solution = solve_with(exercise)
-    remember(exercise, solution)
-    return solution
+    """Solve an exercise exactly. Raises exact.ValueProblem for a spec whose mistakes cannot be computed.
 
-
-def solve_with(exercise: Exercise) -> Solution:
-    """Solve without remembering: for variants, whose parameters (possibly symbols) are made per student."""
+    Pure: the bank that loaded the exercise keeps its solution (spec.bank.Bank.solution); a variant
+    carries its own.
+    """
     computed = exercise.kind.solve(exercise.params)
     expected = _shape(exercise, computed)
     mistakes = {mistake.name: _mistake_value(exercise, mistake) for mistake in exercise.mistakes}
     return Solution(expected, mistakes)
-
-
-def remember(exercise: Exercise, solution: Solution) -> None:
-    """Record an exercise's solution (also used to prime solutions read from the bank cache)."""
-    if len(_SOLVED) >= _SOLVED_MAX:
-        _SOLVED.pop(next(iter(_SOLVED)))
-    _SOLVED[id(exercise)] = (exercise, solution)
 
 
 def _shape(exercise: Exercise, computed: Any) -> Any:
@@ -122,25 +103,27 @@ def evaluate_formula(exercise: Exercise, formula: Any) -> Any:
 
 
 # A formula is read once per kind, spelling and set of names, then evaluated by substitution:
-# variant constraints are checked for every draw of every student.
-_COMPILED: dict[tuple, tuple[Any, dict[str, sympy.Symbol]]] = {}
+# variant constraints are checked for every draw of every student. The memo is keyed by content
+# (what is read decides what it means), so it is a pure function's cache, and it is bounded.
+_COMPILED: BoundedMemo[tuple, tuple[Any, dict[str, sympy.Symbol]]] = BoundedMemo(2048)
 
 
 def _compiled_formula(exercise: Exercise, formula: Any, names: Mapping[str, Any]) -> tuple[Any, dict[str, sympy.Symbol]]:
     key = (exercise.kind.name, repr(formula), tuple(names), tuple(sorted(exercise.symbols.items())))
-    found = _COMPILED.get(key)
-    if found is None:
-        placeholders = {name: sympy.Symbol(f"_formula_{name}") for name in names}
-        symbols = {**exercise.symbols, **placeholders}
-        try:
-            if isinstance(formula, list) and formula and all(isinstance(row, list) for row in formula):
-                template: Any = exact.matrix(formula, symbols)
-            elif isinstance(formula, list):
-                template = exact.vector(formula, symbols)
-            else:
-                template = exact.scalar(formula, symbols)
-        except exact.ValueProblem as problem:
-            known = ", ".join(sorted(names)) or "none"
-            raise exact.ValueProblem(f"{problem} (names you can use: {known})") from None
-        found = _COMPILED[key] = (template, placeholders)
-    return found
+    return _COMPILED.get_or_make(key, lambda: _compile_formula(exercise, formula, names))
+
+
+def _compile_formula(exercise: Exercise, formula: Any, names: Mapping[str, Any]) -> tuple[Any, dict[str, sympy.Symbol]]:
+    placeholders = {name: sympy.Symbol(f"_formula_{name}") for name in names}
+    symbols = {**exercise.symbols, **placeholders}
+    try:
+        if isinstance(formula, list) and formula and all(isinstance(row, list) for row in formula):
+            template: Any = exact.matrix(formula, symbols)
+        elif isinstance(formula, list):
+            template = exact.vector(formula, symbols)
+        else:
+            template = exact.scalar(formula, symbols)
+    except exact.ValueProblem as problem:
+        known = ", ".join(sorted(names)) or "none"
+        raise exact.ValueProblem(f"{problem} (names you can use: {known})") from None
+    return template, placeholders

@@ -14,6 +14,7 @@ from cvgrader.core.model import Exercise, LiteralAnswer
 from cvgrader.core.registry import Registry
 from cvgrader.core.results import GradedSubmission, ItemResult, Status
 from cvgrader.engine.variants import for_student
+from cvgrader.spec.bank import Bank
 
 
 def right_for(exercise: Exercise, raw: Any, solution: Solution,
@@ -55,14 +56,14 @@ def explained(item: ItemResult) -> bool:
     return explained_by_mistakes((part.verdict.status, part.verdict.diagnosis) for part in item.parts)
 
 
-def right_for_own(printed: Exercise, raw: Any, student: str, secret: str) -> bool:
+def right_for_own(printed: Exercise, raw: Any, student: str, secret: str, bank: Bank | None = None) -> bool:
     """Whether an answer graded wrong is right for the student's own numbers all the same (a right value in
     a form the question does not take, an answer the checker could not decide)."""
-    own = for_student(printed, student, secret)
+    own = bank.variant(printed, student, secret) if bank is not None else for_student(printed, student, secret)
     return right_for(own.exercise, raw, own.solution)
 
 
-def note_other_variants(graded: GradedSubmission, answers: Mapping[str, Any], bank: Iterable[Exercise], *,
+def note_other_variants(graded: GradedSubmission, answers: Mapping[str, Any], bank: Bank, *,
                         roster: Iterable[str], secret: str) -> GradedSubmission:
     """The graded submission with each wrong answer that is right for a classmate's numbers marked
     (`matches_variant_of`), for the instructor; no output a student sees shows it. An answer a
@@ -76,8 +77,8 @@ def note_other_variants(graded: GradedSubmission, answers: Mapping[str, Any], ba
         others: tuple[str, ...] = ()
         if item.status is not Status.CORRECT and raw is not None and printed.variants is not None \
                 and printed.variants.varies and not explained(item) \
-                and not right_for_own(printed, raw, graded.student, secret):
-            theirs = ((other, for_student(printed, other, secret)) for other in roster if other != graded.student)
+                and not right_for_own(printed, raw, graded.student, secret, bank):
+            theirs = ((other, bank.variant(printed, other, secret)) for other in roster if other != graded.student)
             others = tuple(other for other, variant in theirs if right_for(variant.exercise, raw, variant.solution))
         items.append(dataclasses.replace(item, matches_variant_of=others) if others else item)
     return dataclasses.replace(graded, items=tuple(items))

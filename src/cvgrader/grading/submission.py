@@ -20,6 +20,7 @@ from cvgrader.core.model import Exercise, LiteralAnswer, Reveal
 from cvgrader.parsing import FormatFailure, describe_raw
 from cvgrader.core.registry import Registry
 from cvgrader.core.results import GradedSubmission, ItemResult, PartResult, Status, Verdict
+from cvgrader.spec.bank import Bank
 
 MISSING_FEEDBACK = "You gave no answer."
 ERROR_FEEDBACK = ("cvgrader could not grade this answer because of a fault of its own, not of yours; "
@@ -29,11 +30,11 @@ ERROR_FEEDBACK = ("cvgrader could not grade this answer because of a fault of it
 def grade_submission(exercises: Sequence[Exercise], answers: Mapping[str, Any], *, student: str | None,
                      assignment: str, solutions: Mapping[str, Solution] | None = None,
                      answer_types: Registry[AnswerType] = ANSWER_TYPES,
-                     timings: dict[str, float] | None = None) -> GradedSubmission:
+                     timings: dict[str, float] | None = None, bank: Bank | None = None) -> GradedSubmission:
     """Grade every exercise (each a student's variant, or the spec as printed) against its solution.
 
     Returns the graded submission; ids in `answers` that no exercise has become warnings, and
-    `solutions` default to solving each exercise. Never raises for a student's answer: an item
+    `solutions` default to the `bank`'s (or to solving each exercise). Never raises for a student's answer: an item
     that fails inside cvgrader gets status `error`. `timings`, when given, receives each
     exercise's grading time in seconds (for reports such as JUnit's; no verdict reads it).
     """
@@ -47,7 +48,10 @@ def grade_submission(exercises: Sequence[Exercise], answers: Mapping[str, Any], 
     items = []
     for exercise in exercises:
         start = time.perf_counter()  # for JUnit's `time` only: no verdict reads it
-        items.append(grade_isolated(exercise, answers.get(exercise.id), (solutions or {}).get(exercise.id), answer_types))
+        solution = (solutions or {}).get(exercise.id)
+        if solution is None and bank is not None:
+            solution = bank.solution(exercise)
+        items.append(grade_isolated(exercise, answers.get(exercise.id), solution, answer_types, bank=bank))
         if timings is not None:
             timings[exercise.id] = time.perf_counter() - start
     return GradedSubmission(student, assignment, tuple(items), tuple(warnings))
@@ -61,10 +65,11 @@ def unknown_answers(exercises: Sequence[Exercise], answers: Mapping[str, Any]) -
 
 
 def grade_isolated(exercise: Exercise, raw: Any, solution: Solution | None,
-                   answer_types: Registry[AnswerType] = ANSWER_TYPES) -> ItemResult:
+                   answer_types: Registry[AnswerType] = ANSWER_TYPES, *, bank: Bank | None = None) -> ItemResult:
     """grade_exercise, with any unexpected exception turned into an item of status error."""
     try:
-        return grade_exercise(exercise, raw, solution if solution is not None else solve(exercise), answer_types)
+        return grade_exercise(exercise, raw, solution if solution is not None else solve(exercise), answer_types,
+                              bank=bank)
     except Exception as error:  # noqa: BLE001 - one item's fault must not end a submission or a class's batch
         return error_item(exercise, raw, error)
 
@@ -82,7 +87,7 @@ def error_item(exercise: Exercise, raw: Any, error: BaseException) -> ItemResult
 
 
 def grade_exercise(exercise: Exercise, raw: Any, solution: Solution,
-                   answer_types: Registry[AnswerType] = ANSWER_TYPES) -> ItemResult:
+                   answer_types: Registry[AnswerType] = ANSWER_TYPES, *, bank: Bank | None = None) -> ItemResult:
     """One exercise graded part by part. Returns its result; an exception here is cvgrader's fault."""
     settings = exercise.answer_settings()
     points_each = exercise.points / len(settings) if settings else exercise.points
@@ -96,7 +101,7 @@ def grade_exercise(exercise: Exercise, raw: Any, solution: Solution,
     unknown = sorted(str(key) for key in raw if str(key) not in settings) if exercise.has_parts and raw else []
     for name in settings:
         part_raw = raw if name is None else (raw or {}).get(name)
-        part = _grade_part(exercise, name, part_raw, solution, points_each, read_answers, answer_types)
+        part = _grade_part(exercise, name, part_raw, solution, points_each, read_answers, answer_types, bank)
         if part.verdict.status is Status.MISSING and unknown:
             part = dataclasses.replace(part, verdict=dataclasses.replace(
                 part.verdict, feedback=f"{MISSING_FEEDBACK} {unknown_parts_sentence(unknown, list(settings))}"))
@@ -114,7 +119,7 @@ def unknown_parts_sentence(unknown: list[str], parts: list[str | None]) -> str:
 
 
 def _grade_part(exercise: Exercise, name: str | None, raw: Any, solution: Solution, points: float,
-                read_answers: dict[str, Any], answer_types: Registry[AnswerType]) -> PartResult:
+                read_answers: dict[str, Any], answer_types: Registry[AnswerType], bank: Bank | None) -> PartResult:
     settings = exercise.answer_settings()[name]
     answer_type = answer_types[settings.type]
     expected = solution.part(name)
@@ -122,7 +127,7 @@ def _grade_part(exercise: Exercise, name: str | None, raw: Any, solution: Soluti
         exercise, name, expected,
         mistakes=tuple((mistake, solution.mistakes[mistake.name]) for mistake in exercise.mistakes
                        if mistake.part == name),
-        resolve=lambda replaced: _resolve(exercise, name, replaced),
+        resolve=lambda replaced: _resolve(exercise, name, replaced, bank),
         sibling=read_answers.get,
     )
     shown_expected = answer_type.show(expected, context) if exercise.reveal is Reveal.ANSWER else None
@@ -162,26 +167,12 @@ def _in_form(verdict: Verdict, raw: Any, value: Any, context: Context) -> Verdic
     return verdict
 
 
-# A detector that re-solves an exercise with other parameters (degrees taken as radians) asks the
-# same question for every wrong answer to it: a class's worth of SymPy solves, made once each.
-_RESOLVED: dict[tuple[int, str | None, tuple[tuple[str, Any], ...]], tuple[Exercise, Any]] = {}
-_RESOLVED_MAX = 1024
-
-
-def _resolve(exercise: Exercise, part: str | None, replaced: dict[str, Any]) -> Any:
-    try:
-        key = (id(exercise), part, tuple(sorted(replaced.items())))
-        hash(key)
-    except TypeError:  # an unhashable parameter (a mutable matrix): solved afresh
-        return part_of(exercise.kind.solve({**exercise.params, **replaced}), part)
-    found = _RESOLVED.get(key)
-    if found is not None and found[0] is exercise:  # the entry holds the exercise: its id is not reused
-        return found[1]
-    value = part_of(exercise.kind.solve({**exercise.params, **replaced}), part)
-    if len(_RESOLVED) >= _RESOLVED_MAX:
-        _RESOLVED.pop(next(iter(_RESOLVED)))
-    _RESOLVED[key] = (exercise, value)
-    return value
+def _resolve(exercise: Exercise, part: str | None, replaced: dict[str, Any], bank: Bank | None) -> Any:
+    """A detector's re-solve of the exercise with other parameters (degrees taken as radians): the
+    bank remembers it for the class, since every wrong answer to the question asks it again."""
+    if bank is not None:
+        return bank.resolve(exercise, part, replaced)
+    return part_of(exercise.kind.solve({**exercise.params, **replaced}), part)
 
 
 def item_result(exercise: Exercise, parts: tuple[PartResult, ...]) -> ItemResult:

@@ -30,7 +30,6 @@ _TAG_BYTES = hashlib.sha256().digest_size
 _PRIVATE = 0o077  # a key that others may read (or write) can be forged with: it is replaced
 
 _warned: set[str] = set()
-_keys: dict[Path, bytes] = {}
 
 
 def cache_dir() -> Path | None:
@@ -104,16 +103,14 @@ def signing_key() -> bytes | None:
     if folder is None:
         return None
     path = folder / KEY_FILE
-    known = _keys.get(path)
-    if known is not None:
-        return known
+    # Read each time it is asked for (a few times a command): a key remembered on the side would
+    # outlive a key file replaced by another process.
     key = _read_private(path, _PRIVATE)
     if key is None or len(key) != _KEY_BYTES:
         try:
             key = _new_key(path, replace=key is not None or os.path.lexists(path))
         except OSError:
             return None
-    _keys[path] = key
     return key
 
 

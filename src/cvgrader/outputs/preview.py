@@ -22,7 +22,7 @@ from cvgrader.engine.prompts import param_text, render_label, render_prompt
 from cvgrader.core.registry import Registry
 from cvgrader.outputs.report.mathml import latex_to_mathml, markdown_to_html
 from cvgrader.spec import Problem, SpecError, load_exercise
-from cvgrader.engine.variants import Variant, VariantError, for_student
+from cvgrader.engine.variants import Variant, VariantError, for_student, template_for
 
 TEMPLATE = "preview.html.j2"
 SAMPLES = 3
@@ -132,10 +132,11 @@ def _fixed_note(exercise: Exercise) -> str:
 
 def _samples(exercise: Exercise, answer_types: Registry[AnswerType]) -> tuple[tuple[Sample, ...], str]:
     samples = []
+    template = template_for(exercise)  # solved once with symbols, then substituted for each sample
     for index in range(1, SAMPLES + 1):
         student = f"sample-{index}"
         try:
-            mine = for_student(exercise, student, SAMPLE_SECRET)
+            mine = for_student(exercise, student, SAMPLE_SECRET, template=template)
         except (VariantError, ValueError, ArithmeticError, TypeError) as error:
             return tuple(samples), f"Drawing {student} failed: {error}"
         samples.append(Sample(student, _drawn(mine), _key(mine.exercise, mine.solution, answer_types),

@@ -12,28 +12,23 @@
 
 from __future__ import annotations
 
-import hashlib
 import io
 import pickle
 import sys
-from collections.abc import Sequence
-from pathlib import Path
+
 from typing import Any
 
 import sympy
 from sympy.core.symbol import Str
 
-from cvgrader import __version__
 from cvgrader.io.cachedir import cache_dir, read, write
-from cvgrader.engine.solve import Solution, remember, solve
+from cvgrader.engine.solve import Solution
 from cvgrader.engine.kinds import KINDS
 from cvgrader.engine.kinds.formula import kind_from_recipe, recipe
 from cvgrader.core.model import Exercise, Kind
-from cvgrader.engine.variants import Template, cached_template, remember_template
+from cvgrader.engine.variants import Template
 
-__all__ = ["cache_dir", "fingerprint", "load", "store"]
-
-_PACKAGE = Path(__file__).resolve().parents[1]
+__all__ = ["Entry", "cache_dir", "load", "store"]
 
 # The only classes outside cvgrader that a bank pickles by reference (found by listing the globals
 # of the bundled banks' pickles); SymPy values go through _sympy_from instead.
@@ -45,27 +40,11 @@ _FOREIGN_CLASSES = {
 }
 
 
-def _varies(exercise: Exercise) -> bool:
-    return exercise.variants is not None and exercise.variants.varies
+Entry = tuple[Exercise, Solution, "Template | None"]
 
 
-def fingerprint(folder: Path, sources: Sequence[Path] = ()) -> str:
-    """The cache key of `folder`: a digest of cvgrader's version and code, the course's extension
-    `sources` (their code decides what a spec means too) and the folder's specs."""
-    digest = hashlib.sha256(f"cvgrader {__version__}\n".encode())
-    # cvgrader's own code decides what a spec means: a changed solver must not serve an old key.
-    for source in sorted(_PACKAGE.rglob("*.py")):
-        stat = source.stat()
-        digest.update(f"{source.relative_to(_PACKAGE)} {stat.st_size} {stat.st_mtime_ns}\n".encode())
-    for source in sources:
-        digest.update(source.read_bytes() + b"\0")
-    for spec_file in sorted(folder.glob("*.yaml")):
-        digest.update(spec_file.name.encode() + b"\0" + spec_file.read_bytes() + b"\0")
-    return digest.hexdigest()
-
-
-def load(folder: Path, sources: Sequence[Path] = ()) -> list[Exercise] | None:
-    """The cached exercises of `folder` (their solutions primed in the engine), or None on a miss.
+def load(key: str) -> list[Entry] | None:
+    """The cached (exercise, solution, template) entries stored under `key`, or None on a miss.
 
     Raises nothing: a missing, untrusted, damaged or foreign cache file is a miss.
     """
@@ -73,44 +52,33 @@ def load(folder: Path, sources: Sequence[Path] = ()) -> list[Exercise] | None:
     if directory is None:
         return None
     try:
-        data = read(directory / f"{fingerprint(folder, sources)}.pickle")
+        data = read(directory / f"{key}.pickle")
         if data is None:
             return None
-        entries = _entries(_Unpickler(io.BytesIO(data)).load())
+        return _entries(_Unpickler(io.BytesIO(data)).load())
     # Whatever a damaged file makes pickle raise (OverflowError, MemoryError, RecursionError, ...)
     # is a miss: the bank is loaded from its specs and the entry rewritten.
     except Exception:
         return None
-    if entries is None:
-        return None
-    for exercise, solution, template in entries:
-        remember(exercise, solution)
-        if template is not None:
-            remember_template(exercise, template)
-    return [exercise for exercise, _, _ in entries]
 
 
-def store(folder: Path, exercises: list[Exercise], sources: Sequence[Path] = ()) -> None:
-    """Write the solved `exercises` of `folder` to the cache, replacing any entry atomically. Raises nothing."""
+def store(key: str, entries: list[Entry]) -> None:
+    """Write a bank's solved entries under `key`, replacing any entry atomically. Raises nothing."""
     directory = cache_dir()
     if directory is None:
         return
     try:
-        # Templates (each varying spec solved once with symbols) cost more than the rest together,
-        # and every graded student of a course with variants needs all of them.
-        entries = [(exercise, solve(exercise), cached_template(exercise) if _varies(exercise) else None)
-                   for exercise in exercises]
         buffer = io.BytesIO()
         _Pickler(buffer, protocol=pickle.HIGHEST_PROTOCOL).dump(entries)
         # SymPy values are rebuilt from their parts: a bank that does not read back equal is not cached.
         if _Unpickler(io.BytesIO(buffer.getvalue())).load() != entries:
             return
-        write(directory / f"{fingerprint(folder, sources)}.pickle", buffer.getvalue())
+        write(directory / f"{key}.pickle", buffer.getvalue())
     except (OSError, pickle.PickleError, TypeError, AttributeError, ValueError, RecursionError):
         pass
 
 
-def _entries(loaded: Any) -> list[tuple[Exercise, Solution, Template | None]] | None:
+def _entries(loaded: Any) -> list[Entry] | None:
     """The loaded object when it has the shape store writes, else None."""
     if not isinstance(loaded, list) or not loaded:
         return None

@@ -24,22 +24,29 @@ class ExtensionError(Exception):
     """A course extension that cannot be imported; str() names the module and the cause."""
 
 
-_loaded_entry_points = False
-
-
 def load_extensions(course: Course) -> list[Path]:
-    """Import the course's extension modules and every installed `cvgrader.kinds` entry point, once each.
+    """Import every installed `cvgrader.kinds` entry point and the course's extension modules.
 
-    Returns the source files of the course's modules (their code decides what a spec means, so the
-    bank cache is keyed by them). Raises ExtensionError for a module that is missing or fails to import.
+    Returns the source files of all of them (their code decides what a spec means, so the bank's
+    fingerprint covers them). Raises ExtensionError, naming the extension, for one that is missing
+    or fails to import: on every call, since a failed import leaves nothing behind to skip it by.
     """
-    _load_entry_points()
-    sources = []
+    sources = _load_entry_points()
     for name in course.extensions:
         module = sys.modules.get(name) or _import_from(course.folder or Path.cwd(), name)
-        if getattr(module, "__file__", None):
-            sources.append(Path(module.__file__))
+        sources += _module_sources(module)
     return sources
+
+
+def _module_sources(module: ModuleType) -> list[Path]:
+    """The files of a module's code: the module, or every Python file of a package's folder."""
+    location = getattr(module, "__file__", None)
+    if not location:
+        return []
+    path = Path(location)
+    if path.name == "__init__.py":
+        return sorted(path.parent.rglob("*.py"))
+    return [path]
 
 
 def _import_from(folder: Path, name: str) -> ModuleType:
@@ -60,14 +67,17 @@ def _import_from(folder: Path, name: str) -> ModuleType:
     return module
 
 
-def _load_entry_points() -> None:
-    global _loaded_entry_points
-    if _loaded_entry_points:
-        return
-    _loaded_entry_points = True
+def _load_entry_points() -> list[Path]:
+    # Loaded on every call: an entry point already imported comes from sys.modules at no cost, and
+    # one that failed fails again, so it is reported every time rather than skipped after once.
+    sources: list[Path] = []
     for entry_point in importlib.metadata.entry_points(group=ENTRY_POINT_GROUP):
         try:
             entry_point.load()
         except Exception as error:
             raise ExtensionError(f"the installed extension {entry_point.name!r} ({entry_point.value}) failed to import: "
                                  f"{type(error).__name__}: {error}") from error
+        module = sys.modules.get(entry_point.module)
+        if module is not None:
+            sources += _module_sources(module)
+    return sources

@@ -13,7 +13,7 @@ from cvgrader.engine import exact
 from cvgrader.core import formatting
 from cvgrader.answers import ANSWER_TYPES, AnswerType, Context
 from cvgrader.answers.base import ShapeError, read_and_match
-from cvgrader.engine.solve import Solution, solve, solve_with
+from cvgrader.engine.solve import Solution, solve
 from cvgrader.engine.kinds import KINDS
 from cvgrader.core.model import Exercise, Kind, LiteralAnswer, Mistake, VariantRules
 from cvgrader.parsing import FormatFailure
@@ -126,7 +126,7 @@ def _sound_part(exercise: Exercise, indices: list[int],
     """The exercise without the mistakes that cannot be computed (each reported), its solution, and the
     spec indices of the mistakes it keeps; no solution when the answer itself cannot be computed."""
     try:
-        solve_with(dataclasses.replace(exercise, mistakes=()))
+        solve(dataclasses.replace(exercise, mistakes=()))
     except exact.ValueProblem as problem:
         problems.add(getattr(problem, "where", None) or ("params",), str(problem))
         return exercise, None, []
@@ -136,14 +136,14 @@ def _sound_part(exercise: Exercise, indices: list[int],
     kept: list[tuple[int, Mistake]] = []
     for index, mistake in zip(indices, exercise.mistakes):
         try:
-            solve_with(dataclasses.replace(exercise, mistakes=(mistake,)))
+            solve(dataclasses.replace(exercise, mistakes=(mistake,)))
         except (exact.ValueProblem, ValueError, ArithmeticError, TypeError) as error:
             source = "formula" if mistake.formula is not None else "params"
             problems.add(("mistakes", index, source), str(error))
         else:
             kept.append((index, mistake))
     sound = dataclasses.replace(exercise, mistakes=tuple(mistake for _, mistake in kept))
-    return sound, solve_with(sound), [index for index, _ in kept]
+    return sound, solve(sound), [index for index, _ in kept]
 
 
 def check_values(exercise: Exercise, solution: Solution, problems: Collector,

@@ -9,7 +9,7 @@ from cvgrader.answers import ANSWER_TYPES, AnswerType, Context
 from cvgrader.answers.base import read_and_match
 from cvgrader.core.model import Exercise, VariantRules
 from cvgrader.core.registry import Registry
-from cvgrader.engine.variants import Variant, VariantError, for_student, satisfies
+from cvgrader.engine.variants import Variant, VariantError, for_student, satisfies, template_for
 
 MAX_PROBLEMS = 10  # a broken spec fails every draw the same way: ten say enough
 
@@ -30,10 +30,11 @@ def check_spec(exercise: Exercise, *, samples: int, secret: str,
     rules = exercise.variants
     count = samples if rules is not None and rules.varies else 1
     problems: list[str] = []
+    template = template_for(exercise) if count > 1 else None  # solved once with symbols, then substituted
     for index in range(count):
         student = f"sample-{index:05d}"
         try:
-            mine = for_student(exercise, student, secret)
+            mine = for_student(exercise, student, secret, template=template)
             problems += [f"{student}: {problem}" for problem in _problems_of(mine, rules, answer_types)]
         except (VariantError, ArithmeticError, ValueError, TypeError) as error:
             problems.append(f"{student}: cannot draw or solve a variant: {error}")

@@ -19,10 +19,10 @@ from cvgrader.engine.parameters import convert_params
 from cvgrader.engine.variants.constraints import satisfies
 from cvgrader.engine.variants.distributions import READABLE_ANGLES, draw_value
 from cvgrader.engine.variants.stream import Stream, VariantError
-from cvgrader.engine.variants.templates import Template, cached_template, remember_template, solution_for, substitute, template_for
+from cvgrader.engine.variants.templates import Template, solution_for, substitute, template_for
 
 __all__ = ["MAX_ATTEMPTS", "MIN_ACCEPTANCE", "READABLE_ANGLES", "Stream", "Template", "Variant", "VariantError", "VariantRules",
-           "acceptance", "cached_template", "default_variant", "draw_value", "for_student", "remember_template", "satisfies",
+           "acceptance", "default_variant", "draw_value", "for_student", "satisfies",
            "solution_for", "substitute", "template_for", "variant"]
 
 MAX_ATTEMPTS = 200  # draws tried before a spec's constraints are declared unsatisfiable
@@ -40,16 +40,23 @@ class Variant:
     drawn: Mapping[str, Any]  # the raw values drawn for this student (empty: the printed numbers)
 
 
-def default_variant(exercise: Exercise) -> Variant:
-    """The exercise with its printed numbers, as every student gets it when nothing varies."""
-    return Variant(exercise, solve(exercise), {})
+def default_variant(exercise: Exercise, solution: Solution | None = None) -> Variant:
+    """The exercise with its printed numbers, as every student gets it when nothing varies
+    (`solution`: the printed exercise's, where the caller's bank holds it)."""
+    return Variant(exercise, solution if solution is not None else solve(exercise), {})
 
 
-def for_student(exercise: Exercise, student: str | None, secret: str | None) -> Variant:
-    """The variant a student gets: their own numbers when a secret is given and the spec varies."""
+def for_student(exercise: Exercise, student: str | None, secret: str | None, *,
+                solution: Solution | None = None, template: Template | None = None) -> Variant:
+    """The variant a student gets: their own numbers when a secret is given and the spec varies.
+
+    `solution` and `template` are the printed exercise's, where the caller's bank holds them;
+    without them the exercise is solved here.
+    """
     if student is None or secret is None or exercise.variants is None or not exercise.variants.varies:
-        return default_variant(exercise)
-    return variant(exercise, student=student, secret=secret, template=cached_template(exercise))
+        return default_variant(exercise, solution)
+    return variant(exercise, student=student, secret=secret,
+                   template=template if template is not None else template_for(exercise))
 
 
 def variant(exercise: Exercise, *, student: str, secret: str, template: Template | None = None) -> Variant:

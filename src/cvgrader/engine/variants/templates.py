@@ -14,7 +14,7 @@ from typing import Any
 import sympy
 
 from cvgrader.engine import exact
-from cvgrader.engine.solve import Solution, solve_with
+from cvgrader.engine.solve import Solution, solve
 from cvgrader.core.model import Exercise, ParamType
 from cvgrader.core.values import Dimensions, Factor, Product
 
@@ -40,7 +40,7 @@ def template_for(exercise: Exercise) -> Template:
     if not exercise.kind.symbolic or any(value is None for value in stand_ins.values()):
         return Template(exercise, stand_ins, None)
     symbolic = dataclasses.replace(exercise, params={**exercise.params, **stand_ins})
-    return Template(exercise, stand_ins, solve_with(symbolic))
+    return Template(exercise, stand_ins, solve(symbolic))
 
 
 def _stand_in(name: str, param_type: ParamType, distribution: Any) -> Any:
@@ -76,28 +76,10 @@ def _entries(distribution: Any) -> list[Any] | None:
     return None
 
 
-_TEMPLATES: dict[int, tuple[Exercise, Template]] = {}
-
-
-def cached_template(exercise: Exercise) -> Template:
-    """The exercise's template, made once per loaded exercise (keyed by identity, like engine.solve)."""
-    found = _TEMPLATES.get(id(exercise))
-    if found is None or found[0] is not exercise:
-        found = (exercise, template_for(exercise))
-        _TEMPLATES[id(exercise)] = found
-    return found[1]
-
-
-def remember_template(exercise: Exercise, template: Template) -> None:
-    """Record a template read back from the bank cache for this loaded exercise."""
-    template.exercise = exercise
-    _TEMPLATES[id(exercise)] = (exercise, template)
-
-
 def solution_for(mine: Exercise, params: Mapping[str, Any], template: Template | None) -> Solution:
     """The exact answers of an exercise with drawn `params`: the template substituted, or solved afresh."""
     if template is None or template.solution is None:
-        return solve_with(mine)
+        return solve(mine)
     substitution: dict[sympy.Symbol, Any] = {}
     for name, stand_in in template.symbols.items():
         value = params[name]

@@ -6,16 +6,15 @@ import marshal
 import pickle
 from collections.abc import Callable
 from dataclasses import dataclass
-from functools import lru_cache
 from pathlib import Path
 from types import CodeType
-from typing import Any, TypeVar
+from typing import Any
 
-from jinja2 import ChoiceLoader, Environment, FileSystemBytecodeCache, FileSystemLoader, StrictUndefined, pass_context
+from jinja2 import ChoiceLoader, Environment, FileSystemBytecodeCache, FileSystemLoader, StrictUndefined
 from jinja2.bccache import Bucket, bc_magic
-from jinja2.runtime import Context
 from markupsafe import Markup
 
+from cvgrader.core.memo import IdentityMemo
 from cvgrader.io import cachedir
 from cvgrader.io import paths
 from cvgrader.answers import ANSWER_TYPES, AnswerType
@@ -48,32 +47,59 @@ class Cell:
     correct: bool | None
 
 
+class ReportRenderer:
+    """The report's Jinja2 environment with its memos: made once per run and passed down, so a
+    class's reports share one environment, and each graded item, prompt and entry grid that many
+    students share is rendered once. The memos are bounded and die with the renderer."""
+
+    PROMPTS_AT_MOST = 4096
+    SECTIONS_AT_MOST = 8192  # a section and a summary row for each of 4096 items
+
+    def __init__(self, templates: Path | None = None, answer_types: Registry[AnswerType] = ANSWER_TYPES):
+        self.templates = templates
+        self.answer_types = answer_types
+        self._prompts: IdentityMemo[Any, str] = IdentityMemo(self.PROMPTS_AT_MOST)
+        self._grids: IdentityMemo[Any, list[list[Cell]]] = IdentityMemo(self.PROMPTS_AT_MOST)
+        self._sections: IdentityMemo[Any, Markup] = IdentityMemo(self.SECTIONS_AT_MOST)
+        self.environment = environment(templates)
+        self.environment.filters["prompt"] = lambda exercise: self._prompts.get_or_make(exercise, render_prompt)
+        self.environment.globals.update(entry_grid=lambda part: self._grids.get_or_make(part, entry_grid),
+                                        remembered=self._remembered)
+
+    def render(self, submission: GradedSubmission) -> str:
+        """The report page of one graded submission."""
+        answer_types = self.answer_types
+
+        def display(part: PartResult) -> str:
+            answer_type = answer_types.get(part.settings.type)
+            return answer_type.display if answer_type is not None else "math"
+
+        return self.environment.get_template(TEMPLATE).render(
+            answer_types=answer_types,
+            submission=submission,
+            items=submission.items,
+            counts={status: sum(item.status is status for item in submission.items) for status in Status},
+            Status=Status,
+            display=display,
+        )
+
+    def _remembered(self, item: Any, macro: Callable[[Any], Markup]) -> Markup:
+        """The macro's markup for `item`, made once per item and macro (by name): in a class's batch,
+        students who wrote the same answer share one graded item, and one section and summary row."""
+        return self._sections.get_or_make(item, lambda shared: Markup(macro(shared)), macro.name)
+
+
 def render_html(submission: GradedSubmission, *, templates: Path | None = None,
-                answer_types: Registry[AnswerType] = ANSWER_TYPES) -> str:
-    """The report page; a course's `templates` folder may override the bundled report.html.j2."""
-
-    def display(part: PartResult) -> str:
-        answer_type = answer_types.get(part.settings.type)
-        return answer_type.display if answer_type is not None else "math"
-
-    return _environment(templates).get_template(TEMPLATE).render(
-        answer_types=answer_types,
-        submission=submission,
-        items=submission.items,
-        counts={status: sum(item.status is status for item in submission.items) for status in Status},
-        Status=Status,
-        display=display,
-    )
+                answer_types: Registry[AnswerType] = ANSWER_TYPES, renderer: ReportRenderer | None = None) -> str:
+    """The report page; a course's `templates` folder may override the bundled report.html.j2.
+    A run that renders many reports passes one `renderer` for them all."""
+    if renderer is None or renderer.templates != templates or renderer.answer_types is not answer_types:
+        renderer = ReportRenderer(templates, answer_types)
+    return renderer.render(submission)
 
 
-def _environment(templates: Path | None) -> Environment:
-    return _environment_for(templates, cachedir.cache_dir())
-
-
-# Building the environment (and loading the compiled template) costs as much as rendering a page:
-# a class's reports share one. Jinja2 still reloads a template whose file has changed.
-@lru_cache(maxsize=16)
-def _environment_for(templates: Path | None, _cache: Path | None) -> Environment:
+def environment(templates: Path | None) -> Environment:
+    """A new report environment over the course's `templates` (first) and the bundled ones."""
     folders = ([templates] if templates is not None else []) + [paths.bundled("templates")]
     env = Environment(
         loader=ChoiceLoader([FileSystemLoader(folder) for folder in folders]),
@@ -83,11 +109,15 @@ def _environment_for(templates: Path | None, _cache: Path | None) -> Environment
         trim_blocks=True,
         lstrip_blocks=True,
     )
-    env.filters.update(markdown=markdown, math=math, mathtext=mathtext, points=points, prompt=_prompt,
+    env.filters.update(markdown=markdown, math=math, mathtext=mathtext, points=points, prompt=render_prompt,
                        fill=render_label)
-    env.globals.update(status_label=status_label, status_icon=status_icon, chosen=chosen, entry_grid=_entry_grid,
-                       remembered=_remembered)
+    env.globals.update(status_label=status_label, status_icon=status_icon, chosen=chosen, entry_grid=entry_grid,
+                       remembered=_unremembered)
     return env
+
+
+def _unremembered(item: Any, macro: Callable[[Any], Markup]) -> Markup:
+    return Markup(macro(item))
 
 
 class _CheckedBytecodeCache(FileSystemBytecodeCache):
@@ -139,28 +169,6 @@ def math(shown: Shown, display: bool = False) -> Markup:
     return Markup(latex_to_mathml(shown.latex, display=display))
 
 
-T = TypeVar("T")
-
-
-def _by_identity(function: Callable[[T], Any], size: int = 4096) -> Callable[[T], Any]:
-    """`function` remembered per argument object: exercises and parts are frozen, and in a class's
-    batch the same ones (a spec, a common answer's graded part) come back for report after report.
-    An entry holds its argument, so an id is not reused while the entry lives."""
-    made: dict[int, tuple[T, Any]] = {}
-
-    def remembered(argument: T) -> Any:
-        found = made.get(id(argument))
-        if found is not None and found[0] is argument:
-            return found[1]
-        if len(made) >= size:
-            made.pop(next(iter(made)))
-        result = function(argument)
-        made[id(argument)] = (argument, result)
-        return result
-
-    return remembered
-
-
 def status_label(status: Status) -> str:
     """The words a report shows for a status."""
     return STATUS_LABELS[status][0]
@@ -200,27 +208,3 @@ def entry_grid(part: PartResult) -> list[list[Cell]]:
 
     return [[Cell(value(index), marks.get(index))
              for col in range(cols) for index in [(row, col) if matrix else (col,)]] for row in range(rows)]
-
-
-_SECTIONS: dict[tuple[int, str, int, int], tuple[Any, Environment, Markup]] = {}
-_SECTIONS_MAX = 8192  # a section and a summary row for each of 4096 items
-
-
-@pass_context
-def _remembered(context: Context, item: Any, macro: Callable[[Any], Markup]) -> Markup:
-    """The macro's markup for `item`, made once per item, macro (by name), environment and answer-type
-    registry: in a class's batch, students who wrote the same answer share one graded item, and one
-    section and summary row."""
-    key = (id(item), macro.name, id(context.environment), id(context.get("answer_types")))
-    found = _SECTIONS.get(key)
-    if found is not None and found[0] is item and found[1] is context.environment:
-        return found[2]
-    if len(_SECTIONS) >= _SECTIONS_MAX:
-        _SECTIONS.pop(next(iter(_SECTIONS)))
-    made = Markup(macro(item))
-    _SECTIONS[key] = (item, context.environment, made)
-    return made
-
-
-_prompt = _by_identity(render_prompt)
-_entry_grid = _by_identity(entry_grid)

@@ -36,6 +36,8 @@ class OutputOptions:
     answers_path: Path | None = None  # the answers file graded, for writers that point at its lines
     lines: Mapping[str, int] = field(default_factory=dict)  # exercise id -> line of its answer in that file
     extra: Mapping[str, Any] = field(default_factory=dict)  # a course's own writers' settings
+    # A run's report renderer (outputs.report.html.ReportRenderer), shared by all the reports it writes.
+    renderer: Any = None
 
 
 WriteFunction = Callable[[GradedSubmission, TextIO, OutputOptions], None]

@@ -15,4 +15,5 @@ REPORT_MARK = '<meta name="generator" content="cvgrader">'  # in the head of eve
 @writer("html", recognises=lambda head: REPORT_MARK in head, noun="report")
 def write_html(graded: GradedSubmission, out: TextIO, options: OutputOptions) -> None:
     """The feedback report: one self-contained page, its math as MathML."""
-    out.write(render_html(graded, templates=options.templates, answer_types=options.answer_types))
+    out.write(render_html(graded, templates=options.templates, answer_types=options.answer_types,
+                          renderer=options.renderer))
