@@ -2,7 +2,7 @@
 
     python bench/bench_cache.py [--runs N]
 
-1. Reading each bundled exercise set back from a warm cache, in this process (bankcache.load).
+1. Reading each bundled exercise set back from a warm cache, in this process (spec.cache.load).
 2. `cvgrade submit` on the Assignment 1 key as a new process with a warm cache, with variants off
    and on (wall clock, median), in a fresh cache folder of its own.
 """
@@ -23,6 +23,7 @@ sys.path.insert(0, str(ROOT / "src"))
 
 from cvgrader import api
 from cvgrader.spec import cache as bankcache
+from cvgrader.spec.bank import fingerprint
 from cvgrader.io import paths  # noqa: E402
 
 KEY = ROOT / "solutions" / "assignment-1.yaml"
@@ -40,10 +41,11 @@ def median_ms(function, runs: int) -> float:
 def bench_load(runs: int) -> None:
     for folder in api.exercise_sets(paths.bundled("exercises")):
         api.load_assignment(exercises=folder)  # fills the cache
-        if bankcache.load(folder) is None:  # store leaves out a bank that does not read back equal
+        key = fingerprint(folder)
+        if bankcache.load(key) is None:  # store leaves out a bank that does not read back equal
             print(f"bankcache.load({folder.name}): not cached, so not timed")
             continue
-        print(f"bankcache.load({folder.name}), warm: median {median_ms(lambda: bankcache.load(folder), runs):.1f} ms")
+        print(f"bankcache.load({folder.name}), warm: median {median_ms(lambda: bankcache.load(key), runs):.1f} ms")
 
 
 def bench_submit(runs: int, cache: str, variants: bool) -> float:

@@ -63,13 +63,15 @@ def right_for_own(printed: Exercise, raw: Any, student: str, secret: str, bank: 
     return right_for(own.exercise, raw, own.solution)
 
 
-def note_other_variants(graded: GradedSubmission, answers: Mapping[str, Any], bank: Bank, *,
+def note_other_variants(graded: GradedSubmission, answers: Mapping[str, Any], bank: Bank | Iterable[Exercise], *,
                         roster: Iterable[str], secret: str) -> GradedSubmission:
     """The graded submission with each wrong answer that is right for a classmate's numbers marked
     (`matches_variant_of`), for the instructor; no output a student sees shows it. An answer a
     recognised mistake explains, or that is right for the student's own numbers (in a form the
     question does not take, say), is not marked: neither is a sign of copying."""
     printed_by_id = {exercise.id: exercise for exercise in bank}
+    # A Bank draws from the templates it holds; plain exercises are solved for each classmate.
+    drawn = bank if isinstance(bank, Bank) else None
     roster = tuple(roster)
     items = []
     for item in graded.items:
@@ -77,8 +79,9 @@ def note_other_variants(graded: GradedSubmission, answers: Mapping[str, Any], ba
         others: tuple[str, ...] = ()
         if item.status is not Status.CORRECT and raw is not None and printed.variants is not None \
                 and printed.variants.varies and not explained(item) \
-                and not right_for_own(printed, raw, graded.student, secret, bank):
-            theirs = ((other, bank.variant(printed, other, secret)) for other in roster if other != graded.student)
+                and not right_for_own(printed, raw, graded.student, secret, drawn):
+            theirs = ((other, drawn.variant(printed, other, secret) if drawn is not None
+                       else for_student(printed, other, secret)) for other in roster if other != graded.student)
             others = tuple(other for other, variant in theirs if right_for(variant.exercise, raw, variant.solution))
         items.append(dataclasses.replace(item, matches_variant_of=others) if others else item)
     return dataclasses.replace(graded, items=tuple(items))
