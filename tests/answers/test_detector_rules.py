@@ -1,6 +1,6 @@
 """When each generic detector applies: only where its sentence is true of the quantity asked.
 
-The rule, per detector, is in the README ("When a generic detector applies"); each row here is an
+The rule, per detector, is in docs/notation.md ("When a generic detector applies"); each row here is an
 answer a student could plausibly write, with the verdict that keeps the feedback true.
 """
 

@@ -129,7 +129,7 @@ def submit(answers: Path, directory: Path | None, report: Path | str | None, jso
 
     \b
     Who is graded: --student, else under GitHub Actions the student of the repository
-    (<assignment>-<login>, see the README) or the account that started the run, else the
+    (<assignment>-<login>, see docs/ci.md) or the account that started the run, else the
     answers file's student:. A student: that disagrees with the first two is an error.
     Under GitHub Actions a summary goes to $GITHUB_STEP_SUMMARY and annotations to the log.
 

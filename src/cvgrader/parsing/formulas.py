@@ -71,7 +71,7 @@ CONSTRUCTORS: Mapping[str, Callable[..., sympy.ImmutableMatrix]] = MappingProxyT
 })
 
 # What each function of the formula language does, as (how it is called, what it gives): for
-# messages, the README and the authoring tools.
+# messages, the docs (docs/formula.md) and the authoring tools.
 FUNCTION_DOCS: tuple[tuple[str, str], ...] = (
     ("R θ", "2D rotation by θ degrees, 3×3 homogeneous"), ("T tx, ty", "2D translation, 3×3"),
     ("S sx, sy", "2D scaling, 3×3"), ("Rx θ; Ry θ; Rz θ", "3D rotation about an axis, 4×4"),

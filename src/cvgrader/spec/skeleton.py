@@ -114,7 +114,7 @@ def skeleton(exercise_id: str, kind_name: str = FORMULA, *, kinds: Registry[Kind
         _commented("#     params: {...}", "the same kind with some parameters replaced, or formula: / answer:"),
         _commented("#     credit: 0", "the fraction of the points it still earns"),
         "#     feedback: TODO what went wrong and what to do, said to the student",
-        _commented("variants: {fixed: true}", "or draw: each student's own numbers (see the README)"),
+        _commented("variants: {fixed: true}", "or draw: each student's own numbers (see docs/variants.md)"),
     ]
     return "\n".join(lines) + "\n"
 

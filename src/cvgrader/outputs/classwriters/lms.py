@@ -81,7 +81,7 @@ def lms_rows(results: ClassResults, filename: str, *, excusable: bool) -> tuple[
             else:
                 left_out.add(_NOT_EXCUSABLE, student)
         general = (f"{filename}: there is no roster, so each student's cvgrader id is used as their LMS login; "
-                   "give a roster (see the README) to match students by their LMS ids",)
+                   "give a roster (see docs/lms.md) to match students by their LMS ids",)
         return rows, left_out, general + _waiting_note(filename, rows)
     for entry in results.roster:
         record = by_student.get(entry.student)
