@@ -19,7 +19,8 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("specs and grading", ("spec", "bankcache", "grading", "copies", "soundness", "answers_file", "identity",
                            "answers_schema", "skeleton")),
     ("outputs", ("writers", "report", "sheets", "classwriters", "preview")),
-    ("api", ("api", "extensions", "checks", "gradescope", "batch")),
+    ("api", ("api", "extensions", "checks", "gradescope", "batch", "submit_remote")),
+    ("server", ("server",)),
     ("cli", ("cli", "__main__")),
 )
 LAYER_OF = {top: index for index, (_, tops) in enumerate(LAYERS) for top in tops}

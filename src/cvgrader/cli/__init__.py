@@ -120,11 +120,15 @@ class _Destination(click.ParamType):
               "cvgrader wrote it before.")
 @click.option("--instructor", is_flag=True, help="Name in the JSON the classmates whose numbers a wrong answer is "
               "right for (copy checks). For your own runs only: never for a file a student sees.")
+@click.option("--server", metavar="URL", help="Grade on the course server at URL (where the key is), not here.")
+@click.option("--token", envvar="CVGRADER_TOKEN", metavar="TOKEN", help="With --server: your personal token "
+              "(default: $CVGRADER_TOKEN).")
+@click.option("--assignment", help="With --server: the assignment to grade, where the server has several.")
 @_CONFIG
 def submit(answers: Path, directory: Path | None, report: Path | str | None, json_path: Path | str | None,
            junit_path: Path | str | None, gradescope_path: Path | str | None, classroom: bool,
            fail_under: float | None, student: str | None, templates: Path | None, force: bool, instructor: bool,
-           config: Path | None) -> None:
+           server: str | None, token: str | None, assignment: str | None, config: Path | None) -> None:
     """Grade ANSWERS (an answers.yaml) and write a feedback report.
 
     \b
@@ -143,6 +147,10 @@ def submit(answers: Path, directory: Path | None, report: Path | str | None, jso
     outputs = {name: destination for name, destination in (("html", report), ("json", json_path),
                                                            ("junit", junit_path), ("gradescope", gradescope_path))
                if destination is not None}
+    if server is not None:
+        _submit_remote(answers, server=server, token=token, assignment=assignment, outputs=outputs,
+                       fail_under=fail_under, force=force)
+        return
     # The table goes to standard output unless another output does; then to standard error.
     table_stream = sys.stderr if any(str(d) == "-" for d in outputs.values()) else sys.stdout
     try:
@@ -168,6 +176,50 @@ def submit(answers: Path, directory: Path | None, report: Path | str | None, jso
         sys.exit(EXIT_GRADER_FAULT)
     if fail_under is not None and api.below(graded, fail_under):
         click.echo(f"Below the pass mark: {formatting.points(graded.score)} of {formatting.points(graded.max_score)} "
+                   f"points is under {fail_under:g} %.", err=True)
+        sys.exit(EXIT_BELOW_GATE)
+
+
+def _submit_remote(answers: Path, *, server: str, token: str | None, assignment: str | None,
+                   outputs: dict[str, Path | str], fail_under: float | None, force: bool) -> None:
+    """Grade on the course server and write what it sends back where a local run writes it; exit 2, with
+    no score, when the server cannot be reached or refuses the file."""
+    from cvgrader.submit_remote import RemoteError, submit_remote  # lazy for start-up time: only --server needs it
+
+    if not token:
+        _fail(api.OutputError("--server needs your token: --token TOKEN, or set CVGRADER_TOKEN"), EXIT_UNUSABLE)
+    if "gradescope" in outputs:
+        _fail(api.OutputError("--gradescope is for Gradescope's own autograder, not for --server"), EXIT_UNUSABLE)
+    try:
+        for name, destination in outputs.items():
+            if str(destination) != "-":
+                writer = WRITERS[name]
+                if not force and not writer.may_overwrite(Path(destination)):
+                    raise api.OutputError(f"{destination} exists and is not a {writer.noun} cvgrader wrote; choose "
+                                          "another file, or pass --force to overwrite it")
+        result = submit_remote(answers=answers, server=server, token=token.strip(), assignment=assignment)
+        table_stream = sys.stderr if any(str(d) == "-" for d in outputs.values()) else sys.stdout
+        for name, destination in outputs.items():
+            text = result.outputs.get(name)
+            if text is None:
+                raise RemoteError(f"the server sent no {name} output; update the server's cvgrader")
+            if str(destination) == "-":
+                click.echo(text, nl=False)
+            else:
+                with atomic_text(Path(destination)) as stream:
+                    stream.write(text)
+    except RemoteError as error:
+        _fail(error, EXIT_UNUSABLE)
+    except (api.OutputError, OSError) as error:
+        _fail(error, EXIT_UNUSABLE)
+    click.echo(result.outputs.get("table", ""), nl=False, file=table_stream)
+    if isinstance(outputs.get("html"), Path):
+        click.echo(f"Report: {outputs['html']}", err=table_stream is sys.stderr)
+    if result.faulted:
+        click.echo("error: cvgrader failed to grade some answers (status error); tell your teacher", err=True)
+        sys.exit(EXIT_GRADER_FAULT)
+    if fail_under is not None and result.below(fail_under):
+        click.echo(f"Below the pass mark: {formatting.points(result.score)} of {formatting.points(result.max_score)} "
                    f"points is under {fail_under:g} %.", err=True)
         sys.exit(EXIT_BELOW_GATE)
 
@@ -655,3 +707,96 @@ def merge(shards: tuple[Path, ...], out: Path, directory: Path | None, config: P
     summary = _run_batch(lambda: api.merge(shards=list(shards), out=out, exercises=directory, config=config,
                                            roster=roster, lms=_lms(**lms)))
     _print_summary(summary)
+
+
+# --- the course server (cvgrader.server) ----------------------------------------------------------
+
+_DB = click.option("--db", default="cvgrade-server.sqlite", show_default=True, metavar="PATH|URL",
+                   help="The server's database: a SQLite file, or postgresql://… for several processes or machines.")
+
+
+@main.group(invoke_without_command=True)
+@click.option("--exercises", "directories", multiple=True, type=_DIR,
+              help="An assignment folder to serve (repeat for several; default: Assignment 1).")
+@_CONFIG
+@click.option("--roster", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              help="The class roster (CSV, or ids one a line; default: the course config's).")
+@_DB
+@click.option("--host", default="127.0.0.1", show_default=True, help="The address to listen on.")
+@click.option("--port", type=click.IntRange(1, 65535), default=8000, show_default=True)
+@click.option("--workers", type=click.IntRange(1, 64), default=1, show_default=True,
+              help="Server processes (each with its own graders); more than one needs PostgreSQL or a local SQLite file.")
+@click.option("--graders", type=click.IntRange(1, 64), help="Grading processes per server process "
+              "(default: the CPUs shared out among the workers).")
+@click.option("--templates", type=_DIR, help="A folder of templates that override the bundled ones.")
+@click.option("--proxy-headers/--no-proxy-headers", default=False, show_default=True,
+              help="Trust X-Forwarded-Proto/For from the reverse proxy in front (TLS ends there).")
+@click.pass_context
+def serve(ctx: click.Context, directories: tuple[Path, ...], config: Path | None, roster: Path | None, db: str,
+          host: str, port: int, workers: int, graders: int | None, templates: Path | None, proxy_headers: bool) -> None:
+    """Run the course server: students answer in the browser and are graded where the key is."""
+    if ctx.invoked_subcommand is not None:
+        return
+    try:
+        from cvgrader.server import cli_support  # lazy for start-up time: Starlette, uvicorn and the bank
+    except ImportError as error:
+        _fail(ImportError(f"the course server needs its extra: pip install 'cvgrader[server]' ({error})"), 2)
+
+    cpus = os.cpu_count() or 1
+    settings = cli_support.settings(exercises=directories, config=config, roster=roster, db=db,
+                                    graders=graders or max(1, cpus // workers), templates=templates,
+                                    secure_cookies=proxy_headers)
+    try:
+        cli_support.check(settings)
+    except Exception as error:  # noqa: BLE001 - a course that cannot be served is reported, not a traceback
+        _fail(error, 2)
+    click.echo(f"Serving on http://{host}:{port} ({workers} {'process' if workers == 1 else 'processes'}); "
+               "stop with Ctrl-C.", err=True)
+    cli_support.run(settings, host=host, port=port, workers=workers, proxy_headers=proxy_headers)
+
+
+@serve.command("tokens")
+@click.option("--roster", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              help="Who gets a link (CSV, or ids one a line; default: the course config's roster).")
+@click.option("--base-url", required=True, metavar="URL", help="The server's address as students open it, "
+              "e.g. https://grader.example.edu.")
+@_DB
+@_CONFIG
+@click.option("--instructor", "instructors", multiple=True, metavar="NAME",
+              help="Issue an instructor's link for NAME instead (repeat for several).")
+@click.option("--out", type=click.Path(dir_okay=False, path_type=Path), help="Write the CSV here (default: "
+              "standard output). It holds every student's key to their work: keep it private.")
+def serve_tokens(roster: Path | None, base_url: str, db: str, config: Path | None, instructors: tuple[str, ...],
+                 out: Path | None) -> None:
+    """Issue each student a personal sign-in link: a CSV of student,token,link (the server keeps only hashes)."""
+    from cvgrader.server import admin  # lazy for start-up time: the server package
+
+    try:
+        students = list(instructors) if instructors else admin.roster_students(roster, config)
+        issued = admin.issue_tokens(db=db, students=students, base_url=base_url,
+                                    role="instructor" if instructors else "student")
+        text = admin.tokens_csv(issued)
+        if out is None:
+            click.echo(text, nl=False)
+        else:
+            with atomic_text(out) as stream:
+                stream.write(text)
+    except Exception as error:  # noqa: BLE001 - a roster, config or database problem is reported, not a traceback
+        _fail(error, 2)
+    click.echo(f"{len(issued)} {'link' if len(issued) == 1 else 'links'} issued"
+               + (f" into {out}" if out else "") + ".", err=True)
+
+
+@serve.command("revoke")
+@click.argument("students", nargs=-1, required=True)
+@_DB
+def serve_revoke(students: tuple[str, ...], db: str) -> None:
+    """Revoke every token of each STUDENT (or instructor) and sign them out; issue new links with `tokens`."""
+    from cvgrader.server import admin  # lazy for start-up time: the server package
+
+    try:
+        for student in students:
+            count = admin.revoke(db=db, student=student)
+            click.echo(f"{student}: {count} {'token' if count == 1 else 'tokens'} revoked.")
+    except Exception as error:  # noqa: BLE001 - a database problem is reported, not a traceback
+        _fail(error, 2)

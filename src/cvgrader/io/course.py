@@ -95,6 +95,17 @@ class LmsSettings:
         return found
 
 
+ATTEMPT_POLICIES = ("best", "last", "first")  # which of a student's checks of an item counts
+
+
+@dataclass(frozen=True, slots=True)
+class AttemptSettings:
+    """How often a student may check each item on the course server, and which check counts."""
+
+    per_item: int | None = None  # None: as often as they like
+    counts: str = "best"  # one of ATTEMPT_POLICIES
+
+
 @dataclass(frozen=True, slots=True)
 class Course:
     """What a course has set. Without a config file, variants are off: everyone gets the printed numbers."""
@@ -110,6 +121,7 @@ class Course:
     deadline: Deadline | None = None
     lms: LmsSettings = LmsSettings()
     roster_csv: Path | None = None  # class.roster_file when it is a CSV roster with LMS ids (roster.read_roster)
+    attempts: AttemptSettings = AttemptSettings()
 
     @property
     def folder(self) -> Path | None:
@@ -132,10 +144,11 @@ def load_course(path: Path | None = None) -> Course:
         return Course()
     where = display_path(path)
     data = _read(path, where)
-    unknown = sorted(set(data) - {"variants", "class", "extensions", "gradescope", "github", "deadline", "lms"})
+    unknown = sorted(set(data) - {"variants", "class", "extensions", "gradescope", "github", "deadline", "lms",
+                             "attempts"})
     if unknown:
         raise CourseConfigError(f"{where}: unknown section {unknown[0]!r}; expected: variants, class, extensions, "
-                                "gradescope, github, deadline, lms")
+                                "gradescope, github, deadline, lms, attempts")
     extensions = data.get("extensions", [])
     if not isinstance(extensions, list) or not all(isinstance(name, str) and _MODULE_NAME.match(name)
                                                    for name in extensions):
@@ -167,7 +180,19 @@ def load_course(path: Path | None = None) -> Course:
     return Course(enabled, secret, roster, path,
                   tuple(extensions), _gradescope(data, where), _github(data, where),
                   _deadline(_section(data, "deadline", {"due", "penalty_per_day"}, where), where),
-                  _lms(_section(data, "lms", {*_LMS_TEXT, "excused"}, where), where), roster_csv)
+                  _lms(_section(data, "lms", {*_LMS_TEXT, "excused"}, where), where), roster_csv,
+                  _attempts(_section(data, "attempts", {"per_item", "counts"}, where), where))
+
+
+def _attempts(section: dict[str, Any], where: str) -> AttemptSettings:
+    per_item = section.get("per_item")
+    if per_item is not None and (isinstance(per_item, bool) or not isinstance(per_item, int) or per_item < 1):
+        raise CourseConfigError(f"{where}: attempts.per_item: expected a whole number of checks, at least 1, "
+                                "e.g. per_item = 3")
+    counts = section.get("counts", "best")
+    if counts not in ATTEMPT_POLICIES:
+        raise CourseConfigError(f"{where}: attempts.counts: expected one of {', '.join(ATTEMPT_POLICIES)}")
+    return AttemptSettings(per_item, counts)
 
 
 def _lms(section: dict[str, Any], where: str) -> LmsSettings:

@@ -1,0 +1,107 @@
+"""The ASGI application: `create_app(settings)` builds it; uvicorn serves it (`cvgrade serve`)."""
+
+from __future__ import annotations
+
+import contextlib
+from collections.abc import AsyncIterator
+from dataclasses import dataclass
+from typing import Any
+
+from starlette.applications import Starlette
+from starlette.middleware import Middleware
+from starlette.requests import Request
+from starlette.responses import PlainTextResponse, Response
+from starlette.routing import Route
+from starlette.types import ASGIApp, Receive, Scope, Send
+
+from cvgrader.server import instructor, pages, remote
+from cvgrader.server.grader import Bank, load_bank
+from cvgrader.server.limits import BodyLimit, RateLimit
+from cvgrader.server.pool import GradingPool, InlinePool
+from cvgrader.server.settings import ServerSettings
+from cvgrader.server.store import Store
+
+
+@dataclass
+class ServerState:
+    """Everything a request handler needs, made once per server process and passed down through the app."""
+
+    settings: ServerSettings
+    bank: Bank  # the assignments' structure (ids, titles, parts); variants are drawn in the graders
+    store: Store
+    pool: GradingPool | InlinePool
+    checks: RateLimit
+    previews: RateLimit
+    ready: bool = False
+
+
+def create_app(settings: ServerSettings, *, inline: bool = False) -> Starlette:
+    """The course server. With `inline`, grading runs in the request's own process (tests only).
+
+    Raises what load_bank raises for a course or bank that cannot be served, and StoreError for a database
+    that cannot be used: a server that cannot grade must not start.
+    """
+    bank = load_bank(settings)
+    store = Store.open(settings.db)
+    pool: GradingPool | InlinePool = InlinePool(bank) if inline else GradingPool(
+        settings, size=settings.graders, pending=settings.pending_per_grader)
+    state = ServerState(settings, bank, store, pool, RateLimit(settings.checks_per_minute),
+                        RateLimit(settings.previews_per_minute))
+
+    @contextlib.asynccontextmanager
+    async def lifespan(app: Starlette) -> AsyncIterator[None]:
+        state.pool.warm()
+        state.ready = True
+        try:
+            yield
+        finally:
+            state.pool.close()
+            state.store.close()
+
+    async def healthz(request: Request) -> Response:
+        return PlainTextResponse("ok\n" if state.ready else "starting\n", status_code=200 if state.ready else 503)
+
+    routes = [Route("/healthz", healthz), *pages.routes(), *remote.routes(), *instructor.routes()]
+    app = Starlette(routes=routes, lifespan=lifespan,
+                    middleware=[Middleware(SecurityHeaders), Middleware(BodyLimit, limit=settings.max_body_bytes)],
+                    exception_handlers=pages.exception_handlers())
+    app.state.server = state
+    return app
+
+
+def app_from_environment() -> Starlette:
+    """The app of one uvicorn worker process under `--workers N`, from the settings `cvgrade serve` left in
+    its environment (uvicorn's factory)."""
+    return create_app(ServerSettings.from_environment())
+
+
+_HEADERS = [
+    # Pages run only the server's own script; the report's styles are inline.
+    (b"content-security-policy", b"default-src 'none'; script-src 'self'; style-src 'self' 'unsafe-inline'; "
+                                 b"img-src 'self' data:; connect-src 'self'; form-action 'self'; "
+                                 b"frame-ancestors 'none'; base-uri 'none'"),
+    (b"referrer-policy", b"no-referrer"),  # a sign-in link in the address bar must not travel on
+    (b"x-content-type-options", b"nosniff"),
+    (b"cache-control", b"no-store"),  # a shared computer's back button must not show another's answers
+]
+
+
+class SecurityHeaders:
+    """ASGI middleware adding the same safety headers to every response."""
+
+    def __init__(self, app: ASGIApp):
+        self.app = app
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+
+        async def with_headers(message: Any) -> None:
+            if message["type"] == "http.response.start":
+                names = {name for name, _ in message.get("headers", [])}
+                message["headers"] = [*message.get("headers", []),
+                                      *[(name, value) for name, value in _HEADERS if name not in names]]
+            await send(message)
+
+        await self.app(scope, receive, with_headers)
