@@ -44,7 +44,7 @@ nav:
       - "Authors: per-student variants": variants.md
       - "CI: Classroom, GitLab, Gradescope": ci.md
       - Extenders: extender.md
-      # - "The course server": server.md        (the lead adds this page)
+      - "The course server": server.md
   - Reference:
       - Commands: cli.md
       - Spec fields: spec-fields.md

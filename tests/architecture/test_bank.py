@@ -81,7 +81,7 @@ def test_object_ids_are_memo_keys_only_where_the_entry_holds_its_object() -> Non
     # id() is a key only in IdentityMemo, whose entries hold their argument (an id cannot be reused
     # while its entry lives), and in an instance that holds what it keys.
     users = sorted(str(path.relative_to(PACKAGE)) for path in PACKAGE.rglob("*.py")
-                   if re.search(r"(?<![\w.])id\(", path.read_text(encoding="utf-8")))
+                   if re.search(r"(?<![\w.])(?<!def )id\(", path.read_text(encoding="utf-8")))
     assert users == ["batch/classexport.py", "core/memo.py"]
 
 

@@ -88,8 +88,24 @@ class Assignment:
         return cls(load_bank(exercises, course, templates=templates), course)
 
     @property
+    def id(self) -> str:
+        """The assignment's id: its folder's name (assignment-1)."""
+        return self.name
+
+    @property
     def title(self) -> str:
         return assignment_title(self.name)
+
+    @property
+    def folder(self) -> Path:
+        return self.bank.folder
+
+    @property
+    def exercises(self) -> tuple[Exercise, ...]:
+        return self.bank.exercises
+
+    def exercise(self, exercise_id: str) -> Exercise | None:
+        return self.bank.by_id(exercise_id)
 
     @property
     def secret(self) -> str | None:
