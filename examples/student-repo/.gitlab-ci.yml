@@ -1,16 +1,9 @@
-# The same grading on GitLab: the JUnit report shows per exercise in merge requests and pipelines.
-grade:
+# The same push-time check on GitLab: answers.yaml against the kit's key-less bank. It cannot tell
+# a right answer from a wrong one; grading happens where the key is (see docs/trust.md in cvgrader).
+check:
   image: python:3.12
   variables:
     CVGRADER: "cvgrader @ git+https://github.com/your-course/cvgrader@v0.1.0"
   script:
     - pip install "$CVGRADER"
-    # GitLab names who pushed; --student binds that id, so a student: line cannot choose another's numbers.
-    - cvgrade submit answers.yaml --student "$GITLAB_USER_LOGIN" --junit junit.xml --report report.html --fail-under 50
-  artifacts:
-    when: always
-    paths:
-      - report.html
-      - junit.xml
-    reports:
-      junit: junit.xml
+    - cvgrade submit answers.yaml --exercises kit/exercises

@@ -19,10 +19,10 @@ answers:
     direction:   # a direction, e.g. [-3, 1]
   "1g":   # one of: up_to_scale, plane_w1, appended_one, distant_objects
   "1h":
-    M:   # rows x columns, e.g. 3x4
-    K:   # rows x columns, e.g. 3x4
-    I:   # rows x columns, e.g. 3x4
-    "0":   # rows x columns, e.g. 3x4
+    M:   # rows x columns, e.g. 2x5
+    K:   # rows x columns, e.g. 2x5
+    I:   # rows x columns, e.g. 2x5
+    "0":   # rows x columns, e.g. 2x5
   "1i":   # a vector, e.g. [3, 4]
   "2a":   # a vector, e.g. [3, 4]
   "2b":   # a vector, e.g. [3, 4]

@@ -7,7 +7,7 @@ prompt: |
   Given the projection matrix $M = K[I|0]$, write the dimensions of $M$ and of the submatrices
   $K$, $I$ and $0$.
 
-  Write each as rows x columns, e.g. `{M: 3x4, K: 3x3, I: 3x3, "0": 3x1}`.
+  Write each as rows x columns, e.g. `{M: 2x5, K: 4x4, I: 1x2, "0": 5x1}` (the form, not the answer).
 params:
   space: 3
 answer:

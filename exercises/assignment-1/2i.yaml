@@ -20,6 +20,7 @@ variants:
 detectors:
   reversed_order:
     credit: 0.5
+    reveals_key: true   # it writes out T(−t) R(−θ)
     feedback: >-
       You inverted each factor but kept their order. The inverse of a product reverses it:
       (AB)⁻¹ = B⁻¹A⁻¹, so the inverse of R(θ) T(t) is T(−t) R(−θ).

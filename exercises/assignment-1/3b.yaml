@@ -15,12 +15,14 @@ mistakes:
   - name: rotation_not_inverted
     answer: R (P - T)
     credit: 0.5
+    reveals_key: true   # it writes out P' = Rᵀ(P − T)
     feedback: >-
       R rotates the camera's axes into the world's; going from world to camera undoes it, with
       R⁻¹ = Rᵀ. Project P − T onto the camera's axes: P' = Rᵀ(P − T).
   - name: translation_after_rotation
     answer: R^T P - T
     credit: 0.5
+    reveals_key: true
     feedback: >-
       T is the camera's position in world coordinates, so subtract it before rotating:
       P' = Rᵀ(P − T), not RᵀP − T.

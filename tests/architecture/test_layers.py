@@ -17,8 +17,8 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("kinds and engine", ("kinds", "engine", "variants")),
     ("answer types", ("answers",)),
     ("specs and grading", ("spec", "bankcache", "grading", "copies", "soundness", "answers_file", "identity",
-                           "answers_schema", "skeleton")),
-    ("outputs", ("writers", "report", "sheets", "classwriters", "preview")),
+                           "answers_schema", "skeleton", "reveal")),
+    ("outputs", ("writers", "report", "sheets", "classwriters", "preview", "kit")),
     ("api", ("api", "extensions", "checks", "gradescope", "batch")),
     ("cli", ("cli", "__main__")),
 )

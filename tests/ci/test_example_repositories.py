@@ -9,9 +9,8 @@ from pathlib import Path
 
 import pytest
 import yaml
-from lxml import etree
 
-from ci_helpers import EXAMPLES, FIXTURES, cvgrade, github_outputs, reporter_decode
+from ci_helpers import EXAMPLES, cvgrade
 
 STUDENT = EXAMPLES / "student-repo"
 COURSE = EXAMPLES / "course-repo"
@@ -34,11 +33,6 @@ def cvgrade_commands(lines: list[str]) -> list[list[str]]:
     return [words[1:] for words in map(shlex.split, lines) if words and words[0] == "cvgrade"]
 
 
-def _expand(words: list[str], environ: dict[str, str]) -> list[str]:
-    """Each $NAME word replaced by its value in `environ`, as the job's shell would."""
-    return [environ.get(word[1:], word) if word.startswith("$") else word for word in words]
-
-
 @pytest.fixture
 def student_repo(tmp_path: Path) -> Path:
     copy = tmp_path / "assignment-1-jdoe"
@@ -46,65 +40,74 @@ def student_repo(tmp_path: Path) -> Path:
     return copy
 
 
-def test_the_student_workflow_grades_reports_to_classroom_and_keeps_going_after_a_failed_gate():
+def test_the_student_workflow_checks_answers_against_the_kits_bank_and_holds_no_key():
     data = workflow(STUDENT / ".github" / "workflows" / "grade.yml")
-    by_id = {step.get("id"): step for step in steps(data)}
-    grade = by_id["cvgrade"]
-    assert grade["run"].startswith("cvgrade submit answers.yaml")
-    for option in ("--classroom", "--junit", "--fail-under"):
-        assert option in grade["run"]
-    reporter = next(step for step in steps(data) if step.get("uses", "").startswith(
-        "classroom-resources/autograding-grading-reporter@"))
-    runner = reporter["with"]["runners"]
-    # The reporter reads <RUNNER>_RESULTS: it must be the grade step's `result` output.
-    assert reporter["env"][f"{runner.upper()}_RESULTS"] == "${{ steps.cvgrade.outputs.result }}"
-    assert runner == "cvgrade" and reporter["if"] == "always()"
-    junit = next(step for step in steps(data) if "junit" in step.get("uses", ""))
-    assert junit["with"]["report_paths"] == "junit.xml" and junit["if"] == "always()"
-    assert data["permissions"]["checks"] == "write"
+    (command,) = cvgrade_commands([step["run"] for step in steps(data) if "run" in step and "cvgrade" in step["run"]])
+    assert command == ["submit", "answers.yaml", "--exercises", "kit/exercises"]
+    assert data["permissions"] == {"contents": "read"}
+    # The repository holds the kit's bank only: no spec, no solution, no course config or secret.
+    held = {path.relative_to(STUDENT).as_posix() for path in STUDENT.rglob("*") if path.is_file()}
+    assert held == {".github/workflows/grade.yml", ".gitlab-ci.yml", "answers.yaml", "kit/exercises/kit.json"}
 
 
-def run_grade_step(repo: Path, tmp_path: Path) -> tuple[int, dict]:
+@pytest.mark.slow  # cvgrade as a process
+def test_the_kits_bank_as_shipped_is_what_cvgrade_release_writes(tmp_path):
+    roster = tmp_path / "roster.txt"
+    roster.write_text("jdoe\n", encoding="utf-8")
+    result = cvgrade(["release", "--roster", str(roster), "--out", str(tmp_path / "kit")], cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    shipped = STUDENT / "kit" / "exercises" / "kit.json"
+    assert shipped.read_text(encoding="utf-8") == (tmp_path / "kit" / "exercises" / "kit.json").read_text(
+        encoding="utf-8"), "regenerate with: cvgrade release --roster ROSTER --out KIT; copy KIT/exercises/kit.json"
+
+
+def run_check_step(repo: Path, **environ: str):
     data = workflow(repo / ".github" / "workflows" / "grade.yml")
     (command,) = cvgrade_commands([next(step for step in steps(data) if step.get("id") == "cvgrade")["run"]])
-    (tmp_path / "output").touch()
-    result = cvgrade(command, cwd=repo, GITHUB_ACTIONS="true", GITHUB_REPOSITORY=f"course/{repo.name}",
-                     GITHUB_ACTOR="jdoe", GITHUB_OUTPUT=str(tmp_path / "output"),
-                     GITHUB_STEP_SUMMARY=str(tmp_path / "summary.md"), GITHUB_WORKSPACE=str(repo))
-    schema = etree.XMLSchema(etree.parse(str(FIXTURES / "junit.xsd")))
-    schema.assertValid(etree.parse(str(repo / "junit.xml")))
-    assert (repo / "report.html").stat().st_size > 1000
-    return result.returncode, reporter_decode(github_outputs(tmp_path / "output")["result"])
+    return cvgrade(command, cwd=repo, GITHUB_ACTIONS="true", GITHUB_REPOSITORY=f"course/{repo.name}",
+                   GITHUB_ACTOR="jdoe", GITHUB_WORKSPACE=str(repo), **environ)
 
 
-def test_the_template_as_shipped_grades_to_zero_and_fails_the_gate(student_repo, tmp_path):
-    code, decoded = run_grade_step(student_repo, tmp_path)
-    assert code == 1  # below --fail-under: the gate, not a crash
-    assert decoded["status"] == "fail" and sum(test["score"] for test in decoded["tests"]) == 0
-    assert decoded["max_score"] == 60 and len(decoded["tests"]) == 37
-    assert "jdoe: 0 / 60 points" in (tmp_path / "summary.md").read_text(encoding="utf-8")
+@pytest.mark.slow  # cvgrade as a process
+def test_the_template_as_shipped_is_readable_and_not_graded(student_repo, tmp_path):
+    result = run_check_step(student_repo, GITHUB_STEP_SUMMARY=str(tmp_path / "summary.md"))
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert "answers.yaml is readable: it holds no answer yet" in result.stdout
+    assert not (student_repo / "report.html").exists() and not (tmp_path / "summary.md").exists()
 
 
-def test_the_filled_in_answers_pass_the_gate_and_classroom_records_every_point(student_repo, tmp_path):
-    key = KEY.read_text(encoding="utf-8").replace("student:", "# student:")
-    (student_repo / "answers.yaml").write_text(key, encoding="utf-8")
-    code, decoded = run_grade_step(student_repo, tmp_path)
-    assert code == 0
-    assert decoded["status"] == "pass" and sum(test["score"] for test in decoded["tests"]) == 60
+@pytest.mark.slow  # cvgrade as a process
+def test_the_check_says_the_same_of_the_key_and_of_wrong_answers(student_repo, tmp_path):
+    key = yaml.safe_load(KEY.read_text(encoding="utf-8"))["answers"]
+    wrong = {**key, "1a": [1, 1], "2d": "[7, 7]", "3b": "R (P - T)", "1e": "(1, 1)"}
+    runs = []
+    for answers in (key, wrong):
+        (student_repo / "answers.yaml").write_text(yaml.safe_dump({"answers": answers}, allow_unicode=True),
+                                                   encoding="utf-8")
+        runs.append(run_check_step(student_repo))
+    assert runs[0].returncode == runs[1].returncode == 0
+    assert (runs[0].stdout, runs[0].stderr) == (runs[1].stdout, runs[1].stderr)
+    assert "will be graded when you hand it in" in runs[0].stdout
 
 
-def test_the_student_gitlab_job_writes_the_junit_report_it_declares(student_repo):
-    data = yaml.safe_load((student_repo / ".gitlab-ci.yml").read_text(encoding="utf-8"))
-    job = data["grade"]
-    assert job["artifacts"]["reports"]["junit"] == "junit.xml" and job["artifacts"]["when"] == "always"
-    (command,) = cvgrade_commands(job["script"])
-    command = _expand(command, {"GITLAB_USER_LOGIN": "jdoe"})
-    (student_repo / "answers.yaml").write_text(KEY.read_text(encoding="utf-8").replace("student:", "# student:"),
+@pytest.mark.slow  # cvgrade as a process
+def test_an_unreadable_answer_fails_the_check_with_an_annotation_at_its_line(student_repo):
+    (student_repo / "answers.yaml").write_text("answers:\n  1a: [30, 20, 10]\n  2d: \"(9/5 23/5)\"\n",
                                                encoding="utf-8")
+    result = run_check_step(student_repo)
+    assert result.returncode == 1
+    assert "answers.yaml:3: 2d: You wrote 9/5 and 23/5 side by side." in result.stdout
+    assert any(line.startswith("::error file=answers.yaml,line=3,") for line in result.stdout.splitlines())
+    assert "answers.yaml:2: 1a: Your vector has 3 entries; 2 are expected." in result.stdout
+
+
+@pytest.mark.slow  # cvgrade as a process
+def test_the_student_gitlab_job_runs_the_same_check(student_repo):
+    data = yaml.safe_load((student_repo / ".gitlab-ci.yml").read_text(encoding="utf-8"))
+    (command,) = cvgrade_commands(data["check"]["script"])
+    assert command == ["submit", "answers.yaml", "--exercises", "kit/exercises"]
     result = cvgrade(command, cwd=student_repo)
-    assert result.returncode == 0, result.stderr
-    tree = etree.parse(str(student_repo / "junit.xml"))
-    assert tree.find("testsuite/properties/property[@name='student']").get("value") == "jdoe"
+    assert result.returncode == 0 and "readable" in result.stdout, result.stderr
 
 
 def test_the_course_workflows_run_cvgrade_check_and_it_passes(tmp_path):

@@ -60,9 +60,13 @@ class Diagnosis:
     name: str
     feedback: str
     credit: float
+    reveals_key: bool = False  # the feedback spells out the answer (the spec says so)
 
 
 RIGHT = "Right."
+# What a student reads instead of a mistake's feedback that spells out the answer, while the key is hidden.
+CONCEALED_MISTAKE = ("Your answer matches a common mistake. Its explanation gives the answer away, so you will "
+                     "see it when your course shows the answers; until then, check each step of your working.")
 
 
 class ShapeError(ValueError):
@@ -186,7 +190,8 @@ class AnswerType:
         diagnosis = self.diagnose(answer, context)
         if diagnosis is not None:
             status = Status.PARTIAL if diagnosis.credit > 0 else Status.INCORRECT
-            return Verdict(status, diagnosis.credit, diagnosis.feedback, diagnosis.name, entries=match.entries)
+            return Verdict(status, diagnosis.credit, diagnosis.feedback, diagnosis.name, entries=match.entries,
+                           concealed=CONCEALED_MISTAKE if diagnosis.reveals_key else None)
         return Verdict(Status.INCORRECT, 0.0, self.mismatch_feedback(answer, match, context), entries=match.entries)
 
     def diagnose(self, answer: Any, context: Context) -> Diagnosis | None:
@@ -195,11 +200,12 @@ class AnswerType:
             if reading.undecided is not None and mistake.credit > 0:
                 raise reading.undecided  # it might be this mistake, which earns credit: a person decides
             if reading.equal:
-                return Diagnosis(mistake.name, mistake.feedback, mistake.credit)
+                return Diagnosis(mistake.name, mistake.feedback, mistake.credit, mistake.reveals_key)
         found = next((found for found in self.detectors(answer, context) if applies(found.name, context)), None)
         if found is not None and found.name in context.exercise.detectors:
             credit, feedback = context.exercise.detectors[found.name]
-            found = Diagnosis(found.name, feedback or found.feedback, found.credit if credit is None else credit)
+            found = Diagnosis(found.name, feedback or found.feedback, found.credit if credit is None else credit,
+                              found.name in context.exercise.detectors_revealing)
         return found
 
 

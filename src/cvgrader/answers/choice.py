@@ -13,6 +13,8 @@ from cvgrader.core.model import AnswerSettings
 from cvgrader.answers.base import RIGHT, AnswerType, Context, Match, ShapeError, answer_type
 
 MAX_CHOICES = 32
+LEFT_OUT_ONE = "You left out an option that applies: read each one again."
+LEFT_OUT_SOME = "You left out some options that apply: read each one again."
 
 
 @answer_type
@@ -126,10 +128,14 @@ class ChoiceAnswer(AnswerType):
         feedback = [settings.option(option_id).feedback or f"'{option_id}' is not right." for option_id in wrong]
         if settings.select == "all":
             credit = max(0.0, (len(answer & expected) - len(wrong)) / len(expected))
+            concealed = None
             if missed:
+                # Naming the options left out names the key: while it is hidden, only that some are.
+                concealed = " ".join([*feedback, LEFT_OUT_SOME if len(missed) > 1 else LEFT_OUT_ONE])
                 feedback.append("You left out: " + "; ".join(settings.option(option_id).text for option_id in missed))
             status = Status.PARTIAL if credit > 0 else Status.INCORRECT
-            return Verdict(status, credit, " ".join(feedback), f"chose_{'_'.join(wrong)}" if wrong else "incomplete")
+            return Verdict(status, credit, " ".join(feedback), f"chose_{'_'.join(wrong)}" if wrong else "incomplete",
+                           concealed=concealed)
         return Verdict(Status.INCORRECT, 0.0, " ".join(feedback), f"chose_{wrong[0]}" if wrong else None)
 
     def show(self, value: Any, context: Context) -> Shown:

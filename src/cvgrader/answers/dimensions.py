@@ -16,8 +16,8 @@ _DIMENSIONS = re.compile(r"^\s*\(?\s*(\d{1,4})\s*(?:x|X|×|\*|by|,)\s*(\d{1,4})\
 @answer_type
 class DimensionsAnswer(AnswerType):
     name = "dimensions"
-    example = "Write rows x columns, e.g. 3x4."
-    hint = "rows x columns, e.g. 3x4"
+    example = "Write rows x columns, e.g. 2x5."  # not 3x4, the projection matrix's own: an example is never a key
+    hint = "rows x columns, e.g. 2x5"
     generic = ("transposed",)
 
     def conform(self, value: Any, context: Context) -> Any:

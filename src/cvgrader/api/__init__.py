@@ -9,6 +9,7 @@ import tempfile
 import traceback
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from datetime import datetime, timezone
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -27,13 +28,14 @@ from cvgrader.grading.submission import error_item, grade_submission
 from cvgrader.core.model import Exercise
 from cvgrader.io.paths import assignment_title, display_path
 from cvgrader.core.results import GradedSubmission, ItemResult
+from cvgrader.grading.reveal import apply_reveal
 from cvgrader.spec.soundness import VariantCheck, check_spec
 from cvgrader.spec import Problem, SpecError, load_exercise, load_exercises, schema_json
 from cvgrader.engine.variants import Variant, for_student
 from cvgrader.engine.variants.options import shuffle_options
 from cvgrader.outputs.writers import STDOUT, WRITERS, OutputError, OutputOptions, Writer
 from cvgrader.core.registry import Registry
-from cvgrader.io.roster import RosterError
+from cvgrader.io.roster import RosterError, read_roster
 from cvgrader.spec.skeleton import SkeletonError, write_skeleton
 from cvgrader.outputs.gradescope_package import GradescopeError
 
@@ -41,15 +43,18 @@ if TYPE_CHECKING:
     from cvgrader.batch import BatchSummary
     from cvgrader.batch.regrade import RegradeResult
     from cvgrader.batch.review import ImportResult
+    from cvgrader.outputs.kit import KitCheck
     from cvgrader.outputs.preview import SpecPreview
 
 __all__ = ["AnswersFileError", "CheckReport", "CourseConfigError", "ExtensionError", "GradescopeError", "KeyEntry",
            "LmsSettings", "NewSpec", "OutputError", "RosterError", "Sheet", "SkeletonError", "SpecError",
-           "ValidationResult", "VariantCheck",
+           "ValidationResult", "VariantCheck", "Release", "RosterSheets",
            "answers_schema", "below", "check", "check_variants", "codequality_json", "exercise_sets", "grade",
-           "graded_student", "gradescope_build", "gradescope_run", "key", "load_assignment", "merge", "new_spec",
-           "platform_failure", "platform_outputs", "preview", "preview_pages", "regrade", "review_export",
-           "review_import", "schema", "sheet", "student_variants", "submit", "validate", "write_outputs"]
+           "graded_student", "gradescope_build", "gradescope_run", "key", "kit_check", "load_assignment", "merge",
+           "new_spec",
+           "platform_failure", "platform_outputs", "preview", "preview_pages", "regrade", "release", "review_export",
+           "review_import", "roster_ids", "roster_sheets", "schema", "sheet", "student_variants", "submit", "validate",
+           "write_outputs"]
 
 
 
@@ -76,15 +81,24 @@ def exercise_sets(directory: Path | None = None) -> list[Path]:
 def validate(*, exercises: Path | None = None, config: Path | None = None) -> ValidationResult:
     """Load every spec under `exercises` (default: the bundled bank) and collect every problem.
 
+    Where the course's reveal policy hides the key (or a spec's own `reveal: feedback` does), feedback
+    that writes out the key without being marked `reveals_key: true` is a problem too.
+
     Raises CourseConfigError or ExtensionError when the course config or its extensions are unusable.
     """
-    load_extensions(load_course(config))
+    from cvgrader.spec.leaks import key_leaks  # lazy for start-up: it solves every spec
+
+    course = load_course(config)
+    load_extensions(course)
     loaded: list[Exercise] = []
     problems: list[Problem] = []
+    hides = course.reveal.expected != "always"
     for folder in exercise_sets(exercises):
         found, trouble = load_exercises(folder)
         loaded += found
         problems += trouble
+        for exercise in found:
+            problems += key_leaks(exercise, course_hides_key=hides)
     return ValidationResult(loaded, problems)
 
 
@@ -182,7 +196,8 @@ def submit(*, answers: Path, exercises: Path | None = None, outputs: Mapping[str
            templates: Path | None = None, config: Path | None = None,
            writers: Registry[Writer] = WRITERS, student: str | None = None,
            environ: Mapping[str, str] | None = None, extra: Mapping[str, Any] | None = None,
-           force: bool = False, instructor: bool = False) -> GradedSubmission:
+           force: bool = False, instructor: bool = False, now: datetime | None = None,
+           attempts_used: int | None = None) -> GradedSubmission:
     """Grade an answers file against an assignment and write each output asked for.
 
     `outputs` maps a writer's name (html, json, table, junit, gradescope, summary, annotations,
@@ -193,6 +208,10 @@ def submit(*, answers: Path, exercises: Path | None = None, outputs: Mapping[str
     Gradescope notes). With `instructor` (an instructor's own run, never one whose outputs a student
     sees), the JSON also names the classmates whose numbers a wrong answer is right for; the
     returned submission always holds them (ItemResult.matches_variant_of).
+
+    What the outputs show of the key follows the course's reveal policy at `now` (default: the
+    real clock) for a student who has used `attempts_used` attempts (cvgrader.grading.reveal.apply_reveal),
+    except in an `instructor` run; the returned submission is what the outputs show.
 
     Returns the graded submission (an item cvgrader failed to grade has status error). Raises
     AnswersFileError for an unusable answers file or one whose `student:` is not the student
@@ -238,6 +257,9 @@ def submit(*, answers: Path, exercises: Path | None = None, outputs: Mapping[str
     settings = {"timings": timings, "gradescope": {"visibility": course.gradescope.visibility},
                 "annotation_path": _workspace_path(answers, environ or {}), "instructor": instructor,
                 **(extra or {})}
+    if not instructor:
+        graded = apply_reveal(graded, course.reveal, now=now or datetime.now(timezone.utc),
+                              attempts_used=attempts_used)
     write_outputs(graded, outputs, OutputOptions(templates=templates, answers_path=answers, lines=answers_file.lines,
                                                  extra=settings), writers=writers)
     return graded
@@ -606,7 +628,7 @@ def grade(*, submissions: list[Path], out: Path, db: Path | None = None, workers
           exercises: Path | None = None, config: Path | None = None, templates: Path | None = None,
           shard: tuple[int, int] | None = None, dask: str | None = None,
           progress: Callable[[int, int], None] | None = None, roster: Path | None = None,
-          lms: LmsSettings | None = None, ids: str = "name") -> BatchSummary:
+          lms: LmsSettings | None = None, ids: str = "name", now: datetime | None = None) -> BatchSummary:
     """Grade a class's submissions into a gradebook (default OUT/gradebook.sqlite), each student's
     report.html and results.json under OUT/<id>/, and the class files (grades.csv, the LMS exports
     and the class report).
@@ -615,7 +637,8 @@ def grade(*, submissions: list[Path], out: Path, db: Path | None = None, workers
     chunks to instead; `shard` (i, N) grades the i-th of N shares; `roster` (a roster CSV) and
     `lms` (over the course config's [lms]) go to the exports. `ids` says who each submission is:
     "name", its folder's or file's name (a `student:` that disagrees is graded as the name, with
-    the name's numbers, and reported), or "file", its `student:`. The exercises, config, roster and
+    the name's numbers, and reported), or "file", its `student:`. The reports show what the course's
+    reveal policy lets a student see at `now` (default: when the run starts). The exercises, config, roster and
     settings not given are those the gradebook remembers of its last run (else the bundled
     Assignment 1); the summary's notes say so. Returns the run's BatchSummary. Raises
     DiscoveryError for a missing input, SpecError, CourseConfigError or ExtensionError for an
@@ -626,7 +649,7 @@ def grade(*, submissions: list[Path], out: Path, db: Path | None = None, workers
 
     return grade_class(submissions=submissions, out=out, db=db, workers=workers, policy=policy, exercises=exercises,
                        config=config, templates=templates, shard=shard, dask=dask, progress=progress, roster=roster,
-                       lms=lms, default_exercises=paths.assignment_dir(), ids=ids)
+                       lms=lms, default_exercises=paths.assignment_dir(), ids=ids, now=now)
 
 
 def regrade(*, db: Path, exercises: Path | None = None, config: Path | None = None, write: bool = False,
@@ -675,3 +698,121 @@ def merge(*, shards: list[Path], out: Path, exercises: Path | None = None, confi
     from cvgrader.batch.merge import merge as run  # lazy for start-up time: sqlite3 and multiprocessing
 
     return run(shards=shards, out=out, exercises=exercises, config=config, roster=roster, lms=lms)
+
+
+# --- a roster's sheets and the student kit (cvgrader.outputs.kit) ------------------------------------------
+
+@dataclass(frozen=True, slots=True)
+class RosterSheets:
+    students: tuple[str, ...]  # in roster order
+    folders: dict[str, str]  # student id -> the folder name their files are in (made safe)
+
+
+def roster_ids(path: Path) -> list[str]:
+    """The student ids of a roster: a roster CSV (its `student` column), or a text file with one id a line
+    (# starts a comment). Raises RosterError for a roster that cannot be read or names someone twice."""
+    if path.suffix.casefold() == ".csv":
+        return [entry.student for entry in read_roster(path)]
+    try:
+        lines = path.read_text(encoding="utf-8-sig").splitlines()
+    except (OSError, UnicodeDecodeError) as error:
+        raise RosterError(f"{display_path(path)}: cannot read the roster: {error}") from None
+    ids: list[str] = []
+    for number, line in enumerate(lines, 1):
+        student = line.strip()
+        if student and not student.startswith("#"):
+            if student in ids:
+                raise RosterError(f"{display_path(path)}:{number}: {student} is listed twice; list each student once")
+            ids.append(student)
+    if not ids:
+        raise RosterError(f"{display_path(path)}: the roster names no student; write one id a line")
+    return ids
+
+
+def roster_sheets(*, roster: Path, out: Path, exercises: Path | None = None, config: Path | None = None,
+                  formats: tuple[str, ...] = ("md", "html"), answers_template: bool = True,
+                  force: bool = False) -> RosterSheets:
+    """Every roster student's sheet (OUT/<id>/sheet.md and sheet.html) and answers.yaml template, in one run:
+    the bank is loaded and solved once, each student's numbers substituted into it.
+
+    Raises RosterError, SpecError, CourseConfigError, ExtensionError, OutputError (a file there that
+    cvgrader did not write, without `force`; a link), OSError.
+    """
+    # lazy for start-up time: sheets bring Markdown and MathML, the batch package sqlite3
+    from cvgrader.batch.discovery import safe_id
+    from cvgrader.outputs.sheets import answers_template as template, sheet_documents
+    from cvgrader.outputs.writers.base import atomic_text  # lazy, as above
+
+    students = roster_ids(roster)
+    course = load_course(config)
+    folder = exercises if exercises is not None else paths.assignment_dir()
+    bank = load_assignment(exercises=folder, course=course)
+    folders = {student: safe_id(student) for student in students}
+    for student in students:
+        mine = [v.exercise for v in student_variants(bank, student=student, course=course)]
+        where = out / folders[student]
+        where.mkdir(parents=True, exist_ok=True)
+        documents = sheet_documents(mine, student=student, assignment=folder.name, formats=formats)
+        for fmt, text in documents.items():
+            path = where / f"sheet.{fmt}"
+            check_overwrite(path, what="sheet", force=force)
+            with atomic_text(path) as stream:
+                stream.write(text)
+        if answers_template:
+            path = where / "answers.yaml"
+            check_overwrite(path, what="answers template", force=force, recognises=_is_template)
+            with atomic_text(path) as stream:
+                stream.write(template(mine, student=student))
+    return RosterSheets(tuple(students), folders)
+
+
+def _is_template(path: Path) -> bool:
+    """Whether `path` is still a blank answers template (a filled-in file is a student's work)."""
+    from cvgrader.outputs.sheets import is_blank_template  # lazy for start-up time: Markdown and MathML
+
+    return is_blank_template(path)
+
+
+@dataclass(frozen=True, slots=True)
+class Release:
+    out: Path
+    students: tuple[str, ...]
+    folders: dict[str, str]
+    bank: Path  # the kit's key-less bank file
+
+
+def release(*, out: Path, roster: Path, exercises: Path | None = None, config: Path | None = None,
+            force: bool = False) -> Release:
+    """The student kit: per roster student OUT/<id>/sheet.md, sheet.html and answers.yaml, and OUT/exercises/,
+    a key-less bank (ids, titles, part names, answer types and shapes, option ids) with which
+    `cvgrade submit --exercises OUT/exercises` checks that an answers file can be read, but never
+    whether it is right. Nothing in the kit holds a formula, a mistake, a solution, a key value or
+    the course secret.
+
+    Raises RosterError, SpecError, CourseConfigError, ExtensionError, OutputError, OSError.
+    """
+    # lazy for start-up time: only release needs these
+    from cvgrader.batch.discovery import safe_id
+    from cvgrader.outputs.kit import kit_bank, write_kit_bank
+
+    if any(safe_id(student) == "exercises" for student in roster_ids(roster)):
+        raise OutputError("a student's id is 'exercises', the name of the kit's bank folder; give that student "
+                          "another id in the roster")
+    course = load_course(config)
+    folder = exercises if exercises is not None else paths.assignment_dir()
+    made = roster_sheets(roster=roster, out=out, exercises=folder, config=config, force=force)
+    bank = load_assignment(exercises=folder, course=course)
+    # Shapes, part names and option ids are everyone's: the first student's variant stands for all.
+    mine = student_variants(bank, student=made.students[0], course=course)
+    data = kit_bank([(v.exercise, v.solution) for v in mine], assignment=folder.name,
+                    title=assignment_title(folder.name))
+    return Release(out, made.students, made.folders, write_kit_bank(out / "exercises", data))
+
+
+def kit_check(*, answers: Path, exercises: Path) -> KitCheck:
+    """Check an answers file against a kit's key-less bank: whether every answer can be read and has the
+    right shape and part names (cvgrader.outputs.kit.KitCheck); it cannot tell right from wrong. Raises
+    AnswersFileError for an unusable answers file, KitError for an unusable kit."""
+    from cvgrader.outputs.kit import check_answers, load_kit  # lazy for start-up time: only a kit's check needs it
+
+    return check_answers(load_kit(exercises), read_answers(answers))

@@ -8,6 +8,7 @@ import io
 import json
 from collections.abc import Mapping
 from dataclasses import dataclass
+from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
 
@@ -24,6 +25,7 @@ from cvgrader.grading.submission import item_result, unknown_answers
 from cvgrader.io.paths import assignment_title
 from cvgrader.core.model import Exercise
 from cvgrader.core.results import GradedSubmission, ItemResult, Status, Verdict
+from cvgrader.grading.reveal import apply_reveal
 from cvgrader.io.roster import read_roster
 from cvgrader.spec import SpecError, load_exercises
 from cvgrader.engine.variants import Variant, for_student
@@ -49,6 +51,9 @@ class Setup:
     # says (a repository, a file named by student), so a student: line naming a classmate cannot
     # take their numbers or their grade; "file", the file's student:, where names say nothing.
     ids: str = "name"
+    # The instant the run's reports are shown at, for the course's reveal policy (None: the key is
+    # hidden or shown as at the time each report is made). Grading never reads it.
+    shown_at: datetime | None = None
 
 
 def spec_hash(folder: Path) -> str:
@@ -114,6 +119,10 @@ class Grader:
     def secret(self) -> str | None:
         return self.course.secret if self.course.variants else None
 
+    def shown(self, graded: GradedSubmission) -> GradedSubmission:
+        """`graded` as its student may see it in this run's reports: the course's reveal policy applied."""
+        return apply_reveal(graded, self.course.reveal, now=self.setup.shown_at or datetime.now(timezone.utc))
+
     def variants(self, student: str | None) -> list[Variant]:
         return [for_student(exercise, student, self.secret) for exercise in self.bank]
 
@@ -168,7 +177,7 @@ class Grader:
         if self.setup.reports:
             options = OutputOptions(templates=self.setup.templates, answers_path=submission.answers,
                                     lines=answers.lines)
-            html, json_text = render(graded, options)
+            html, json_text = render(self.shown(graded), options)
         stored = StoredAttempt(
             student=student, name=submission.name, drawn_for=drawn_for, file_hash=digest, source=submission.source,
             submitted=when.isoformat(), submitted_from=how, graded_at=now(), status=GRADED, reason=None,
@@ -262,7 +271,8 @@ def with_reviews_and_matches(graded: GradedSubmission, reviews: Mapping[tuple[st
                 credit = score / part.max_score if part.max_score else 0.0
                 status = Status.CORRECT if credit >= 1 else Status.PARTIAL if credit > 0 else Status.INCORRECT
                 part = dataclasses.replace(part, score=score, verdict=Verdict(
-                    status, credit, comment or part.verdict.feedback, part.verdict.diagnosis, part.verdict.entries))
+                    status, credit, comment or part.verdict.feedback, part.verdict.diagnosis, part.verdict.entries,
+                    concealed=None if comment else part.verdict.concealed))
             parts.append(part)
         changed = item_result(item.exercise, tuple(parts)) if any(
             (item.exercise.id, part.name or "") in reviews for part in item.parts) else item

@@ -12,6 +12,7 @@ import threading
 from collections import deque
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
+from datetime import datetime
 from pathlib import Path
 from typing import Any
 
@@ -147,8 +148,12 @@ def grade_class(*, submissions: Sequence[Path], out: Path, exercises: Path | Non
                 workers: int = 1, policy: str = "best", config: Path | None = None, templates: Path | None = None,
                 shard: tuple[int, int] | None = None, dask: str | None = None, progress: Progress | None = None,
                 roster: Path | None = None, lms: LmsSettings | None = None,
-                default_exercises: Path | None = None, ids: str = "name") -> BatchSummary:
+                default_exercises: Path | None = None, ids: str = "name",
+                now: datetime | None = None) -> BatchSummary:
     """Grade every submission under `submissions` into the gradebook and `out` (see the module).
+
+    The students' reports show what the course's reveal policy lets them see at `now` (default:
+    when the run starts); the grades never depend on it.
 
     `exercises`, `config`, `roster` (a roster CSV) and `lms` (the exports' settings) not given are
     those this gradebook remembers of its last run, else `default_exercises` and the working
@@ -166,7 +171,7 @@ def grade_class(*, submissions: Sequence[Path], out: Path, exercises: Path | Non
                           default_exercises=default_exercises)
     if ids not in ("name", "file"):
         raise ValueError(f"ids must be 'name' or 'file', not {ids!r}")
-    setup = dataclasses.replace(chosen.setup, ids=ids)
+    setup = dataclasses.replace(chosen.setup, ids=ids, shown_at=now or chosen.setup.shown_at)
     grader = _grader_for(setup)
     export = class_export(grader, chosen.lms)
     check_class_outputs(export.results(grader, ()))
@@ -282,7 +287,7 @@ def refresh(book: Gradebook, grader: Grader, attempt: Attempt, out: Path | None,
                        (grader.spec_hash, __version__, attempt.id))
         if out is not None:
             shown = with_lateness(graded, attempt.late_days, attempt.penalty)
-            html, json_text = render(shown, OutputOptions(templates=grader.setup.templates))
+            html, json_text = render(grader.shown(shown), OutputOptions(templates=grader.setup.templates))
             write_reports(out, attempt.student, html, json_text)
     return score
 

@@ -7,6 +7,7 @@ import hashlib
 import json
 from collections.abc import Mapping
 from dataclasses import dataclass
+from datetime import datetime, timezone
 from pathlib import Path
 
 from cvgrader.grading.class_results import ClassResults, SubmissionRecord
@@ -132,8 +133,10 @@ def settings_for(remembered: Mapping[str, str], options: Options, *, default_exe
     if used:
         notes.insert(0, "using what this gradebook remembers of earlier runs: " + ", ".join(used)
                      + "; give the options again to change them")
+    # One instant for the whole run, in every process: what its reports show of the key (the reveal
+    # policy) must not differ between two students graded a second apart.
     return RunSettings(Setup(folder, config, options.templates.resolve() if options.templates is not None else None,
-                        roster=roster), lms, tuple(notes), moved)
+                        roster=roster, shown_at=datetime.now(timezone.utc)), lms, tuple(notes), moved)
 
 
 def _shown(value: str | list[str]) -> str:

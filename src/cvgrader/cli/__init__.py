@@ -11,6 +11,7 @@ import click
 
 from cvgrader import api
 from cvgrader.core import formatting
+from cvgrader.io.paths import display_path
 from cvgrader.core.results import Status
 from cvgrader.outputs.writers import WRITERS, OutputOptions
 from cvgrader.outputs.writers.base import atomic_text
@@ -42,6 +43,8 @@ def validate(directory: Path | None, config: Path | None) -> None:
         click.echo(f"{len(result.exercises)} exercise specs are valid.")
     else:
         bad = len({problem.file for problem in result.problems})
+        # A spec that loads can still have problems (feedback that gives its key away): count each file once.
+        files = len({display_path(e.source) for e in result.exercises if e.source} | {p.file for p in result.problems})
         click.echo(f"{bad} of {files} spec files have problems ({len(result.problems)} in all).", err=True)
         sys.exit(1)
 
@@ -140,6 +143,22 @@ def submit(answers: Path, directory: Path | None, report: Path | str | None, jso
       2  the answers file (or the bank, or the course config) is unusable
       3  cvgrader failed to grade some answer (its fault: see the table and the JSON)
     """
+    from cvgrader.outputs.kit import is_kit  # lazy for start-up time, like the API's own imports
+
+    if is_kit(directory):
+        assert directory is not None
+        given = [option for option, value in (("--json", json_path), ("--junit", junit_path),
+                                              ("--gradescope", gradescope_path), ("--classroom", classroom),
+                                              ("--fail-under", fail_under), ("--instructor", instructor))
+                 if value not in (None, False)]
+        if click.get_current_context().get_parameter_source("report") is not click.core.ParameterSource.DEFAULT:
+            given.append("--report")
+        if given:
+            _fail(api.OutputError(f"{directory} is a student kit's bank, which has no key: it checks that your answers "
+                                  f"can be read, and writes no grades ({', '.join(given)}); leave "
+                                  f"{'that option' if len(given) == 1 else 'those options'} out"), EXIT_UNUSABLE)
+        _kit_check(answers, directory)
+        return
     outputs = {name: destination for name, destination in (("html", report), ("json", json_path),
                                                            ("junit", junit_path), ("gradescope", gradescope_path))
                if destination is not None}
@@ -172,8 +191,76 @@ def submit(answers: Path, directory: Path | None, report: Path | str | None, jso
         sys.exit(EXIT_BELOW_GATE)
 
 
+def _kit_check(answers: Path, directory: Path) -> None:
+    """cvgrade submit against a kit's key-less bank: whether every answer can be read, never whether it is right."""
+    # lazy for start-up time: only a kit's check needs these
+    from cvgrader.outputs.kit import KitError
+    from cvgrader.outputs.writers import github
+
+    try:
+        found = api.kit_check(answers=answers, exercises=directory)
+    except api.AnswersFileError as error:
+        for line in api.platform_failure(error, environ=os.environ, classroom=False):
+            click.echo(line)
+        _fail(error, EXIT_UNUSABLE)
+    except KitError as error:
+        _fail(error, EXIT_UNUSABLE)
+    shown = display_path(answers)
+    in_actions = os.environ.get("GITHUB_ACTIONS") == "true"
+    for problem in found.problems:
+        where = f"{problem.exercise}.{problem.part}" if problem.part else problem.exercise
+        click.echo(f"{shown}:{problem.line or ''}: {where}: {problem.message}".replace(":: ", ": "))
+        if in_actions:
+            click.echo(github.command("error", problem.message, {"file": Path(shown).as_posix(), "line": problem.line,
+                                                                  "title": f"cvgrade: {where} cannot be read"}))
+    for warning in found.warnings:
+        click.echo(f"warning: {warning}", err=True)
+    if found.missing:
+        click.echo(f"Not answered yet: {', '.join(found.missing)}.")
+    if not found.readable:
+        click.echo(f"{len(found.problems)} of your answers cannot be read as written: fix "
+                   f"{'it' if len(found.problems) == 1 else 'each'} as the message says, then run this again. "
+                   "This check cannot tell whether an answer is right.", err=True)
+        sys.exit(EXIT_BELOW_GATE)
+    what = (f"each of its {found.answered} answers can be read and has the shape asked for" if found.answered
+            else "it holds no answer yet")
+    click.echo(f"{shown} is readable: {what}. It will be graded when you hand it in; this check cannot tell "
+               "whether an answer is right.")
+
+
 @main.command()
-@click.option("--student", required=True, help="The student whose assignment to render.")
+@click.option("--roster", required=True, type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              help="The students: a roster CSV, or one id a line.")
+@click.option("--out", required=True, type=click.Path(file_okay=False, path_type=Path),
+              help="The kit's folder: OUT/<id>/ for each student, OUT/exercises/ for the key-less bank.")
+@click.option("--exercises", "directory", type=_DIR, help="An assignment folder of specs (default: Assignment 1).")
+@click.option("--force", is_flag=True, help="Overwrite files there that cvgrader did not write (a filled-in answers file).")
+@_CONFIG
+def release(roster: Path, out: Path, directory: Path | None, force: bool, config: Path | None) -> None:
+    """Write the student kit: each student's sheet and answers template, and a bank without the key.
+
+    \b
+    OUT/<id>/sheet.md, sheet.html  the student's own numbers in every prompt
+    OUT/<id>/answers.yaml          the template to fill in
+    OUT/exercises/                 what `cvgrade submit --exercises OUT/exercises` needs to check that an
+                                   answers file can be read: no formula, mistake, solution, key or secret
+    """
+    try:
+        made = api.release(out=out, roster=roster, exercises=directory, config=config, force=force)
+    except (api.SpecError, api.CourseConfigError, api.ExtensionError, api.RosterError, api.OutputError,
+            OSError) as error:
+        _fail(error, 1)
+    count = f"{len(made.students)} student{'' if len(made.students) == 1 else 's'}"
+    click.echo(f"Kit for {count}: {out}/<id>/ (sheet.md, sheet.html, answers.yaml) and the key-less bank "
+               f"{display_path(made.bank.parent)}/.")
+
+
+@main.command()
+@click.option("--student", help="The student whose assignment to render.")
+@click.option("--roster", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              help="Render every student of this roster (a roster CSV, or one id a line) into --out, in one run.")
+@click.option("--out", type=click.Path(file_okay=False, path_type=Path),
+              help="With --roster: the folder to write OUT/<id>/sheet.<format> and OUT/<id>/answers.yaml into.")
 @click.option("--format", "fmt", type=click.Choice(["md", "html"]), default="md", show_default=True)
 @click.option("--exercises", "directory", type=_DIR, help="An assignment folder of specs (default: Assignment 1).")
 @click.option("--output", type=click.Path(dir_okay=False, allow_dash=True, path_type=Path),
@@ -183,11 +270,26 @@ def submit(answers: Path, directory: Path | None, report: Path | str | None, jso
 @click.option("--force", is_flag=True, help="Overwrite an existing answers template, and a sheet file cvgrader did "
               "not write.")
 @_CONFIG
-def sheet(student: str, fmt: str, directory: Path | None, output: Path | None, answers_path: Path, force: bool,
-          config: Path | None) -> None:
-    """Render a student's personal assignment and write their answers.yaml template."""
+def sheet(student: str | None, roster: Path | None, out: Path | None, fmt: str, directory: Path | None,
+          output: Path | None, answers_path: Path, force: bool, config: Path | None) -> None:
+    """Render a student's personal assignment and write their answers.yaml template (with --roster and
+    --out: every roster student's, into OUT/<id>/)."""
     from cvgrader.outputs.sheets import sheet_file_name  # lazy for start-up: it brings Markdown and MathML
     from cvgrader.outputs.writers.base import atomic_text  # lazy for start-up time, as above
+
+    if roster is not None or out is not None:
+        if roster is None or out is None or student is not None:
+            _fail(click.UsageError("give --roster FILE and --out DIR together, without --student"), 2)
+        try:
+            made = api.roster_sheets(roster=roster, out=out, exercises=directory, config=config, formats=(fmt,),
+                                     force=force)
+        except (api.SpecError, api.CourseConfigError, api.ExtensionError, api.RosterError, api.OutputError,
+                OSError) as error:
+            _fail(error, 1)
+        click.echo(f"Sheets of {len(made.students)} students: {out}/<id>/sheet.{fmt} and answers.yaml", err=True)
+        return
+    if student is None:
+        _fail(click.UsageError("give --student ID, or --roster FILE with --out DIR"), 2)
 
     # The default name is built from the id, which may hold / or ..: it must stay in this folder.
     output = output or Path(sheet_file_name(student, fmt))

@@ -179,6 +179,7 @@ class Mistake:
     params: Mapping[str, Any] | None = None  # solve the same kind with these parameters replaced
     formula: Any = None  # an answer-shaped value of expressions over the kind's formula names
     answer: Any = None  # a literal answer, read by the answer type's parser
+    reveals_key: bool = False  # its feedback spells out the answer: hidden while the course hides the key
 
 
 @dataclass(frozen=True, slots=True)
@@ -222,6 +223,8 @@ class Exercise:
     # A spec's own feedback and credit for generic detectors: name -> (credit or None, feedback or None).
     detectors: Mapping[str, tuple[float | None, str | None]] = field(default_factory=dict)
     detectors_off: frozenset[str] = frozenset()  # generic detectors the spec switches off
+    # Detectors whose feedback here spells out the answer: hidden while the course hides the key.
+    detectors_revealing: frozenset[str] = frozenset()
     angles: AngleUnit | None = None  # a bare number under sin, cos and tan is in this unit; None: as the kind's angles
 
     @property

@@ -42,6 +42,9 @@ class Verdict:
     diagnosis: str | None = None  # the name of the mistake recognised, e.g. image_plane_behind
     entries: tuple[EntryVerdict, ...] = ()
     failure: FormatFailure | None = None
+    # The feedback to show while the course hides the key, where `feedback` spells out the answer
+    # (a mistake marked reveals_key, the options a select-all answer left out); None: it does not.
+    concealed: str | None = None
 
 
 @dataclass(frozen=True, slots=True)

@@ -142,14 +142,20 @@ def _grade_part(exercise: Exercise, name: str | None, raw: Any, solution: Soluti
         verdict = _in_form(verdict, raw, reading.value, context)
     verdict = _with_notes(verdict, reading.notes)
     if exercise.reveal is Reveal.VERDICT:
-        verdict = Verdict(verdict.status, verdict.credit, "", None, verdict.entries)
+        verdict = Verdict(verdict.status, verdict.credit, "", None, verdict.entries)  # nothing left to conceal
+    elif exercise.reveal is Reveal.FEEDBACK and verdict.concealed is not None:
+        # A spec that never shows its answer never shows feedback that spells it out either.
+        verdict = dataclasses.replace(verdict, feedback=verdict.concealed, concealed=None)
     return PartResult(name, settings, raw, answer_type.show(reading.value, context), shown_expected, verdict,
                       verdict.credit * points, points)
 
 
 def _with_notes(verdict: Verdict, notes: tuple[str, ...]) -> Verdict:
     """The verdict with what the student should know of how their answer was read after its feedback."""
-    return dataclasses.replace(verdict, feedback=" ".join((verdict.feedback, *notes))) if notes else verdict
+    if not notes:
+        return verdict
+    return dataclasses.replace(verdict, feedback=" ".join((verdict.feedback, *notes)),
+                               concealed=None if verdict.concealed is None else " ".join((verdict.concealed, *notes)))
 
 
 def _in_form(verdict: Verdict, raw: Any, value: Any, context: Context) -> Verdict:

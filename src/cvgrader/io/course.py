@@ -1,4 +1,4 @@
-"""The course configuration (cvgrade.toml or cvgrade.yaml): variants and their secret, the roster, extensions, the deadline, the LMS exports."""
+"""The course configuration (cvgrade.toml or cvgrade.yaml): variants and their secret, the roster, extensions, the deadline, the reveal policy, the LMS exports."""
 
 from __future__ import annotations
 
@@ -60,6 +60,34 @@ class Deadline:
         return min(1.0, self.late_days(submitted) * self.penalty_per_day)
 
 
+REVEAL_EXPECTED = ("always", "after_deadline", "never")  # when a student may read the key
+
+
+@dataclass(frozen=True, slots=True)
+class RevealPolicy:
+    """When a student is shown the expected answers (and the feedback that spells them out).
+
+    `always` shows them (practice); `after_deadline` once `due` has passed, or once a student has
+    used `after_attempts` attempts where attempts are counted; `never` keeps them hidden. Deciding
+    is cvgrader.grading.reveal's job; this is only what the course config says.
+    """
+
+    expected: str = "always"
+    due: datetime | None = None  # the course deadline's due time, with its time zone
+    after_attempts: int | None = None
+
+    def shows_key(self, *, now: datetime, attempts_used: int | None = None) -> bool:
+        """Whether the key may be shown at `now` to a student who has used `attempts_used` attempts
+        (None where nobody counts them)."""
+        if self.expected == "always":
+            return True
+        if self.expected == "never":
+            return False
+        if self.after_attempts is not None and attempts_used is not None and attempts_used >= self.after_attempts:
+            return True
+        return self.due is not None and now >= self.due
+
+
 MOODLE_IDENTIFIERS = ("username", "idnumber", "email")  # the user fields Moodle's CSV grade import matches on
 _LMS_TEXT = ("title", "canvas_assignment_id", "moodle_identifier", "moodle_item", "blackboard_column",
              "blackboard_column_id")
@@ -110,6 +138,7 @@ class Course:
     deadline: Deadline | None = None
     lms: LmsSettings = LmsSettings()
     roster_csv: Path | None = None  # class.roster_file when it is a CSV roster with LMS ids (roster.read_roster)
+    reveal: RevealPolicy = RevealPolicy()  # the bare bundled bank is practice: the key is shown
 
     @property
     def folder(self) -> Path | None:
@@ -132,10 +161,11 @@ def load_course(path: Path | None = None) -> Course:
         return Course()
     where = display_path(path)
     data = _read(path, where)
-    unknown = sorted(set(data) - {"variants", "class", "extensions", "gradescope", "github", "deadline", "lms"})
+    unknown = sorted(set(data) - {"variants", "class", "extensions", "gradescope", "github", "deadline", "lms",
+                                  "reveal"})
     if unknown:
         raise CourseConfigError(f"{where}: unknown section {unknown[0]!r}; expected: variants, class, extensions, "
-                                "gradescope, github, deadline, lms")
+                                "gradescope, github, deadline, reveal, lms")
     extensions = data.get("extensions", [])
     if not isinstance(extensions, list) or not all(isinstance(name, str) and _MODULE_NAME.match(name)
                                                    for name in extensions):
@@ -164,10 +194,30 @@ def load_course(path: Path | None = None) -> Course:
         state = "is empty" if not secret else "is too short"
         raise CourseConfigError(f"{where}: {setting} {state}; use at least {MIN_SECRET_LENGTH} characters")
     roster, roster_csv = _roster(roster_section, path, where)
+    deadline = _deadline(_section(data, "deadline", {"due", "penalty_per_day"}, where), where)
+    reveal = _reveal(_section(data, "reveal", {"expected", "after_attempts"}, where), where,
+                     graded=enabled or deadline is not None, deadline=deadline)
     return Course(enabled, secret, roster, path,
-                  tuple(extensions), _gradescope(data, where), _github(data, where),
-                  _deadline(_section(data, "deadline", {"due", "penalty_per_day"}, where), where),
-                  _lms(_section(data, "lms", {*_LMS_TEXT, "excused"}, where), where), roster_csv)
+                  tuple(extensions), _gradescope(data, where), _github(data, where), deadline,
+                  _lms(_section(data, "lms", {*_LMS_TEXT, "excused"}, where), where), roster_csv, reveal)
+
+
+def _reveal(section: dict[str, Any], where: str, *, graded: bool, deadline: Deadline | None) -> RevealPolicy:
+    # A course that hands out its own numbers or sets a deadline is grading, not offering practice:
+    # its key waits for the deadline unless it says otherwise.
+    expected = section.get("expected", "after_deadline" if graded else "always")
+    if expected not in REVEAL_EXPECTED:
+        raise CourseConfigError(f"{where}: reveal.expected: expected one of {', '.join(REVEAL_EXPECTED)}, "
+                                'e.g. expected = "after_deadline"')
+    attempts = section.get("after_attempts")
+    if attempts is not None:
+        if isinstance(attempts, bool) or not isinstance(attempts, int) or attempts < 1:
+            raise CourseConfigError(f"{where}: reveal.after_attempts: expected a whole number of attempts, at least 1, "
+                                    "e.g. after_attempts = 3")
+        if expected != "after_deadline":
+            raise CourseConfigError(f"{where}: reveal.after_attempts: only counts with expected = \"after_deadline\" "
+                                    f"(this config says {expected!r}); remove it or change expected")
+    return RevealPolicy(expected, deadline.due if deadline is not None else None, attempts)
 
 
 def _lms(section: dict[str, Any], where: str) -> LmsSettings:

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import json
+import re
 from collections.abc import Sequence
 from html import escape
+from pathlib import Path
 
 from cvgrader.answers import ANSWER_TYPES, AnswerType
 from cvgrader.core.formatting import points
@@ -31,9 +33,18 @@ def sheet_file_name(student: str, fmt: str) -> str:
 
 def sheet_document(exercises: Sequence[Exercise], *, student: str, assignment: str, fmt: str) -> str:
     """The sheet as a file: HTML, or Markdown with the generator mark on its first line."""
-    if fmt == "html":
-        return sheet_html(exercises, student=student, assignment=assignment)
-    return f"{MARKDOWN_MARK}\n{sheet_markdown(exercises, student=student, assignment=assignment)}"
+    return sheet_documents(exercises, student=student, assignment=assignment, formats=(fmt,))[fmt]
+
+
+def sheet_documents(exercises: Sequence[Exercise], *, student: str, assignment: str,
+                    formats: Sequence[str] = ("md", "html")) -> dict[str, str]:
+    """The sheet in each of `formats` (md, html), from one Markdown text."""
+    markdown = sheet_markdown(exercises, student=student, assignment=assignment)
+    made = {}
+    for fmt in formats:
+        made[fmt] = _html_page(markdown, student=student, assignment=assignment) if fmt == "html" else \
+            f"{MARKDOWN_MARK}\n{markdown}"
+    return made
 
 
 def sheet_markdown(exercises: Sequence[Exercise], *, student: str, assignment: str) -> str:
@@ -54,7 +65,20 @@ def sheet_markdown(exercises: Sequence[Exercise], *, student: str, assignment: s
 
 def sheet_html(exercises: Sequence[Exercise], *, student: str, assignment: str) -> str:
     """The student's assignment as one self-contained HTML page, its math as MathML."""
-    body = markdown_to_html(sheet_markdown(exercises, student=student, assignment=assignment))
+    return _html_page(sheet_markdown(exercises, student=student, assignment=assignment), student=student,
+                      assignment=assignment)
+
+
+def _sections(markdown: str) -> list[str]:
+    """The sheet's Markdown cut before each exercise's heading: blocks that end there, so each renders alone."""
+    cuts = [0, *(match.start() + 1 for match in re.finditer(r"\n## ", markdown)), len(markdown)]
+    return [markdown[start:end] for start, end in zip(cuts, cuts[1:])]
+
+
+def _html_page(markdown: str, *, student: str, assignment: str) -> str:
+    # Rendered section by section: a class's sheets share most exercises' sections (the fixed
+    # ones, and options in the same order), which markdown_to_html then makes once for all of them.
+    body = "".join(markdown_to_html(section) for section in _sections(markdown))
     return (f'<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">{HTML_MARK}<title>{escape(assignment)}: '
             f'{escape(student)}</title><style>body{{font-family:system-ui,sans-serif;max-width:48rem;margin:2rem auto;'
             'padding:0 1rem;line-height:1.5}math{font-family:"Latin Modern Math","STIX Two Math",'
@@ -83,3 +107,19 @@ def _key(name: str) -> str:
 
 def _hint(settings: AnswerSettings, answer_types: Registry[AnswerType]) -> str:
     return answer_types[settings.type].template_hint(settings)
+
+
+def is_blank_template(path: Path) -> bool:
+    """Whether `path` is an answers template as answers_template writes it, not filled in (or is empty): a
+    later run may replace it, where a file with answers is a student's work and is kept."""
+    try:
+        with path.open("rb") as stream:
+            text = stream.read(1024 * 1024).decode("utf-8")
+    except (OSError, UnicodeDecodeError):
+        return False
+    lines = [line.split("#", 1)[0].rstrip() for line in text.splitlines()]
+    lines = [line for line in lines if line.strip()]
+    if not lines:
+        return True
+    return (lines[0].startswith("student:") and len(lines) > 1 and lines[1] == "answers:"
+            and all(line.endswith(":") for line in lines[2:]))

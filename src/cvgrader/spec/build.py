@@ -127,6 +127,8 @@ def build_exercise(data: dict[str, Any], path: Path, kind: Kind, problems: Colle
         detectors={name: (setting.get("credit"), setting.get("feedback")) for name, setting in detectors.items()
                    if isinstance(setting, Mapping)},
         detectors_off=frozenset(name for name, setting in detectors.items() if not isinstance(setting, Mapping)),
+        detectors_revealing=frozenset(name for name, setting in detectors.items()
+                                      if isinstance(setting, Mapping) and setting.get("reveals_key")),
         angles=_unit(data.get("angles")) if ("angles",) not in skip else None,
     )
 
@@ -342,4 +344,5 @@ def _mistake(raw: dict[str, Any], index: int, kind: Kind, parts: Mapping[str, An
         problems.add((*where, "printed_only"), "only a literal answer (answer:) can be meant for the printed numbers "
                      "only; a formula or params mistake follows every student's numbers")
     return Mistake(name=raw["name"], feedback=raw["feedback"], credit=float(raw.get("credit", 0)), part=part,
-                   params=raw.get("params"), formula=raw.get("formula"), answer=raw.get("answer"))
+                   params=raw.get("params"), formula=raw.get("formula"), answer=raw.get("answer"),
+                   reveals_key=bool(raw.get("reveals_key", False)))

@@ -156,6 +156,8 @@ def exercise_schema(kinds: Registry[Kind] = KINDS, answer_types: Registry[Answer
             "answer": {"description": "a literal wrong answer, written as a student would"},
             "printed_only": {"type": "boolean",
                              "description": "a literal answer meant for the printed numbers only (variants differ)"},
+            "reveals_key": {"type": "boolean",
+                            "description": "the feedback spells out the answer: hidden while the course hides the key"},
         },
         "required": ["name", "feedback"],
         "additionalProperties": False,
@@ -210,7 +212,10 @@ def exercise_schema(kinds: Registry[Kind] = KINDS, answer_types: Registry[Answer
                     {
                         "type": "object",
                         "properties": {"credit": {"type": "number", "minimum": 0, "maximum": 1},
-                                       "feedback": {"type": "string", "minLength": 1}},
+                                       "feedback": {"type": "string", "minLength": 1},
+                                       "reveals_key": {"type": "boolean",
+                                                       "description": "the feedback spells out the answer: hidden "
+                                                                      "while the course hides the key"}},
                         "additionalProperties": False,
                         "minProperties": 1,
                     },

@@ -1,15 +1,16 @@
-# Grades answers.yaml on every push: the points go to GitHub Classroom, the feedback to the run's
-# summary and as annotations on answers.yaml, a JUnit report and the HTML report as an artifact.
-name: Grade
+# Checks answers.yaml on every push against the kit's key-less bank (kit/exercises, from
+# `cvgrade release`): every answer can be read, has the shape asked for and names the right parts.
+# This repository holds no key and no course secret, so it cannot grade: your answers are graded
+# where the key is (your course's runner, Gradescope or the course server) when you hand them in.
+# See docs/trust.md in cvgrader: setup (c).
+name: Check answers
 on:
   push:
   workflow_dispatch:
 permissions:
-  actions: read
   contents: read
-  checks: write  # the JUnit report step publishes a check run
 jobs:
-  grade:
+  check:
     runs-on: ubuntu-latest
     timeout-minutes: 10
     env:
@@ -22,26 +23,6 @@ jobs:
           python-version: "3.12"
       - name: Install cvgrader
         run: pip install "$CVGRADER"
-      - name: Grade answers.yaml
+      - name: Check that answers.yaml can be read
         id: cvgrade
-        run: cvgrade submit answers.yaml --classroom --junit junit.xml --report report.html --fail-under 50
-      - name: Report the points to GitHub Classroom
-        if: always()
-        uses: classroom-resources/autograding-grading-reporter@v1
-        env:
-          CVGRADE_RESULTS: "${{ steps.cvgrade.outputs.result }}"
-        with:
-          runners: cvgrade
-      - name: Show the JUnit report
-        if: always()
-        uses: mikepenz/action-junit-report@v4
-        with:
-          report_paths: junit.xml
-      - name: Keep the feedback report
-        if: always()
-        uses: actions/upload-artifact@v4
-        with:
-          name: feedback
-          path: |
-            report.html
-            junit.xml
+        run: cvgrade submit answers.yaml --exercises kit/exercises
