@@ -50,7 +50,7 @@ nav:
       - Spec fields: spec-fields.md
       - Answer notation: notation.md
       - "Course config (cvgrade.toml)": config.md
-      # - "Where the key lives": trust.md       (the lead adds this page)
+      - "Where the key lives": trust.md
   - Benchmarks: benchmarks.md
   - Architecture: architecture.md
   - Dependencies, and why: dependencies.md

@@ -61,8 +61,13 @@ def test_a_remote_run_prints_the_table_and_json_of_a_local_run(server: str, cour
     assert json.loads(Path("remote.json").read_text()) == json.loads(Path("local.json").read_text())
     remote_html = Path("remote.html").read_text()
     assert "Total: " in local.stdout and "1a" in remote_html
-    assert "Expected:" in Path("local.html").read_text()  # the key is on the instructor's machine
-    assert "Expected:" not in remote_html  # but not in what the server sends a student before the deadline
+    # Before the deadline the course's reveal policy hides the key from a student's run, local or remote;
+    # only an instructor's own run shows it.
+    assert "Expected:" not in remote_html and "Expected:" not in Path("local.html").read_text()
+    instructor = CliRunner().invoke(main, ["submit", str(answers), "--config", str(course), "--report", "key.html",
+                                           "--instructor"])
+    assert instructor.exit_code == 0, instructor.output
+    assert "Expected:" in Path("key.html").read_text()
 
 
 def test_a_remote_submission_counts_as_a_check_of_each_answered_item(server: str, app, course: Path,

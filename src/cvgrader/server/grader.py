@@ -30,6 +30,7 @@ from cvgrader.io.roster import RosterError, read_roster
 from cvgrader.server.render import feedback
 from cvgrader.server.settings import ServerSettings
 from cvgrader.server.typed import SINGLE, raw_answer, raw_item
+from cvgrader.grading.reveal import apply_reveal
 from cvgrader.server.visibility import Attempts, reveals_expected, visible_result
 from cvgrader.engine.variants import Variant
 from cvgrader.outputs.writers import WRITERS, OutputOptions
@@ -317,10 +318,8 @@ def grade_file(bank: ServedCourse, *, assignment: str, student: str, text: str, 
     mine = [bank.variant(assignment, exercise.id, student) for exercise in chosen.exercises]
     graded = grade_submission([v.exercise for v in mine], answers, student=student, assignment=chosen.id,
                               solutions={v.exercise.id: v.solution for v in mine}, bank=chosen.bank)
-    shown = tuple(visible_result(item, course=bank.course, student=student,
-                                 attempts=attempts.get(item.exercise.id, Attempts(0, None)), now=now)
-                  for item in graded.items)
-    graded = dataclasses.replace(graded, items=shown, title=chosen.title)
+    # Shown as a local run of submit shows it, so the two print the same table, report and JSON.
+    graded = apply_reveal(dataclasses.replace(graded, title=chosen.title), bank.course.reveal, now=now)
     outputs = {}
     for name in REMOTE_OUTPUTS:
         stream = io.StringIO()

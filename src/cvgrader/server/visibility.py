@@ -1,21 +1,20 @@
 """What a student is shown of a graded item: the one place the server decides whether expected answers appear.
 
-Every page, preview and remote submission the server gives a student passes through
-`visible_result`. Today it hides the expected answer while the student may still use it to
-score: before the course's deadline, and while the item has checks left. (The spec's own
-`reveal` is applied by the grader already, and can only hide more.) The course reveal policy of
-the key issue (`[reveal] expected = always | after_deadline | never`, `after_attempts = N`) is
-meant to be decided here, in `reveals_expected`.
+Every page and preview the server gives a student passes through `visible_result`, which
+applies the course's reveal policy (`[reveal] expected = always | after_deadline | never`,
+`after_attempts = N`) to one item with the server's count of its checks; a remote submission is
+shown as a local run shows it (cvgrader.grading.reveal.apply_reveal). The spec's own `reveal` is
+applied by the grader already, and can only hide more.
 """
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass
 from datetime import datetime
 
-from cvgrader.io.course import Course
 from cvgrader.core.results import ItemResult
+from cvgrader.grading.reveal import conceal_item
+from cvgrader.io.course import Course
 
 
 @dataclass(frozen=True, slots=True)
@@ -35,17 +34,22 @@ class Attempts:
 
 
 def reveals_expected(course: Course, *, student: str | None, attempts: Attempts, now: datetime) -> bool:
-    """Whether `student` may see the expected answers of an item now. Past the course's deadline, or
-    once the item's checks are used up, nothing is left to win by reading them; a course with no
-    deadline and unlimited checks never shows them (the server is where the key is kept)."""
-    if course.deadline is not None and now >= course.deadline.due:
+    """Whether `student` may see the expected answers of an item now.
+
+    The course's reveal policy decides (cvgrader.grading.reveal, as for every output), with this
+    server's count of the item's checks as the attempts used. A policy that waits for the deadline
+    also shows an item's key once its checks are used up: nothing is left to win by reading it.
+    """
+    policy = course.reveal
+    if policy.shows_key(now=now, attempts_used=attempts.used):
         return True
-    return attempts.exhausted
+    return policy.expected == "after_deadline" and attempts.exhausted
 
 
 def visible_result(result: ItemResult, *, course: Course, student: str | None, attempts: Attempts,
                    now: datetime) -> ItemResult:
-    """`result` as `student` may see it now: the expected answers left out unless reveals_expected."""
+    """`result` as `student` may see it now: the expected answers, and the feedback that spells them
+    out, left out unless reveals_expected."""
     if reveals_expected(course, student=student, attempts=attempts, now=now):
         return result
-    return dataclasses.replace(result, parts=tuple(dataclasses.replace(part, expected=None) for part in result.parts))
+    return conceal_item(result)
