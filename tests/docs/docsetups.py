@@ -85,6 +85,13 @@ def graded_class_of_3(folder: Path) -> None:
               roster=folder / "roster.csv")
 
 
+def course_with_variants(folder: Path) -> None:
+    """A course config that gives every student their own numbers, and its roster of four."""
+    (folder / "roster.csv").write_text(ROSTER, encoding="utf-8")
+    (folder / "cvgrade.toml").write_text('[variants]\nenabled = true\nsecret = "docs-course-secret-0123456789"\n'
+                                        '[class]\nroster_file = "roster.csv"\n', encoding="utf-8")
+
+
 SETUPS: dict[str, Callable[[Path], None]] = {
     "an empty folder": empty_folder,
     "a checkout": checkout,
@@ -92,4 +99,5 @@ SETUPS: dict[str, Callable[[Path], None]] = {
     "an exercise repository": exercise_repository,
     "a class of 3 students": class_of_3,
     "a graded class of 3 students": graded_class_of_3,
+    "a course with variants and a roster": course_with_variants,
 }
