@@ -11,6 +11,11 @@ block after it:
     <!-- step: run, exit N -->          ... or exit N
     <!-- step: run cvgrade only -->     of `a && b` lines, only the cvgrade commands run (the set-up
                                         commands around them are what .ci/run itself runs)
+    <!-- step: serve -->                as run, but `cvgrade serve` itself starts as a process on a free
+                                        loopback port (the page's https://grader.example.edu), and
+                                        stays up for the block's later lines; $CVGRADER_TOKEN is the
+                                        first student's token in links.csv
+    <!-- step: serve ARGS... -->        the block's lines run against `cvgrade serve ARGS` started first
     <!-- step: output -->               each line of the block is in the last command's output
     <!-- step: exists PATH... -->       the commands made these files (no block)
     <!-- step: excerpt PATH -->         each line of the block is a line of the repository's PATH,
@@ -20,9 +25,15 @@ block after it:
 
 from __future__ import annotations
 
+import csv
 import os
 import re
 import shlex
+import socket
+import subprocess
+import sys
+import time
+import urllib.request
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -37,7 +48,10 @@ PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
 
 COMMENT = re.compile(r"<!-- (?P<what>setup|step): (?P<text>.*?) -->\n")
 FENCE = re.compile(r"^(?P<indent>[ \t]*)```[\w-]*\n(?P<body>.*?)^(?P=indent)```[ \t]*\n", re.S | re.M)
-TAKES_BLOCK = ("file", "run", "output", "excerpt")
+TAKES_BLOCK = ("file", "run", "serve", "output", "excerpt")
+# The address a page gives the course server; a serve step puts the server it starts there.
+SERVER_URL = "https://grader.example.edu"
+HEALTH_POLLS = 600  # 0.1 s apart: a server that is not up after a minute has failed to start
 # A command a reader would type: cvgrade, its path in a virtual environment, or python -m cvgrader.
 COMMAND = re.compile(r"^(?:\$ )?(?:[A-Z_]+=\S+ )*(?:\S*/)?(?:cvgrade|python3? -m cvgrader)\b")
 
@@ -194,6 +208,73 @@ class Reader:
             (self.folder / redirect).write_text(result.stdout, encoding="utf-8")
         self.output = result.output
         self.ran.append(arguments[0] if arguments else "")
+
+    def step_serve(self, step: Step) -> None:
+        servers: list[subprocess.Popen] = []
+        url = None
+        try:
+            if step.argument:
+                servers.append(self._start_server(step, shlex.split(step.argument)))
+                url = self._wait_for(step, servers[-1])
+            for line in (segment.strip() for row in step.block.splitlines() for segment in row.split("&&")):
+                if not COMMAND.match(line):
+                    continue  # pip install and the like: what .ci/run itself does
+                words = shlex.split(line)
+                if words[1:2] == ["serve"] and (len(words) == 2 or words[2].startswith("-")):
+                    servers.append(self._start_server(step, words[2:]))
+                    url = self._wait_for(step, servers[-1])
+                    continue
+                if url is not None:
+                    line = line.replace(SERVER_URL, url)
+                if "$CVGRADER_TOKEN" in line:
+                    line = line.replace('"$CVGRADER_TOKEN"', self._token()).replace("$CVGRADER_TOKEN", self._token())
+                self.invoke(step, line, 0)
+        finally:
+            for server in servers:
+                server.terminate()
+                try:
+                    server.wait(30)
+                except subprocess.TimeoutExpired:
+                    server.kill()
+
+    def _start_server(self, step: Step, arguments: list[str]) -> subprocess.Popen:
+        with socket.socket() as probe:
+            probe.bind(("127.0.0.1", 0))
+            port = probe.getsockname()[1]
+        kept = []
+        skip = False
+        for word in arguments:  # the page's --host and --port give way to a free loopback port
+            if skip:
+                skip = False
+                continue
+            if word in ("--port", "--host"):
+                skip = True
+                continue
+            kept.append(word)
+        server = subprocess.Popen([sys.executable, "-m", "cvgrader", "serve", *kept, "--host", "127.0.0.1",
+                                   "--port", str(port)], cwd=self.folder, stdout=subprocess.PIPE,
+                                  stderr=subprocess.STDOUT, text=True)
+        server.url = f"http://127.0.0.1:{port}"  # type: ignore[attr-defined]
+        self.ran.append("serve")
+        return server
+
+    def _wait_for(self, step: Step, server: subprocess.Popen) -> str:
+        url = server.url  # type: ignore[attr-defined]
+        for _ in range(HEALTH_POLLS):
+            if server.poll() is not None:
+                pytest.fail(f"{self.where(step)}: cvgrade serve stopped: {server.stdout.read() if server.stdout else ''}")
+            try:
+                with urllib.request.urlopen(f"{url}/healthz", timeout=5) as answer:
+                    if answer.status == 200:
+                        return url
+            except OSError:
+                pass
+            time.sleep(0.1)
+        pytest.fail(f"{self.where(step)}: cvgrade serve did not answer /healthz")
+
+    def _token(self) -> str:
+        with (self.folder / "links.csv").open(encoding="utf-8") as rows:
+            return next(csv.DictReader(rows))["token"]
 
     def step_output(self, step: Step) -> None:
         assert self.output is not None, f"{self.where(step)}: an output step follows a command"

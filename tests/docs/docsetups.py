@@ -90,6 +90,7 @@ def course_with_variants(folder: Path) -> None:
     (folder / "roster.csv").write_text(ROSTER, encoding="utf-8")
     (folder / "cvgrade.toml").write_text('[variants]\nenabled = true\nsecret = "docs-course-secret-0123456789"\n'
                                         '[class]\nroster_file = "roster.csv"\n', encoding="utf-8")
+    (folder / "answers.yaml").write_text("student: ann\nanswers:\n  1a: [-30, -20]\n", encoding="utf-8")
 
 
 SETUPS: dict[str, Callable[[Path], None]] = {
