@@ -125,7 +125,7 @@ def test_a_recognised_mistake_is_not_flagged_and_a_shared_unique_number_is(cours
         [("41.5", tuple(graded["sharers"]))]
     assert [(match.student, match.exercise) for match in analysis.variant_matches] == [(graded["copier"], "cn-01")]
     page = (out / "class-report.html").read_text()
-    shared = page[page.index('<table class="shared-answers">'):page.index('<h3>Answers right for')]
+    shared = page[page.index('<table class="shared-answers">'):page.index('<h3>Most similar pairs')]
     assert "41.5" in shared and not any(student in shared for student in graded["mistaken"])
     matches = page[page.index('<table class="variant-matches">'):]
     assert re.findall(r"<tr><td><code>([^<]*)</code></td><td><code>cn-01", matches) == [graded["copier"]]

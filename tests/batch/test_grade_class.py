@@ -178,7 +178,7 @@ def test_late_work_loses_the_course_penalty_per_day_begun(tmp_path):
             "student: answer-key", f"student: {student}\nsubmitted: {when}"))
     config = tmp_path / "cvgrade.toml"
     config.write_text("[deadline]\ndue = 2026-03-01T23:59:00+01:00\npenalty_per_day = 0.1\n")
-    grade(folder, tmp_path / "out", config=config)
+    grade(folder, tmp_path / "out", config=config, times_from="field")
     rows = {row["student"]: row for row in csv.DictReader((tmp_path / "out" / "grades.csv").open())}
     assert float(rows["early"]["total"]) == 60 and rows["early"]["late_days"] == "0"
     assert float(rows["late"]["total"]) == pytest.approx(48) and rows["late"]["late_days"] == "2"
@@ -215,7 +215,7 @@ def test_the_time_of_the_last_commit_is_when_a_repository_was_handed_in(tmp_path
                    "HOME": str(tmp_path)}
     for command in (["init", "-q"], ["add", "answers.yaml"], ["commit", "-qm", "answers"]):
         subprocess.run(["git", "-C", str(repository), *command], check=True, env=environment, capture_output=True)
-    grade(tmp_path / "repos", tmp_path / "out")
+    grade(tmp_path / "repos", tmp_path / "out", times_from="commit")
     with Gradebook.open(tmp_path / "out" / "gradebook.sqlite") as book:
         attempt = book.attempts("kim")[0]
     assert (attempt.submitted.isoformat(), attempt.submitted_from) == ("2026-03-05T09:00:00+00:00", "commit")
@@ -236,7 +236,7 @@ def test_the_cli_prints_a_closing_summary(submissions, tmp_path):
     result = CliRunner().invoke(main, ["grade", str(submissions), "--out", str(tmp_path / "out"), "--quiet"])
     assert result.exit_code == 0, result.output
     assert "Graded 12 students" in result.output or "Graded 11 students" in result.output
-    assert "Hardest items:" in result.output and "Mean score:" in result.output
+    assert "Hardest items:" in result.output and "Mean score after late penalties (what the LMS exports hold):" in result.output
     assert f"Reports: {tmp_path / 'out'}/<student>/report.html" in result.output
 
 

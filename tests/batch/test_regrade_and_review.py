@@ -108,7 +108,8 @@ def test_a_review_file_with_mistakes_changes_nothing_and_says_where(graded, tmp_
     before = content(db)
     with pytest.raises(ReviewError) as error:
         api.review_import(review=review, db=db)
-    assert error.value.problems == (f"{review}:2: score 7 is outside 0 to 1", f"{review}:3: score 'lots' is not a number")
+    assert error.value.problems == (f"{review}:2: score 7 is outside 0 to 1", f"{review}:3: score 'lots' is not a "
+                                    "number; write a number from 0 to 1, e.g. 0.5 or 2/3")
     assert content(db) == before
     result = CliRunner().invoke(main, ["review", "import", str(review), "--db", str(db)])
     assert result.exit_code == 2 and "score 7 is outside 0 to 1" in result.output

@@ -119,7 +119,8 @@ def test_the_course_config_is_remembered_too(setup) -> None:
     config = setup["home"] / "course" / "cvgrade.toml"
     config.parent.mkdir()
     config.write_text("[deadline]\ndue = 2020-01-01T00:00:00+00:00\npenalty_per_day = 1\n")  # long past: scores 0
-    assert run("grade", setup["submissions"], "--out", out, "--quiet", "--config", config)[0] == 0
+    assert run("grade", setup["submissions"], "--out", out, "--quiet", "--config", config,
+               "--times-from", "mtime")[0] == 0  # the files' clocks: named, and remembered with the config
     (setup["submissions"] / "cat.yaml").write_text(KEY.read_text().replace("student: answer-key", "student: cat"))
     code, output = run("grade", setup["submissions"], "--out", out, "--quiet")
     assert code == 0 and f"the course config {display_path(config)}" in output

@@ -178,7 +178,9 @@ def test_possible_collusion(klass: ClassResults) -> None:
     # known mistakes coincide by chance: image_plane_behind is shared by four, and not listed
     assert ("1a", "[-30, -20]") not in shared and ("1i", "[18, 46, 10]") not in shared
     assert not any(exercise == "1h" for exercise, _ in shared)  # shapes such as 5x5 coincide by design
-    assert analysis.shared_pairs[0].students == ("dan", "eve") and analysis.shared_pairs[0].exercises == ("1i", "2k")
+    top = analysis.shared_pairs[0]  # the most similar pair, over all answers: dan and eve, by their rare ones
+    assert top.students == ("dan", "eve") and {"1i", "2k"} <= set(top.exercises)
+    assert top.similarity > analysis.shared_pairs[1].similarity
     [match] = analysis.variant_matches
     assert (match.student, match.exercise, match.others) == ("jon", "2a", ("kim",))
     assert analysis.rare_limit == 2
@@ -277,3 +279,10 @@ def test_the_report_in_chromium(klass: ClassResults, write: Write, tmp_path: Pat
     assert title == "Class report: Assignment 1"
     assert payloads["id"] in text and "Cronbach's α" in text and "Possible collusion" in text
     assert screenshot.stat().st_size > 20_000
+    # The most similar pairs, as a TA reads them: the pair, its similarity, how many answers alike, where.
+    analysis = analyse(klass)
+    top = analysis.shared_pairs[0]
+    assert f"dan and eve\t{top.similarity:.2f}\t{top.shared} of {top.answered}\t" in text
+    assert f"The typical pair of this class: {analysis.typical_similarity:.2f}" in text
+    # Every mean says whether it is before or after late penalties.
+    assert "mean score after late penalties" in text and "mean score before late penalties" in text

@@ -22,10 +22,12 @@ def test_header_and_one_row_per_submission(klass: ClassResults, write: Write) ->
     assert notes == ()
     rows = rows_of(text)
     ids = [exercise.id for exercise in klass.exercises]
-    assert rows[0] == ["student", *ids, "total", "percent", "grading_status", "late_days", "late_penalty",
-                       "waiting_for_a_person", "reason"]
+    assert rows[0] == ["student", "name", *ids, "total", "percent", "grading_status", "late_days", "late_penalty",
+                       "waiting_for_a_person", "excused", "reason"]
     assert ids[:3] == ["1a", "1b", "1c"] and len(ids) == 37
-    assert len(rows) == 1 + len(klass.records)
+    # Every submission, and the roster's students who handed nothing in (lee, max).
+    assert len(rows) == 1 + len({record.student for record in klass.records} | {e.student for e in klass.roster})
+    assert len(rows) == 1 + len(klass.records) + 2
     assert all(len(row) == len(rows[0]) for row in rows)
     assert text.endswith("\r\n") and text.count("\n") == text.count("\r\n") == len(rows)
 
@@ -57,9 +59,10 @@ def test_each_graded_row_holds_the_item_scores_and_the_total(klass: ClassResults
 def test_ungraded_rows_say_why_and_hold_no_scores(klass: ClassResults, write: Write) -> None:
     rows = {row[0]: row for row in rows_of(write("grades", klass)[0])[1:]}
     hal, ivy = rows["hal"], rows["ivy"]
-    assert hal[1:40] == [""] * 39  # 37 exercises, total and percent
-    assert hal[40] == "unreadable file" and hal[-1] == "line 3: <b>expected a mapping</b>"
-    assert ivy[40] == "error" and ivy[-1] == "ValueError: <script>bad</script>"
+    assert hal[1] == "Hal Hill"  # the roster's name
+    assert hal[2:41] == [""] * 39  # 37 exercises, total and percent
+    assert hal[41] == "unreadable file" and hal[-1] == "line 3: <b>expected a mapping</b>"
+    assert ivy[41] == "error" and ivy[-1] == "ValueError: <script>bad</script>"
 
 
 def test_student_text_never_starts_a_formula(klass: ClassResults, write: Write, payloads: dict[str, str]) -> None:
@@ -72,5 +75,25 @@ def test_student_text_never_starts_a_formula(klass: ClassResults, write: Write, 
 
 
 def test_an_empty_class_has_only_the_header(klass: ClassResults, write: Write) -> None:
-    text, _ = write("grades", dataclasses.replace(klass, records=()))
+    text, _ = write("grades", dataclasses.replace(klass, records=(), roster=None))
     assert rows_of(text) == [rows_of(write("grades", klass)[0])[0]]
+
+
+def test_every_roster_student_has_a_row_blank_for_non_submitters_excused_marked_named_by_the_roster(
+        klass: ClassResults, write: Write) -> None:
+    table = rows_of(write("grades", klass)[0])
+    column = {name: index for index, name in enumerate(table[0])}
+    rows = {row[0]: row for row in table[1:]}
+    lee, max_, ann, jon = rows["lee"], rows["max"], rows["ann"], rows["jon"]
+    # lee (excused on the roster) and max handed nothing in: a row each, no score, the roster's name.
+    assert (lee[column["name"]], lee[column["grading_status"]], lee[column["excused"]]) == \
+        ("Lee Lane", "no submission", "excused")
+    assert (max_[column["name"]], max_[column["grading_status"]], max_[column["excused"]]) == \
+        ("Max Moss", "no submission", "")
+    assert all(max_[column[e.id]] == "" for e in klass.exercises) and max_[column["total"]] == ""
+    assert (ann[column["name"]], ann[column["total"]]) == ("Ann Archer", "59")
+    assert jon[column["name"]] == ""  # not on the roster: no name to take, still a row
+    # Excused by the setting, with a submission: the scores stay, the mark is there.
+    excused = dataclasses.replace(klass, settings={**klass.settings, "excused": ("ann",)})
+    again = {row[0]: row for row in rows_of(write("grades", excused)[0])[1:]}
+    assert again["ann"][column["excused"]] == "excused" and again["ann"][column["total"]] == "59"

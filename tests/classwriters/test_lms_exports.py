@@ -229,7 +229,7 @@ def test_blackboard_cells_cannot_split_a_row(klass: ClassResults, write: Write) 
 @pytest.mark.parametrize("name", ["canvas", "moodle", "blackboard", "grades"])
 def test_utf8_without_a_byte_order_mark(klass: ClassResults, write: Write, name: str) -> None:
     text, _ = write(name, klass)  # the fixture decodes strictly and refuses a byte-order mark
-    assert ("Zoë" in text) == (name in ("canvas", "blackboard"))
+    assert ("Zoë" in text) == (name in ("canvas", "blackboard", "grades"))  # the names the file holds
 
 
 def test_writing_to_a_named_file_and_to_standard_output(klass: ClassResults, tmp_path, capsys) -> None:
@@ -273,3 +273,26 @@ def test_an_excused_id_that_is_not_on_the_roster_is_named(klass: ClassResults, w
                                                  "excused": ["lee", "nobdy"]})
     _, notes = write("canvas", typo)
     assert note(notes, "the setting excused names").startswith("canvas.csv: the setting excused names nobdy, not on")
+
+
+# A roster of ids alone (issue 18, item 15) ---------------------------------------------------------
+
+@pytest.mark.parametrize("roster_text", [
+    "student\nann\nben\nmax\n",                    # the issue's case: only a student column
+    "Student,Name\nann,Ann Archer\nben,Ben\nmax,Max Moss\n",  # names, but no LMS id
+    "student,section,excused\nann,A,\nben,A,no\nmax,B,\n",    # sections and excusals, no LMS id
+])
+def test_a_roster_without_lms_ids_fills_every_export_with_the_ids(klass: ClassResults, write: Write,
+                                                                   roster_text: str) -> None:
+    from cvgrader.io.roster import parse_roster
+
+    only_ids = dataclasses.replace(klass, roster=parse_roster(roster_text, where="roster.csv"))
+    canvas, canvas_notes = write("canvas", only_ids)
+    logins = {row[3]: row[5] for row in rows_of(canvas)[2:]}  # SIS Login ID -> the grade
+    assert logins == {"ann": score(klass, "ann"), "ben": score(klass, "ben"), "max": ""}
+    moodle, _ = write("moodle", only_ids)
+    assert {row[0] for row in rows_of(moodle)[1:]} == {"ann", "ben", "max"}
+    blackboard, _ = write("blackboard", only_ids)
+    assert {line.split("\t")[2] for line in blackboard.splitlines()[1:]} >= {"ann", "ben"}
+    assert "the roster has no LMS id columns, so each student's id is used as their LMS login" in " ".join(canvas_notes)
+    assert not any("have no canvas_id" in text for text in canvas_notes)

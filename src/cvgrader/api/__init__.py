@@ -606,7 +606,8 @@ def grade(*, submissions: list[Path], out: Path, db: Path | None = None, workers
           exercises: Path | None = None, config: Path | None = None, templates: Path | None = None,
           shard: tuple[int, int] | None = None, dask: str | None = None,
           progress: Callable[[int, int], None] | None = None, roster: Path | None = None,
-          lms: LmsSettings | None = None, ids: str = "name") -> BatchSummary:
+          lms: LmsSettings | None = None, ids: str = "name", times: Path | None = None,
+          times_from: str | None = None) -> BatchSummary:
     """Grade a class's submissions into a gradebook (default OUT/gradebook.sqlite), each student's
     report.html and results.json under OUT/<id>/, and the class files (grades.csv, the LMS exports
     and the class report).
@@ -615,7 +616,10 @@ def grade(*, submissions: list[Path], out: Path, db: Path | None = None, workers
     chunks to instead; `shard` (i, N) grades the i-th of N shares; `roster` (a roster CSV) and
     `lms` (over the course config's [lms]) go to the exports. `ids` says who each submission is:
     "name", its folder's or file's name (a `student:` that disagrees is graded as the name, with
-    the name's numbers, and reported), or "file", its `student:`. The exercises, config, roster and
+    the name's numbers, and reported), or "file", its `student:`. `times` (a CSV of student,submitted
+    with time zones, as an LMS download lists them) or `times_from` (mtime, commit, field, clock; none
+    drops a remembered source) says when work was handed in; without either, no work is late and
+    the summary says why. The exercises, config, roster and
     settings not given are those the gradebook remembers of its last run (else the bundled
     Assignment 1); the summary's notes say so. Returns the run's BatchSummary. Raises
     DiscoveryError for a missing input, SpecError, CourseConfigError or ExtensionError for an
@@ -626,7 +630,7 @@ def grade(*, submissions: list[Path], out: Path, db: Path | None = None, workers
 
     return grade_class(submissions=submissions, out=out, db=db, workers=workers, policy=policy, exercises=exercises,
                        config=config, templates=templates, shard=shard, dask=dask, progress=progress, roster=roster,
-                       lms=lms, default_exercises=paths.assignment_dir(), ids=ids)
+                       lms=lms, default_exercises=paths.assignment_dir(), ids=ids, times=times, times_from=times_from)
 
 
 def regrade(*, db: Path, exercises: Path | None = None, config: Path | None = None, write: bool = False,

@@ -3,9 +3,7 @@
 from __future__ import annotations
 
 import hashlib
-import os
 import re
-import subprocess
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from datetime import datetime, timezone
@@ -139,32 +137,10 @@ def in_shard(submission: Submission, index: int, count: int) -> bool:
     return int.from_bytes(digest[:8], "big") % count == index - 1
 
 
-def submitted_time(submission: Submission, declared: datetime | None) -> tuple[datetime, str]:
-    """When the work was handed in, and how that is known: the file's `submitted:` field, else the
-    last commit of the student's repository, else the file's modification time."""
-    if declared is not None:
-        return declared, "field"
-    if submission.folder is not None and (submission.folder / ".git").exists():
-        committed = _commit_time(submission.folder)
-        if committed is not None:
-            return committed, "commit"
+def ordering_time(submission: Submission) -> datetime:
+    """A time that orders a student's attempts where no source of submission times is named (the file's
+    modification time, else now): it decides which attempt is first or last, never whether one is late."""
     try:
-        return datetime.fromtimestamp(submission.answers.stat().st_mtime, timezone.utc), "mtime"
+        return datetime.fromtimestamp(submission.answers.stat().st_mtime, timezone.utc)
     except OSError:
-        return datetime.now(timezone.utc), "graded"
-
-
-def _commit_time(folder: Path) -> datetime | None:
-    # A student's repository is not trusted: no pager, no fsmonitor hook, no user or system config.
-    environment = {"PATH": os.environ.get("PATH", "/usr/bin:/bin"), "GIT_CONFIG_NOSYSTEM": "1",
-                   "GIT_CONFIG_GLOBAL": os.devnull, "GIT_TERMINAL_PROMPT": "0", "HOME": str(folder)}
-    try:
-        done = subprocess.run(["git", "--no-pager", "-c", "core.fsmonitor=false", "-c", f"safe.directory={folder}",
-                               "-C", str(folder), "log", "-1", "--format=%cI"],
-                              capture_output=True, text=True, timeout=20, env=environment, check=False)
-    except (OSError, subprocess.SubprocessError):
-        return None
-    try:
-        return datetime.fromisoformat(done.stdout.strip()) if done.returncode == 0 and done.stdout.strip() else None
-    except ValueError:
-        return None
+        return datetime.now(timezone.utc)

@@ -37,7 +37,7 @@ CREATE TABLE IF NOT EXISTS attempts (
     file_hash TEXT NOT NULL,
     source TEXT NOT NULL,
     submitted TEXT NOT NULL,         -- ISO 8601 with its time zone
-    submitted_from TEXT NOT NULL,    -- field, commit, mtime
+    submitted_from TEXT NOT NULL,    -- the source named: "file <name>", field, commit, mtime, clock; none: no source (not late)
     graded_at TEXT NOT NULL,
     status TEXT NOT NULL,            -- graded, unreadable file, error
     reason TEXT,

@@ -29,9 +29,10 @@ from cvgrader.spec import SpecError, load_exercises
 from cvgrader.engine.variants import Variant, for_student
 from cvgrader.outputs.writers import WRITERS, OutputOptions
 from cvgrader.batch import copyindex
-from cvgrader.batch.discovery import Submission, file_hash, safe_id, submitted_time
+from cvgrader.batch.discovery import Submission, file_hash, ordering_time, safe_id
 from cvgrader.batch.gradebook import StoredAttempt, now
 from cvgrader.batch.memo import ItemMemo, remembering_reads
+from cvgrader.batch.times import TimesSource, source_of, time_of
 
 GRADED, UNREADABLE, ERROR = (status.value for status in GradingStatus)  # as the gradebook stores them
 
@@ -49,6 +50,13 @@ class Setup:
     # says (a repository, a file named by student), so a student: line naming a classmate cannot
     # take their numbers or their grade; "file", the file's student:, where names say nothing.
     ids: str = "name"
+    # Where submission times come from: a times file (an LMS's download), or one of times.FROM; neither:
+    # no source is named, so nothing is late (a student's own submitted: line is not believed by default).
+    times: Path | None = None
+    times_from: str | None = None
+    # The assignment a gradebook grades (its folder's name when first graded): a regrade with a fixed copy of
+    # the exercises in another folder is still that assignment, in its reports' titles and the LMS columns.
+    assignment: str | None = None
 
 
 def spec_hash(folder: Path) -> str:
@@ -63,7 +71,8 @@ def inputs_hash(setup: Setup) -> str:
     """What a grader's results depend on besides cvgrader: the specs, the course config and the roster."""
     config = setup.config.read_bytes() if setup.config is not None and setup.config.is_file() else b""
     roster = setup.roster.read_bytes() if setup.roster is not None and setup.roster.is_file() else b""
-    return spec_hash(setup.exercises) + hashlib.sha256(config + b"\0" + roster).hexdigest()[:16]
+    times = setup.times.read_bytes() if setup.times is not None and setup.times.is_file() else b""
+    return spec_hash(setup.exercises) + hashlib.sha256(config + b"\0" + roster + b"\0" + times).hexdigest()[:16]
 
 
 def load_bank(folder: Path, course: Course) -> list[Exercise]:
@@ -104,7 +113,8 @@ class Grader:
         self.bank = load_bank(setup.exercises, self.course)
         self.spec_hash = spec_hash(setup.exercises)
         self.inputs = inputs_hash(setup)
-        self.assignment = setup.exercises.name
+        self.assignment = setup.assignment or setup.exercises.name
+        self.times: TimesSource = source_of(setup.times, setup.times_from)
         self.answer_types = remembering_reads(ANSWER_TYPES)  # after the course's extensions registered theirs
         self.memo = ItemMemo(answer_types=self.answer_types)
         for exercise in self.bank:
@@ -135,7 +145,7 @@ class Grader:
             return self._unusable(submission, digest, ERROR, f"{type(error).__name__}: {error}"[:2000])
 
     def _unusable(self, submission: Submission, digest: str, status: str, reason: str) -> Outcome:
-        when, how = submitted_time(submission, None)
+        when, how, _, _ = self.lateness(submission.name, submission, None)
         stored = StoredAttempt(
             student=submission.name, name=submission.name, drawn_for=submission.name, file_hash=digest, source=submission.source,
             submitted=when.isoformat(), submitted_from=how, graded_at=now(), status=status, reason=reason,
@@ -157,11 +167,9 @@ class Grader:
             id_warning = (f"the file says student: {answers.student!r} but its {where} is named "
                           f"{submission.name!r}; graded as {student}"
                           + ("" if by_file else f", with {student}'s numbers"))
-        when, how = submitted_time(submission, answers.submitted)
+        when, how, late, penalty = self.lateness(student, submission, answers.submitted)
         mine = self.variants(drawn_for)
         graded = self.grade_answers(answers.answers, student=drawn_for, assignment=answers.assignment, variants=mine)
-        late = self.course.deadline.late_days(when) if self.course.deadline else 0
-        penalty = self.course.deadline.penalty(when) if self.course.deadline else 0.0
         warnings = graded.warnings  # stored without the late warning, which follows the score when it changes
         graded = with_lateness(graded, late, penalty)
         html = json_text = None
@@ -177,6 +185,18 @@ class Grader:
             warnings=warnings, items=item_rows(graded, answers.answers), parts=self.part_rows(graded),
             fingerprints=self.fingerprint_rows(drawn_for, mine))
         return Outcome(stored, html, json_text)
+
+    def lateness(self, student: str, submission: Submission,
+                 declared: Any) -> tuple[Any, str, int, float]:
+        """When `student`'s `submission` was handed in by the run's source of times, how that is known (the
+        gradebook's submitted_from: the source's label, or "none" where it says nothing), the days late and
+        the penalty. Where the source says nothing, the time only orders attempts and nothing is late."""
+        when = time_of(self.times, student, submission.answers, submission.folder, declared)
+        if when is None:
+            return ordering_time(submission), "none", 0, 0.0
+        deadline = self.course.deadline
+        late, penalty = (deadline.late_days(when), deadline.penalty(when)) if deadline else (0, 0.0)
+        return when, self.times.label, late, penalty
 
     def grade_answers(self, answers: Mapping[str, Any], *, student: str, assignment: str | None = None,
                       variants: list[Variant] | None = None) -> GradedSubmission:
@@ -238,7 +258,7 @@ def with_lateness(graded: GradedSubmission, days: int, penalty: float) -> Graded
     warning = (f"You handed this in {days} day{'s' if days != 1 else ''} after the deadline: {round(100 * penalty)}% "
                f"is taken off, so your score counts as {points(kept)} / {points(graded.max_score)}. Hand in on "
                "time to keep every point.")
-    return dataclasses.replace(graded, warnings=(*graded.warnings, warning))
+    return dataclasses.replace(graded, warnings=(*graded.warnings, warning), late_days=days, penalty=penalty)
 
 
 def render(graded: GradedSubmission, options: OutputOptions) -> tuple[str, str]:

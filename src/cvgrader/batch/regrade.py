@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Any
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -15,14 +16,39 @@ from cvgrader.batch.settings import Options, class_export, memory, settings_for
 
 
 @dataclass(frozen=True, slots=True)
+class PartChange:
+    """One part whose score, status or recognised mistake a regrade changes."""
+
+    exercise: str
+    part: str  # '' for a single answer
+    old_score: float
+    new_score: float
+    old_status: str
+    new_status: str
+    old_mistake: str | None  # the diagnosis: a spec's mistake or a generic detector's name
+    new_mistake: str | None
+
+    def describe(self) -> str:
+        """E.g. "1b difference: 0 → 0.6667, incorrect (mistake behind_model) → correct"."""
+        def state(status: str, mistake: str | None) -> str:
+            return status + (f" (mistake {mistake})" if mistake else "")
+
+        where = f"{self.exercise} {self.part}".strip()
+        said = f"{where}: {self.old_score:.4g} → {self.new_score:.4g}"
+        before, after = state(self.old_status, self.old_mistake), state(self.new_status, self.new_mistake)
+        return said + (f", {before} → {after}" if before != after else "")
+
+
+@dataclass(frozen=True, slots=True)
 class ScoreChange:
-    """One attempt whose score a regrade changes."""
+    """One attempt whose score a regrade changes, and the parts that change it."""
 
     student: str
     attempt: int
     counted: bool  # whether it is the attempt that counts for the student (under the run's policy)
     old: float
     new: float
+    parts: tuple[PartChange, ...] = ()
 
     @property
     def delta(self) -> float:
@@ -67,7 +93,8 @@ def regrade(*, db: Path, exercises: Path | None = None, config: Path | None = No
             done[attempt.id] = regraded(book, grader, attempt)
             new = done[attempt.id][0].score * (1 - attempt.penalty)
             if abs(new - attempt.score) > 1e-9:
-                changes.append(ScoreChange(attempt.student, attempt.id, attempt.id in counted, attempt.score, new))
+                changes.append(ScoreChange(attempt.student, attempt.id, attempt.id in counted, attempt.score, new,
+                                           part_changes(book, grader, attempt.id, done[attempt.id][0])))
         changes.sort(key=lambda change: (-abs(change.delta), change.student, change.attempt))
         if not write:
             return RegradeResult(tuple(changes), len(graded), False, notes=chosen.notes)
@@ -84,7 +111,25 @@ def regrade(*, db: Path, exercises: Path | None = None, config: Path | None = No
     return RegradeResult(tuple(changes), len(graded), True, summary, chosen.notes)
 
 
+def part_changes(book: Gradebook, grader: Any, attempt: int, graded: Any) -> tuple[PartChange, ...]:
+    """The parts of `attempt` whose score, status or mistake differ between the gradebook and `graded`."""
+    old = {(row["exercise"], row["part"]): row for row in book.parts(attempt)}
+    found = []
+    for exercise, part, _, _, status, score, _, _, diagnosis, _ in grader.part_rows(graded):
+        before = old.get((exercise, part))
+        if before is None:
+            found.append(PartChange(exercise, part, 0.0, score, "none", status, None, diagnosis))
+        elif abs(before["score"] - score) > 1e-9 or before["status"] != status or before["diagnosis"] != diagnosis:
+            found.append(PartChange(exercise, part, before["score"], score, before["status"], status,
+                                    before["diagnosis"], diagnosis))
+    return tuple(found)
+
+
 def changes_table(changes: Sequence[ScoreChange]) -> list[str]:
-    """The changes as lines for a person: student, attempt, old → new (±delta)."""
-    return [f"{change.student} (attempt {change.attempt}{', counted' if change.counted else ''}): "
-            f"{change.old:g} → {change.new:g} ({change.delta:+g})" for change in changes]
+    """The changes as lines for a person: student, attempt, old → new (±delta), then each part that changed."""
+    lines = []
+    for change in changes:
+        lines.append(f"{change.student} (attempt {change.attempt}{', counted' if change.counted else ''}): "
+                     f"{change.old:g} → {change.new:g} ({change.delta:+g})")
+        lines += [f"    {part.describe()}" for part in change.parts]
+    return lines

@@ -7,8 +7,10 @@ import html
 import io
 import json
 import math
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass
+from fractions import Fraction
 from pathlib import Path
 
 from cvgrader.io.course import LmsSettings
@@ -16,13 +18,15 @@ from cvgrader.io.paths import display_path
 from cvgrader.batch.classexport import check_class_outputs, write_if_changed
 from cvgrader.batch.gradebook import Gradebook, now
 from cvgrader.batch.grader import GRADED
+from cvgrader.batch.misnamed import misnamed_in, part_names
 from cvgrader.batch.runner import BatchSummary, _grader_for, refresh, summarise
 from cvgrader.batch.settings import Options, class_export, memory, settings_for
 
 NEEDS_A_PERSON = ("manual", "undecided", "error")
 # How an earlier review page is known, so that `review export` writes over nothing else.
 REVIEW_PAGE_MARK = '<meta name="generator" content="cvgrader review export">'
-COLUMNS = ("student", "attempt", "exercise", "part", "reason", "status", "answer", "max_score", "score", "comment")
+COLUMNS = ("student", "attempt", "exercise", "part", "reason", "status", "answer", "max_score", "reviewed", "score",
+           "comment")
 MAX_COMMENT = 2000
 
 
@@ -46,36 +50,50 @@ class ReviewRow:
     max_score: float
     score: float | None  # None: nobody has scored it yet (exported blank, for a person to fill in)
     comment: str
+    reviewed: bool = False  # a person has scored it already (the score is theirs)
 
 
 def pending(book: Gradebook, policy: str) -> list[ReviewRow]:
     """Each part of a counted attempt a person should look at: free text and other manual parts,
-    answers the checker could not decide, items cvgrader failed on, and answers flagged as right
-    for a classmate's numbers; with any score and comment a person already gave."""
+    answers the checker could not decide, items cvgrader failed on, answers written under a part name
+    the question does not have (with the part meant), and wrong answers flagged as right for a
+    classmate's numbers; with any score and comment a person already gave (those rows are marked
+    reviewed). Parts that are right are not listed, unless a person scored them."""
     rows = []
-    for student, attempt in sorted(book.counted(policy).items()):
+    counted = sorted(book.counted(policy).items())
+    names = part_names(book)
+    for student, attempt in counted:
         if attempt.status != GRADED:
             continue
-        flagged = {item["exercise"]: json.loads(item["matches"]) for item in book.items(attempt.id)}
+        items = book.items(attempt.id)
+        flagged = {item["exercise"]: json.loads(item["matches"]) for item in items}
+        # The part a misspelled name most likely means -> (the name written, what was written under it).
+        misspelled = {(item["exercise"], meant): (written, answer) for item in items if item["raw"].startswith("{")
+                      for written, meant, answer in misnamed_in(json.loads(item["raw"]), names.get(item["exercise"], []))
+                      if meant is not None}
         reviews = book.reviews(attempt.id)
         for part in book.parts(attempt.id):
+            key = (part["exercise"], part["part"])
             others = flagged.get(part["exercise"]) or []
+            answer = json.loads(part["raw"]) if part["raw"] != "null" else ""
             if part["status"] in NEEDS_A_PERSON:
                 reason = {"manual": "to be graded by a person", "undecided": "the checker could not decide",
                           "error": "cvgrader failed on it"}[part["status"]]
-            elif others:
+            elif key in misspelled and part["status"] == "missing":
+                written, answer = misspelled[key]
+                reason = (f"answered under the part name '{written}', which this question does not have "
+                          f"(did you mean '{part['part']}'?); scored 0")
+            elif others and part["status"] != "correct":
                 reason = "right for the numbers of " + ", ".join(others)
-            elif (part["exercise"], part["part"]) in reviews:
+            elif key in reviews:
                 reason = "reviewed"
             else:
                 continue
-            # What waits for a person is exported with a blank score: a score written there, 0 too,
-            # is then a person's, where a pre-filled 0 sent back unchanged would say nothing.
-            unscored = None if part["status"] in NEEDS_A_PERSON else part["score"]
-            score, comment = reviews.get((part["exercise"], part["part"]), (unscored, ""))
+            # Exported with a blank score until a person gives one: a score written there, 0 too, is then a
+            # person's, where a pre-filled score sent back unchanged would say nothing.
+            score, comment = reviews.get(key, (None, ""))
             rows.append(ReviewRow(student, attempt.id, part["exercise"], part["part"], reason, part["status"],
-                                  json.loads(part["raw"]) if part["raw"] != "null" else "", part["max_score"], score,
-                                  comment))
+                                  answer, part["max_score"], score, comment, reviewed=key in reviews))
     return rows
 
 
@@ -100,7 +118,8 @@ def export(*, db: Path, out: Path, policy: str | None = None) -> tuple[Path, Pat
     table.writerow(COLUMNS)
     for row in rows:
         table.writerow([row.student, row.attempt, row.exercise, row.part, row.reason, row.status, _cell(row.answer),
-                        f"{row.max_score:g}", "" if row.score is None else f"{row.score:g}", _cell(row.comment)])
+                        f"{row.max_score:g}", "yes" if row.reviewed else "", "" if row.score is None else f"{row.score:g}",
+                        _cell(row.comment)])
     write_if_changed(out, buffer.getvalue())
     page = out.with_suffix(".html")
     write_if_changed(page, review_page(rows, assignment, out.name))
@@ -116,7 +135,7 @@ def review_page(rows: Sequence[ReviewRow], assignment: str, csv_name: str) -> st
                     "<th>answer</th><th>score</th><th>comment</th></tr></thead><tbody>")
         for row in (row for row in rows if row.exercise == exercise):
             body.append(f"<tr><td>{e(row.student)}</td><td>{e(row.part or '–')}</td><td>{e(row.reason)}</td>"
-                        f"<td><pre>{e(_text(row.answer))}</pre></td><td>{'–' if row.score is None else f'{row.score:g}'} / {row.max_score:g}</td>"
+                        f"<td><pre>{e(_text(row.answer))}</pre></td><td>{'–' if row.score is None else f'{row.score:g}'} / {row.max_score:g}{' (reviewed)' if row.reviewed else ''}</td>"
                         f"<td>{e(row.comment)}</td></tr>")
         body.append("</tbody></table>")
     return ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">" + REVIEW_PAGE_MARK +
@@ -128,6 +147,38 @@ def review_page(rows: Sequence[ReviewRow], assignment: str, csv_name: str) -> st
             f"<h1>{e(assignment)}: {len(rows)} answers for a person to review</h1>"
             f"<p>Fill in <code>score</code> and <code>comment</code> in <code>{e(csv_name)}</code>, then run "
             f"<code>cvgrade review import {e(csv_name)}</code>.</p>" + "".join(body) + "</body></html>\n")
+
+
+# A score as people type it: a decimal (a point or a comma) or a fraction of ASCII digits; not 1_0, 1e3, inf
+# or full-width digits, which Python's float() would take.
+_DECIMAL = re.compile(r"\A[+-]?(?:[0-9]+(?:[.,][0-9]*)?|[.,][0-9]+)\Z")
+_FRACTION = re.compile(r"\A([+-]?[0-9]{1,12})\s*/\s*([0-9]{1,12})\Z")
+SIGNIFICANT = 4  # a score within rounding to this many significant figures of the maximum is the maximum
+
+
+def read_score(text: str, maximum: float) -> tuple[float | None, str | None]:
+    """A person's score for a part worth `maximum`, as typed (0.5, 0,5, 2/3, 0.6667 for ⅔): the score, or None and
+    what is wrong with it. A value above the maximum but equal to it at 4 significant figures is the maximum."""
+    written = text.strip()
+    shown = f"{maximum:g}"
+    hint = f"write a number from 0 to {shown}, e.g. 0.5 or 2/3"
+    fraction = _FRACTION.match(written)
+    if fraction:
+        if int(fraction.group(2)) == 0:
+            return None, f"score {written[:40]!r} divides by zero; {hint}"
+        score = float(Fraction(int(fraction.group(1)), int(fraction.group(2))))
+    elif _DECIMAL.match(written) and len(written) <= 40:
+        score = float(written.replace(",", "."))
+    else:
+        return None, f"score {written[:40]!r} is not a number; {hint}"
+    if score > maximum and maximum > 0 and score - maximum <= 0.5 * 10 ** (math.floor(math.log10(maximum)) - SIGNIFICANT + 1):
+        return maximum, None  # 0.6667 for a part worth 2/3: the maximum, rounded as people write it
+    score += 0.0  # -0 is 0
+    if not 0 <= score <= maximum:
+        return None, f"score {written[:40]} is outside 0 to {shown}" + (
+            f" (for full marks write {Fraction(maximum).limit_denominator(1000)} or {maximum:.{SIGNIFICANT}g})"
+            if Fraction(maximum).limit_denominator(1000).denominator > 1 else "")
+    return score, None
 
 
 def read_review(path: Path, book: Gradebook) -> list[ReviewRow]:
@@ -145,6 +196,7 @@ def read_review(path: Path, book: Gradebook) -> list[ReviewRow]:
         raise ReviewError([f"{where}:1: the columns {', '.join(missing)} are missing; export the file again with "
                            "cvgrade review export"])
     problems, rows = [], []
+    seen: dict[tuple[int, str, str], tuple[int, ReviewRow]] = {}
     for line, cells in enumerate(reader, start=2):
         try:
             attempt_id = int(cells["attempt"])
@@ -163,20 +215,26 @@ def read_review(path: Path, book: Gradebook) -> list[ReviewRow]:
             continue
         if not (cells["score"] or "").strip() and not (cells.get("comment") or "").strip():
             continue  # left blank: not scored yet
-        try:
-            score = float(cells["score"])
-        except (TypeError, ValueError):
-            problems.append(f"{where}:{line}: score {cells['score']!r} is not a number")
-            continue
-        if not math.isfinite(score) or not 0 <= score <= part["max_score"]:
-            problems.append(f"{where}:{line}: score {score:g} is outside 0 to {part['max_score']:g}")
+        score, problem = read_score(cells["score"] or "", part["max_score"])
+        if problem is not None:
+            problems.append(f"{where}:{line}: {problem}")
             continue
         comment = (cells.get("comment") or "").strip()
         if len(comment) > MAX_COMMENT:
             problems.append(f"{where}:{line}: the comment has {len(comment)} characters; at most {MAX_COMMENT}")
             continue
-        rows.append(ReviewRow(attempt.student, attempt_id, cells["exercise"], part["part"], cells.get("reason", ""),
-                              part["status"], "", part["max_score"], score, comment.removeprefix("'")))
+        row = ReviewRow(attempt.student, attempt_id, cells["exercise"], part["part"], cells.get("reason", ""),
+                        part["status"], "", part["max_score"], score, comment.removeprefix("'"))
+        key = (attempt_id, row.exercise, row.part)
+        if key in seen:
+            first, earlier = seen[key]
+            if (earlier.score, earlier.comment) != (row.score, row.comment):
+                named = f"{row.exercise} {row.part}".strip()
+                problems.append(f"{where}:{line}: attempt {attempt_id}, {named} is also on line {first} with another "
+                                "score or comment; keep one of the two rows")
+            continue
+        seen[key] = (line, row)
+        rows.append(row)
     if problems:
         raise ReviewError(problems)
     return rows

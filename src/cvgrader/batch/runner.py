@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from cvgrader import __version__
+from cvgrader.io.answers_file import AnswersFileError, read_answers
 from cvgrader.grading.copies import explained_by_mistakes, right_for
 from cvgrader.io.course import LmsSettings
 from cvgrader.core.results import Status
@@ -27,6 +28,8 @@ from cvgrader.batch.classexport import (check_class_outputs, class_files, class_
 from cvgrader.batch.discovery import Submission, discover, in_shard
 from cvgrader.batch.gradebook import Attempt, Gradebook, choose
 from cvgrader.batch.grader import GRADED, Grader, Outcome, Setup, inputs_hash, item_rows, render, varies, with_lateness, with_reviews_and_matches
+from cvgrader.batch.misnamed import misnamed, unknown_exercises
+from cvgrader.batch.times import describe_label
 from cvgrader.batch.settings import ClassExport, Options, class_export, memory, memory_at, remembered_lms, settings_for
 
 Progress = Callable[[int, int], None]
@@ -43,7 +46,7 @@ class BatchSummary:
     graded_now: int  # graded in this run; the rest the gradebook had
     graded: int  # students whose counted attempt is graded
     failed: tuple[tuple[str, str, str], ...]  # (student, source, reason) of students with nothing gradable
-    mean: float | None  # of the counted scores
+    mean: float | None  # of the counted scores, after late penalties (what the LMS exports hold)
     max_score: float
     hardest: tuple[tuple[str, float], ...]  # (exercise, mean fraction of its points), hardest first
     outputs: tuple[Path, ...]  # the class-level files
@@ -54,6 +57,21 @@ class BatchSummary:
     memo: tuple[int, int] = (0, 0)  # item results remembered, graded: hits and misses in this process
     off_roster: tuple[str, ...] = ()  # students with a submission whom the roster does not list: in no LMS export
     absent: tuple[str, ...] = ()  # roster students with no submission: a blank grade in the LMS exports
+    mean_before_penalties: float | None = None
+    lateness: Lateness | None = None  # what the deadline did to the counted grades; None without a deadline
+    misnamed: tuple[str, ...] = ()  # answers under part names their questions lack, e.g. "ann 1b 'diference' (did you mean…)"
+    unknown_exercises: tuple[str, ...] = ()  # students with answers to exercises the assignment does not have
+
+
+@dataclass(frozen=True, slots=True)
+class Lateness:
+    """What a deadline did to a class's counted grades, and where the times that decided it came from."""
+
+    due: str  # the deadline as written for people
+    late: tuple[tuple[str, int, float], ...]  # (student, days late, penalty) of counted attempts, latest first
+    sources: tuple[str, ...]  # the sources of the late students' times, in words
+    untimed: tuple[str, ...]  # graded students whose time no named source gives: nothing is taken off them
+    named: bool  # whether the run named a source of times at all
 
 
 def chunked(items: Sequence[Any], size: int) -> list[list[Any]]:
@@ -147,8 +165,13 @@ def grade_class(*, submissions: Sequence[Path], out: Path, exercises: Path | Non
                 workers: int = 1, policy: str = "best", config: Path | None = None, templates: Path | None = None,
                 shard: tuple[int, int] | None = None, dask: str | None = None, progress: Progress | None = None,
                 roster: Path | None = None, lms: LmsSettings | None = None,
-                default_exercises: Path | None = None, ids: str = "name") -> BatchSummary:
+                default_exercises: Path | None = None, ids: str = "name", times: Path | None = None,
+                times_from: str | None = None) -> BatchSummary:
     """Grade every submission under `submissions` into the gradebook and `out` (see the module).
+
+    `times` (a CSV of student,submitted, as an LMS download lists them) or `times_from` (one of
+    times.FROM) names where submission times come from; without either (nor one remembered), no
+    work is late, and the summary says why.
 
     `exercises`, `config`, `roster` (a roster CSV) and `lms` (the exports' settings) not given are
     those this gradebook remembers of its last run, else `default_exercises` and the working
@@ -162,8 +185,8 @@ def grade_class(*, submissions: Sequence[Path], out: Path, exercises: Path | Non
     """
     db = db if db is not None else out / "gradebook.sqlite"
     remembered = memory_at(db)
-    chosen = settings_for(remembered, Options(exercises, config, templates, roster, lms or LmsSettings()),
-                          default_exercises=default_exercises)
+    chosen = settings_for(remembered, Options(exercises, config, templates, roster, lms or LmsSettings(), times,
+                                              times_from), default_exercises=default_exercises)
     if ids not in ("name", "file"):
         raise ValueError(f"ids must be 'name' or 'file', not {ids!r}")
     setup = dataclasses.replace(chosen.setup, ids=ids)
@@ -204,8 +227,9 @@ def grade_class(*, submissions: Sequence[Path], out: Path, exercises: Path | Non
             done += len(batch)
             if progress:
                 progress(done, len(todo))
+        retimed = retime(book, grader, found, out, policy)
         marked = check_copies(book, grader, policy, workers=1 if dask else workers)
-        refreshed = []
+        refreshed = list(retimed)
         for attempt in book.counted(policy).values():
             if attempt.status != GRADED:
                 continue
@@ -221,6 +245,57 @@ def grade_class(*, submissions: Sequence[Path], out: Path, exercises: Path | Non
         summary = summarise(book, grader, out, db, policy, len(found), len(todo), notes, write=not unchanged,
                             export=export)
     return summary
+
+
+def retime(book: Gradebook, grader: Grader, found: Sequence[Submission], out: Path, policy: str) -> list[Attempt]:
+    """Give every attempt the time, days late and penalty the run's source of times says, where they differ
+    from what the gradebook holds (a times file given or changed since, a source named or dropped): a
+    student's grade follows the source the instructor names now. Returns the attempts changed; the
+    counted ones' reports are written again. An attempt whose file is not among `found` keeps its time
+    unless the source needs no file (a times file, or none); the run's clock retimes nothing."""
+    source = grader.times
+    if source.kind == "clock":
+        return []  # this run's clock says when the work it grades now arrived, nothing of earlier attempts
+    by_key: dict[tuple[str, str], Submission] | None = None  # made when needed: it reads every file again
+    changed = []
+    counted = {attempt.id for attempt in book.counted(policy).values()}
+    for attempt in book.attempts():
+        if source.kind in ("file", "none"):
+            submission = Submission(attempt.name, Path(attempt.source), attempt.source)
+        elif attempt.submitted_from == source.label:
+            continue  # graded by this source: its time stands (a clock's, a commit's, a field's)
+        else:
+            if by_key is None:
+                by_key = {(submission.name, submission.key()): submission for submission in found}
+            submission = by_key.get((attempt.name, attempt.file_hash))
+            if submission is None:
+                continue
+        declared = None
+        if source.kind == "field" and attempt.status == GRADED:
+            try:
+                declared = read_answers(submission.answers).submitted
+            except AnswersFileError:
+                declared = None
+        when, how, late, penalty = grader.lateness(attempt.student, submission, declared)
+        if how == "none" and attempt.submitted_from == "none":
+            continue  # nothing said then, nothing now: its ordering time stands
+        if how == "none":
+            when = attempt.submitted  # keeps the order of attempts it had
+        if (how, late, penalty) == (attempt.submitted_from, attempt.late_days, attempt.penalty) \
+                and (source.kind != "file" or when == attempt.submitted):
+            continue
+        with book.transaction() as db:
+            db.execute("UPDATE attempts SET submitted = ?, submitted_from = ?, late_days = ?, penalty = ?, score = ? "
+                       "WHERE id = ?", (when.isoformat(), how, late, penalty, attempt.raw_score * (1 - penalty),
+                                        attempt.id))
+        updated = book.attempt(attempt.id)
+        assert updated is not None
+        changed.append(updated)
+    now_counted = book.counted(policy)
+    for attempt in changed:
+        if attempt.status == GRADED and (attempt.id in counted or now_counted.get(attempt.student) == attempt):
+            refresh(book, grader, attempt, out)
+    return changed
 
 
 def store(book: Gradebook, outcome: Outcome, out: Path, policy: str) -> None:
@@ -404,6 +479,20 @@ def _copy_updates(grader: Grader, index: copyindex.ClassIndex, specs: Mapping[st
 
 # --- the closing summary ----------------------------------------------------------------------------
 
+def _lateness(grader: Grader, graded: Sequence[Any], attempts: Mapping[str, Attempt]) -> Lateness | None:
+    deadline = grader.course.deadline
+    if deadline is None:
+        return None
+    counted = [attempts[record.student] for record in graded if record.student in attempts]
+    late = sorted((attempt for attempt in counted if attempt.late_days), key=lambda a: (-a.late_days, a.student))
+    return Lateness(
+        due=f"{deadline.due:%Y-%m-%d %H:%M %z}", late=tuple((a.student, a.late_days, a.penalty) for a in late),
+        sources=tuple(dict.fromkeys(describe_label(attempt.submitted_from) for attempt in late)),
+        untimed=tuple(attempt.student for attempt in counted if attempt.submitted_from == "none"),
+        # A merged or regraded gradebook's run names no source itself: its attempts say whether one was named.
+        named=grader.times.named or any(attempt.submitted_from != "none" for attempt in counted))
+
+
 HARDEST = 5
 
 
@@ -422,6 +511,7 @@ def summarise(book: Gradebook, grader: Grader, out: Path, db: Path, policy: str,
         outputs = class_files(out)
         notes = (*notes, *class_output_notes(results, templates=grader.setup.templates))
     on_roster = results.roster.entries if results.roster is not None else None
+    attempts = book.counted(policy)
     handed_in = {record.student for record in results.records}
     graded = [record for record in results.records if record.graded is not None]
     facility: dict[str, list[float]] = {}
@@ -434,10 +524,13 @@ def summarise(book: Gradebook, grader: Grader, out: Path, db: Path, policy: str,
     hardest = sorted(((exercise, sum(values) / len(values)) for exercise, values in facility.items()
                       if sum(values) < len(values)), key=lambda pair: (pair[1], pair[0]))[:HARDEST]
     return BatchSummary(
-        out=out, db=db, found=found, graded_now=graded_now, graded=len(graded),
+        lateness=_lateness(grader, graded, attempts),
+        misnamed=tuple(entry.describe() for entry in misnamed(book, attempts.values())),
+        unknown_exercises=tuple(unknown_exercises(attempts.values())), out=out, db=db, found=found, graded_now=graded_now, graded=len(graded),
         failed=tuple((record.student, record.source, record.reason or record.status.value)
                      for record in results.records if record.graded is None),
         mean=sum(record.score for record in graded) / len(graded) if graded else None,
+        mean_before_penalties=sum(record.graded.score for record in graded) / len(graded) if graded else None,
         max_score=results.max_score, hardest=tuple(hardest), outputs=tuple(outputs),
         id_warnings=tuple(f"{record.student}: {record.id_warning}" for record in results.records if record.id_warning),
         item_errors=sum(item.status is Status.ERROR for record in graded for item in record.graded.items),

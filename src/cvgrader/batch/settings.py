@@ -21,7 +21,7 @@ from cvgrader.batch.grader import Grader, Setup, spec_hash
 # The gradebook's meta keys a run leaves for the next: what graded it, the exports' settings given on
 # a command line (those of the course config are read from it afresh each time), and a hash of all
 # the exports were last written with.
-REMEMBERED = ("exercises", "config", "spec_hash", "roster", "lms", "exports")
+REMEMBERED = ("exercises", "config", "spec_hash", "roster", "lms", "exports", "times", "assignment")
 NAMES_SHOWN = 20
 
 
@@ -34,6 +34,8 @@ class Options:
     templates: Path | None = None
     roster: Path | None = None  # a roster CSV
     lms: LmsSettings = LmsSettings()
+    times: Path | None = None  # a times file (student,submitted)
+    times_from: str | None = None  # or one of times.FROM
 
 
 @dataclass(frozen=True, slots=True)
@@ -51,6 +53,10 @@ class RunSettings:
                 "lms": json.dumps(self.lms.given(), sort_keys=True, ensure_ascii=False)}
         if self.setup.roster is not None:
             kept["roster"] = str(self.setup.roster)
+        if self.setup.times is not None:
+            kept["times"] = json.dumps({"file": str(self.setup.times)})
+        elif self.setup.times_from is not None:
+            kept["times"] = json.dumps({"from": self.setup.times_from})
         return kept
 
 
@@ -125,6 +131,22 @@ def settings_for(remembered: Mapping[str, str], options: Options, *, default_exe
         roster = _still_there(Path(remembered["roster"]), "roster", "--roster FILE", is_dir=False)
         used.append(f"the roster {display_path(roster)}")
 
+    times, times_from = options.times, options.times_from
+    if times is None and times_from is None:
+        try:
+            kept_times = json.loads(remembered.get("times") or "{}")
+        except json.JSONDecodeError:
+            kept_times = {}
+        if isinstance(kept_times, dict) and isinstance(kept_times.get("file"), str):
+            times = _still_there(Path(kept_times["file"]), "times file", "--times FILE", is_dir=False)
+            used.append(f"the submission times in {display_path(times)}")
+        elif isinstance(kept_times, dict) and isinstance(kept_times.get("from"), str):
+            times_from = kept_times["from"]
+            if times_from != "none":
+                used.append(f"--times-from {times_from}")
+    elif times is not None:
+        times = times.resolve()
+
     earlier = remembered_lms(remembered)
     lms = options.lms.over(earlier)
     kept = {name: value for name, value in earlier.given().items() if getattr(options.lms, name) is None}
@@ -133,7 +155,8 @@ def settings_for(remembered: Mapping[str, str], options: Options, *, default_exe
         notes.insert(0, "using what this gradebook remembers of earlier runs: " + ", ".join(used)
                      + "; give the options again to change them")
     return RunSettings(Setup(folder, config, options.templates.resolve() if options.templates is not None else None,
-                        roster=roster), lms, tuple(notes), moved)
+                        roster=roster, times=times, times_from=times_from,
+                        assignment=remembered.get("assignment")), lms, tuple(notes), moved)
 
 
 def _shown(value: str | list[str]) -> str:
@@ -204,7 +227,7 @@ def _by_safe_id(roster: Roster) -> Roster:
     for entry in roster:
         safe = safe_id(entry.student)
         entries[safe] = entry if safe == entry.student else dataclasses.replace(entry, student=safe)
-    return Roster(entries, roster.source)
+    return dataclasses.replace(roster, entries=entries)
 
 
 def named(students: list[str] | tuple[str, ...]) -> str:

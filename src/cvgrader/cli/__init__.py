@@ -489,14 +489,52 @@ def _named(names: tuple[str, ...], shown: int = 20) -> str:
     return ", ".join(names[:shown]) + (f" and {len(names) - shown} more" if len(names) > shown else "")
 
 
+def _print_lateness(lateness) -> None:  # noqa: ANN001 - a batch.Lateness or None
+    """What the deadline did to the grades, in words: who lost points and by whose clock, or why nobody did."""
+    if lateness is None:
+        return
+    out = click.echo
+    if not lateness.named:
+        out(f"Late work: no late penalty was applied. The course config sets a deadline ({lateness.due}), but no "
+            "source of submission times was named, and a student's own submitted: line is not believed unless you "
+            "say so. Give cvgrade grade --times FILE (student,submitted with time zones, as your LMS's download lists "
+            "them) or --times-from mtime|commit|field|clock.")
+        return
+    if lateness.late:
+        shown = ", ".join(f"{student} ({days} day{'s' if days != 1 else ''}, −{round(100 * penalty)}%)"
+                          for student, days, penalty in lateness.late[:20])
+        more = f" and {len(lateness.late) - 20} more" if len(lateness.late) > 20 else ""
+        out(f"Late work: {_counted(tuple(s for s, _, _ in lateness.late), 'student')} handed in after the deadline "
+            f"({lateness.due}), by {' and '.join(lateness.sources)}; the penalty is taken off their score: "
+            f"{shown}{more}.")
+    else:
+        out(f"Late work: nobody handed in after the deadline ({lateness.due}).")
+    if lateness.untimed:
+        out(f"  note: {_counted(lateness.untimed, 'student')} ha{'s' if len(lateness.untimed) == 1 else 've'} no "
+            f"submission time from the source named, so no penalty: {_named(lateness.untimed)}", err=True)
+
+
 def _print_summary(summary) -> None:  # noqa: ANN001 - a batch.BatchSummary
     out = click.echo
     mean = "–" if summary.mean is None else f"{formatting.points(round(summary.mean, 2))} / " \
                                            f"{formatting.points(summary.max_score)}"
+    if summary.mean is not None and summary.mean_before_penalties is not None \
+            and round(summary.mean_before_penalties, 2) != round(summary.mean, 2):
+        mean += f" ({formatting.points(round(summary.mean_before_penalties, 2))} before them)"
     out(f"Graded {summary.graded} students ({summary.graded_now} submissions new in this run, "
-        f"{summary.found} found); {len(summary.failed)} could not be graded. Mean score: {mean}.")
+        f"{summary.found} found); {len(summary.failed)} could not be graded. Mean score after late penalties "
+        f"(what the LMS exports hold): {mean}.")
     if summary.hardest:
         out("Hardest items: " + ", ".join(f"{exercise} ({round(100 * share)}%)" for exercise, share in summary.hardest))
+    _print_lateness(summary.lateness)
+    if summary.misnamed:
+        many = len(summary.misnamed) != 1
+        out(f"Part names: {len(summary.misnamed)} answer{'s were' if many else ' was'} written under a part name the "
+            f"question does not have, and scored 0 (the student{'s were' if many else ' was'} told): "
+            f"{_named(summary.misnamed)}. cvgrade review export lists {'them' if many else 'it'} for a person to score.")
+    if summary.unknown_exercises:
+        out(f"Exercise ids: {_counted(summary.unknown_exercises, 'student')} answered exercises this assignment does "
+            f"not have (not graded; see their reports): {_named(summary.unknown_exercises)}.")
     for student, source, reason in summary.failed:
         out(f"  not graded: {student} ({source}): {reason}", err=True)
     for warning in summary.id_warnings:
@@ -535,11 +573,17 @@ def _print_summary(summary) -> None:  # noqa: ANN001 - a batch.BatchSummary
 @click.option("--ids", type=click.Choice(["name", "file"]), default="name", show_default=True,
               help="Who a submission is: its folder's or file's name (a student: line that disagrees is reported, "
                    "not believed), or the file's student: line, where the names say nothing.")
+@click.option("--times", "times", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              help="When each student handed in: a CSV with the columns student and submitted (a time with its "
+                   "time zone), as an LMS's download lists them. Without --times or --times-from no work is late.")
+@click.option("--times-from", type=click.Choice(["mtime", "commit", "field", "clock", "none"]),
+              help="Or take the times from the files' modification times, the repositories' last commits, the "
+                   "students' own submitted: lines, or this run's clock (none: drop a remembered source).")
 @_export_options
 def grade(submissions: tuple[Path, ...], out: Path, db: Path | None, workers: int, policy: str,
           directory: Path | None, templates: Path | None, config: Path | None, shard: tuple[int, int] | None,
-          dask_address: str | None, quiet: bool, ids: str, roster: Path | None,
-          **lms: str | tuple[str, ...] | None) -> None:
+          dask_address: str | None, quiet: bool, ids: str, times: Path | None, times_from: str | None,
+          roster: Path | None, **lms: str | tuple[str, ...] | None) -> None:
     """Grade a class: SUBMISSIONS is a folder of answers files, a folder of per-student folders each
     holding answers.yaml, or answers files. Unchanged submissions already in the gradebook are not
     graded again. --exercises, --config, --roster and the LMS options not given are those the
@@ -568,7 +612,7 @@ def grade(submissions: tuple[Path, ...], out: Path, db: Path | None, workers: in
         summary = _run_batch(lambda: api.grade(
             submissions=list(submissions), out=out, db=db, workers=workers, policy=policy, exercises=directory,
             config=config, templates=templates, shard=shard, dask=dask_address, progress=progress, roster=roster,
-            lms=_lms(**lms), ids=ids))
+            lms=_lms(**lms), ids=ids, times=times, times_from=times_from))
     finally:
         if bar is not None:
             bar.stop()

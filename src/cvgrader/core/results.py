@@ -136,10 +136,18 @@ class GradedSubmission:
     items: tuple[ItemResult, ...]
     warnings: tuple[str, ...] = field(default=())
     title: str | None = None  # the assignment as people name it, e.g. "Assignment 1"
+    late_days: int = 0  # days after a deadline it was handed in, by a source of times the instructor named
+    penalty: float = 0.0  # the fraction of the score taken off for that, 0..1
 
     @property
     def score(self) -> float:
+        """The points the answers earn, before any late penalty."""
         return sum(item.score for item in self.items)
+
+    @property
+    def final_score(self) -> float:
+        """The score that counts (and goes to an LMS): after any late penalty. The headline of every report."""
+        return self.score * (1 - self.penalty)
 
     @property
     def max_score(self) -> float:
@@ -165,7 +173,9 @@ class GradedSubmission:
             "student": self.student,
             "assignment": self.assignment,
             "title": self.display_title,
-            "score": round(self.score, 4),
+            "score": round(self.final_score, 4),  # what counts; before any penalty below
+            **({"score_before_penalty": round(self.score, 4), "late_days": self.late_days,
+                "late_penalty": self.penalty} if self.penalty or self.late_days else {}),
             "max_score": self.max_score,
             "graded_max_score": self.graded_max_score,
             "pending_max_score": self.pending_max_score,

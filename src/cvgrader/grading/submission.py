@@ -104,11 +104,24 @@ def grade_exercise(exercise: Exercise, raw: Any, solution: Solution,
     return _item(exercise, tuple(parts))
 
 
+def meant_part(written: str, names: Sequence[str]) -> str | None:
+    """The part name a misspelled `written` most likely means: one that differs only in case (m for M), else
+    the closest spelling (diference for difference); None when none is close."""
+    same = [name for name in names if name.casefold() == written.casefold()]
+    if same:
+        return same[0]
+    close = difflib.get_close_matches(written, names, 1, 0.6) or difflib.get_close_matches(
+        written.casefold(), [name.casefold() for name in names], 1, 0.6)
+    if not close:
+        return None
+    return next((name for name in names if name == close[0] or name.casefold() == close[0]), None)
+
+
 def unknown_parts_sentence(unknown: list[str], parts: list[str | None]) -> str:
     """What to tell a student whose answer names parts the question does not have (a misspelling, mostly)."""
     names = [name for name in parts if name is not None]
-    guesses = [f"'{name}' (did you mean '{close[0]}'?)" if (close := difflib.get_close_matches(name, names, 1, 0.6))
-               else f"'{name}'" for name in unknown]
+    guesses = [f"'{name}' (did you mean '{close}'?)" if (close := meant_part(name, names)) else f"'{name}'"
+               for name in unknown]
     return (f"Your answer has {'a part' if len(unknown) == 1 else 'parts'} {', '.join(guesses)} that this question "
             f"does not have; its parts are: {', '.join(names)}.")
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import re
 from collections.abc import Iterable, Iterator, Mapping
@@ -18,6 +19,7 @@ MAX_CELL_LENGTH = 500
 # The columns a roster may have; `student` is the only one required.
 COLUMNS = ("student", "name", "first_name", "last_name", "canvas_id", "sis_user_id", "sis_login_id", "section",
            "username", "idnumber", "email", "excused")
+LMS_ID_COLUMNS = ("canvas_id", "sis_user_id", "sis_login_id", "username", "idnumber", "email")
 _EXCUSED_WORDS = {"yes", "true", "1", "x", "ex", "excused"}
 _NOT_EXCUSED_WORDS = {"", "no", "false", "0"}
 _DIGITS = re.compile(r"^[0-9]+$")
@@ -66,6 +68,9 @@ class Roster:
 
     entries: Mapping[str, RosterEntry]
     source: Path | None = None
+    # The roster names no LMS id (no canvas_id, sis_*, username, idnumber or email column): each student's
+    # id stands for their LMS login, as without a roster, rather than leaving everyone out of the exports.
+    ids_as_logins: bool = False
 
     def get(self, student: str) -> RosterEntry | None:
         return self.entries.get(student)
@@ -112,6 +117,7 @@ def parse_roster(text: str, *, where: str = "roster", source: Path | None = None
         twice = sorted({name for name in columns if columns.count(name) > 1})
         if twice:
             raise RosterError(f"{where}:1: the column {twice[0]!r} appears twice")
+        ids_only = not set(columns) & set(LMS_ID_COLUMNS)
         entries: dict[str, RosterEntry] = {}
         for row in reader:
             line = reader.line_num
@@ -126,12 +132,14 @@ def parse_roster(text: str, *, where: str = "roster", source: Path | None = None
             if too_long:
                 raise RosterError(f"{where}:{line}: {too_long}: longer than {MAX_CELL_LENGTH} characters")
             entry = _entry(cells, where, line)
+            if ids_only:
+                entry = dataclasses.replace(entry, username=entry.student, sis_login_id=entry.student)
             if entry.student in entries:
                 raise RosterError(f"{where}:{line}: the student {entry.student!r} is listed twice")
             entries[entry.student] = entry
     except csv.Error as error:
         raise RosterError(f"{where}:{reader.line_num}: not valid CSV: {error}") from None
-    return Roster(entries, source)
+    return Roster(entries, source, ids_as_logins=ids_only)
 
 
 def _entry(cells: dict[str, str], where: str, line: int) -> RosterEntry:
@@ -165,4 +173,4 @@ def roster_of_ids(students: Iterable[str]) -> Roster:
     entries: dict[str, RosterEntry] = {}
     for student in students:
         entries.setdefault(student, RosterEntry(student, username=student, sis_login_id=student))
-    return Roster(entries)
+    return Roster(entries, ids_as_logins=True)

@@ -8,7 +8,6 @@ import math
 from collections import Counter, defaultdict
 from collections.abc import Iterable
 from dataclasses import dataclass
-from itertools import combinations
 from typing import Any
 
 from cvgrader.answers import ANSWER_TYPES, AnswerType
@@ -18,14 +17,15 @@ from cvgrader.core.model import Exercise
 from cvgrader.core.registry import Registry
 from cvgrader.core.results import ItemResult, PartResult, Status
 from cvgrader.outputs.classwriters import statistics
+from cvgrader.outputs.classwriters.similarity import similarities
 from cvgrader.outputs.classwriters.statistics import Bin
 
 MAX_WRONG_ANSWERS = 5  # per exercise, the most common first
 MAX_SHOWN = 120  # characters of an answer shown
 RARE_SHARE = 0.1  # a wrong answer is rare when at most this share of the class gives it (and at least 2 do)
 MIN_SHARED_LENGTH = 3  # characters: "0" shared by two students says nothing
-MAX_PAIRED_GROUP = 10  # a shared answer given by more students is listed, but not split into pairs
 MAX_PAIRS = 20
+MAX_PLACES = 6  # shared answers named per pair, the rarest
 # Answer types, besides choices and free text, whose answers coincide by design: a shape such as 3x4.
 FEW_ANSWERS = frozenset({"dimensions"})
 
@@ -86,6 +86,7 @@ class TestStats:
     alpha_students: int  # students with every counted item scored
     alpha_items: int  # exercises counted: those scored (not waiting for a person) for most of the class
     histogram: tuple[Bin, ...]
+    mean_after_penalties: float | None = None  # the mean of what the LMS exports hold: after late penalties
 
 
 @dataclass(frozen=True, slots=True)
@@ -100,8 +101,13 @@ class SharedAnswer:
 
 @dataclass(frozen=True, slots=True)
 class SharedPair:
+    """Two students whose answers are alike: their similarity over all answers (similarity.similarities)."""
+
     students: tuple[str, str]
-    exercises: tuple[str, ...]  # where they share an unusual wrong answer
+    exercises: tuple[str, ...]  # where they wrote alike, rarest answer first ("1b difference" for a part)
+    similarity: float = 0.0  # 0..1, each answer written alike weighed by how rare it is in the class
+    shared: int = 0  # answers written alike
+    answered: int = 0  # of this many (the answers of the one who gave more)
 
 
 @dataclass(frozen=True, slots=True)
@@ -123,6 +129,8 @@ class ClassAnalysis:
     shared_pairs: tuple[SharedPair, ...]
     variant_matches: tuple[VariantMatch, ...]
     rare_limit: int  # at most this many students share an answer counted as rare
+    typical_similarity: float = 0.0  # the median similarity of the class's pairs
+    pair_count: int = 0  # pairs in the class
     off_roster: tuple[SubmissionRecord, ...] = ()  # submissions of ids the roster does not list: in no LMS export
     absent: tuple[str, ...] = ()  # roster students with no submission
 
@@ -151,7 +159,8 @@ def analyse(results: ClassResults, answer_types: Registry[AnswerType] = ANSWER_T
         median=statistics.median(raw_totals), sd=statistics.standard_deviation(raw_totals),
         lowest=min(raw_totals, default=None), highest=max(raw_totals, default=None), alpha=alpha,
         sem=statistics.standard_error_of_measurement(totals, alpha), alpha_students=len(complete),
-        alpha_items=len(counted), histogram=tuple(statistics.histogram(raw_totals, results.max_score)))
+        alpha_items=len(counted), histogram=tuple(statistics.histogram(raw_totals, results.max_score)),
+        mean_after_penalties=statistics.mean([record.score for record in graded]))
 
     items = []
     for exercise in exercises:
@@ -175,11 +184,13 @@ def analyse(results: ClassResults, answer_types: Registry[AnswerType] = ANSWER_T
     rare_limit = max(2, math.floor(RARE_SHARE * len(graded)))
     handed_in = {record.student for record in results.records}
     shared = _shared_answers(exercises, graded, items_of, rare_limit, answer_types)
+    alike = _similar_pairs(graded)
     return ClassAnalysis(
         test=test, items=tuple(items),
         ungraded=tuple(record for record in results.records if record.status is not GradingStatus.GRADED),
         id_warnings=tuple(record for record in results.records if record.id_warning),
-        shared_answers=shared, shared_pairs=_pairs(shared), rare_limit=rare_limit,
+        shared_answers=shared, shared_pairs=alike.pairs, rare_limit=rare_limit,
+        typical_similarity=alike.typical, pair_count=alike.pair_count,
         variant_matches=tuple(VariantMatch(record.student, item.exercise.id, item.matches_variant_of)
                               for record in graded for item in record.graded.items  # type: ignore[union-attr]
                               if item.matches_variant_of and not explained(item)),
@@ -262,13 +273,23 @@ def _shared_answers(exercises: list[Exercise], graded: list[SubmissionRecord], i
                  if key not in diagnosed and 2 <= len(set(groups[key])) <= rare_limit)
 
 
-def _pairs(shared: tuple[SharedAnswer, ...]) -> tuple[SharedPair, ...]:
-    together: dict[tuple[str, str], list[str]] = defaultdict(list)
-    for answer in shared:
-        if len(answer.students) > MAX_PAIRED_GROUP:
-            continue
-        for pair in combinations(answer.students, 2):
-            if answer.exercise not in together[pair]:
-                together[pair].append(answer.exercise)
-    ranked = sorted(together.items(), key=lambda entry: (-len(entry[1]), entry[0]))
-    return tuple(SharedPair(pair, tuple(exercises)) for pair, exercises in ranked[:MAX_PAIRS])
+@dataclass(frozen=True, slots=True)
+class _Alike:
+    pairs: tuple[SharedPair, ...]
+    typical: float
+    pair_count: int
+
+
+def _similar_pairs(graded: list[SubmissionRecord]) -> _Alike:
+    """The most similar pairs of the class, over every answer each wrote (as written: the same value in another
+    notation is not the same answer), each weighed by its rarity."""
+    answers: dict[str, dict[tuple[str, str | None], str]] = {}
+    for record in graded:
+        assert record.graded is not None
+        answers[record.student] = {(item.exercise.id, part.name): written(part.raw) for item in record.graded.items
+                                   for part in item.parts if part.raw is not None}
+    found = similarities(answers, shown=MAX_PAIRS)
+    pairs = tuple(SharedPair(pair.students, tuple(dict.fromkeys(
+        f"{exercise} {part}" if part else exercise for exercise, part in pair.rarest[:MAX_PLACES])),
+        pair.similarity, pair.shared, pair.answered) for pair in found.pairs[:MAX_PAIRS])
+    return _Alike(pairs, found.typical, found.pair_count)

@@ -97,6 +97,9 @@ def lms_rows(results: ClassResults, filename: str, *, excusable: bool) -> tuple[
     strangers = sorted(excused - {entry.student for entry in results.roster})
     general = (f"{filename}: the setting excused names {_listed(strangers)}, not on the roster: check the "
                "spelling",) if strangers else ()
+    if results.roster.ids_as_logins:
+        general += (f"{filename}: the roster has no LMS id columns, so each student's id is used as their LMS "
+                    "login; add canvas_id, sis_user_id, username or email columns to match students otherwise",)
     return rows, left_out, general + _waiting_note(filename, rows)
 
 
@@ -115,6 +118,12 @@ def _waiting_note(filename: str, rows: list[LmsRow]) -> tuple[str, ...]:
     return (f"{filename}: {len(waiting)} student{'s' if many else ''} ha{'ve' if many else 's'} answers waiting for "
             f"a person (free text, undecided), counted as 0 in this file until reviewed (cvgrade review export): "
             f"{_listed(waiting)}",)
+
+
+def is_excused(results: ClassResults, student: str) -> bool:
+    """Whether `student` is excused from this assignment: by the setting `excused` or by the roster."""
+    entry = results.roster.get(student) if results.roster is not None else None
+    return student in excused_ids(results) or entry is not None and entry.is_excused(results.assignment, results.title)
 
 
 def excused_ids(results: ClassResults) -> set[str]:

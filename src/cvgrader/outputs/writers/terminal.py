@@ -32,12 +32,21 @@ def write_table(graded: GradedSubmission, out: TextIO, options: OutputOptions) -
 
 def total_line(graded: GradedSubmission) -> str:
     """The total as a student should read it: free text nobody has graded yet is not points lost."""
-    line = f"Total: {points(graded.score)} / {points(graded.max_score)}"
+    line = f"Total: {points(graded.final_score)} / {points(graded.max_score)}"
     if graded.pending_max_score:
         waiting = points(graded.pending_max_score)
-        line = (f"Total so far: {points(graded.score)} / {points(graded.graded_max_score)} auto-graded; "
+        line = (f"Total so far: {points(graded.final_score)} / {points(graded.graded_max_score)} auto-graded; "
                 f"{waiting} more {'point' if waiting == '1' else 'points'} to be graded by a person")
-    return line
+    return line + penalty_note(graded)
+
+
+def penalty_note(graded: GradedSubmission) -> str:
+    """Beside a total after a late penalty: what it was before, and the penalty."""
+    if not graded.penalty:
+        return ""
+    days = graded.late_days
+    return (f" (after the late penalty of {round(100 * graded.penalty)}% for {days} day{'s' if days != 1 else ''} "
+            f"late; {points(graded.score)} before it)")
 
 
 def print_results(graded: GradedSubmission, console: Console) -> None:
