@@ -1,6 +1,7 @@
 """Benchmark of the course server (`cvgrade serve`). Run by hand; prints throughput, latency, errors, memory.
 
     python bench/bench_serve.py [--students 300] [--duration 300] [--workers 2] [--keep DIR]
+    python bench/bench_serve.py --in-process [--students 3]
 
 A course with variants on (a roster of --students ids) is served by `cvgrade serve --workers N` as
 a new process on a free port, with a SQLite database in a scratch folder. Each simulated student
@@ -9,6 +10,10 @@ of Assignment 1's 37 items once, each at a random moment within --duration secon
 without JavaScript does: the form's POST, then the page it is sent back to (which grades the
 answers again to show their feedback). The answers are the printed numbers' keys, so most are
 wrong for a student's own numbers: the slow path, through the mistake detectors.
+
+With --in-process, no server: the grading work alone of a check and of the page after it, per
+item, for --students new students (each first check also draws the student's numbers), in this
+process.
 
 Reported: checks per second over the run; the latency of a whole check (POST and the page after
 it) at p50/p95/p99, and of the POST alone; errors (any status other than the expected ones, and
@@ -122,6 +127,37 @@ async def load(address: str, links: list[str], items, duration: float, seed: int
     return whole, posts, errors, time.perf_counter() - start
 
 
+def in_process(students: int, config: Path) -> None:
+    """The grader's own work per item: a check (grading and its feedback), then the page after it."""
+    from datetime import datetime, timezone
+
+    from cvgrader.server import ServerSettings, grader
+    from cvgrader.server.visibility import Attempts
+
+    bank = grader.load_bank(ServerSettings(config=config))
+    items = [(exercise, {name.removeprefix("answer:"): text for name, text in fields.items()})
+             for exercise, fields in printed_answers()]
+    now = datetime.now(timezone.utc)
+    for number in range(students + 1):  # the first student warms the caches and is not reported
+        checks, pages = [], []
+        for exercise, texts in items:
+            began = time.perf_counter()
+            out = grader.check_item(bank, assignment="assignment-1", exercise=exercise, student=f"p{number}",
+                                    texts=texts, attempts=Attempts(1, None), now=now)
+            checked = time.perf_counter()
+            previews = {"" if part["name"] is None else part["name"]: part["preview"] for part in out.parts
+                        if part.get("preview")}
+            grader.view_exercise(bank, assignment="assignment-1", exercise=exercise, student=f"p{number}",
+                                 texts=texts, checked=grader.LastCheck(texts, out.feedback, out.revealed, previews),
+                                 attempts=Attempts(1, None), now=now)
+            checks.append(checked - began)
+            pages.append(time.perf_counter() - checked)
+        if number:
+            print(f"student {number}: check {1000 * statistics.mean(checks):.1f} ms per item, the page after it "
+                  f"{1000 * statistics.mean(pages):.1f} ms per item")
+    print(f"load average {os.getloadavg()[0]:.2f}, {os.cpu_count()} CPUs")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--students", type=int, default=300)
@@ -129,6 +165,7 @@ def main() -> None:
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--keep", type=Path, help="a folder for the database and course, kept afterwards")
+    parser.add_argument("--in-process", action="store_true", help="time the grading work alone, with no server")
     args = parser.parse_args()
     folder = args.keep or Path(tempfile.mkdtemp(prefix="bench-serve-"))
     folder.mkdir(parents=True, exist_ok=True)
@@ -136,6 +173,9 @@ def main() -> None:
     (folder / "roster.txt").write_text("\n".join(ids) + "\n")
     config = folder / "cvgrade.toml"
     config.write_text(f'[variants]\nenabled = true\nsecret = "{SECRET}"\n[class]\nroster_file = "roster.txt"\n')
+    if args.in_process:
+        in_process(args.students, config)
+        return
     db = folder / "server.sqlite"
     if db.exists():
         db.unlink()

@@ -140,3 +140,38 @@ def test_the_instructor_sees_each_students_score_as_they_work(chromium, live_ser
         assert "2" in row.inner_text()
     finally:
         context.close()
+
+
+def test_an_instructor_grades_an_answer_group(chromium, live_server) -> None:
+    for student in ("b07", "b08"):
+        context, page, _ = _page(chromium)
+        try:
+            page.goto(_link(live_server, student))
+            page.goto(page.url.rsplit("/", 1)[0] + "/assignment-1/2d")
+            page.get_by_label("Your answer").fill("[11, 13]")
+            page.get_by_role("button", name="Check").click()
+            page.locator("#feedback").wait_for()
+        finally:
+            context.close()
+    context, page, errors = _page(chromium)
+    try:
+        page.goto(_link(live_server, "prof", role="instructor"))
+        page.get_by_role("link", name="Class: Assignment 1").click()
+        page.get_by_role("button", name="Update the gradebook and class files").click()
+        page.get_by_role("status").filter(has_text="The gradebook is up to date").wait_for()
+        page.get_by_role("link", name="2d", exact=True).click()
+        group = page.locator("section.group", has=page.locator("code", has_text="[11, 13]"))
+        assert "2 students" in group.locator("h2").inner_text()
+        group.get_by_label("Score for each member").fill("0.5")
+        group.get_by_label("Comment to each member").fill("Half marks: the order of the entries is swapped.")
+        group.get_by_role("button", name="Grade this group").click()
+        page.get_by_role("status").filter(has_text="Graded: 2 answers").wait_for()
+        graded = page.locator("section.group", has=page.locator("code", has_text="[11, 13]"))
+        assert "Graded by a person: 0.5" in graded.inner_text()
+        grades = page.request.get(page.url.split("/groups/")[0] + "/files/grades.csv").text()
+        rows = [line.split(",") for line in grades.splitlines()]
+        column = rows[0].index("2d")
+        assert {row[0]: row[column] for row in rows[1:] if row[0] in ("b07", "b08")} == {"b07": "0.5", "b08": "0.5"}
+        assert errors == []
+    finally:
+        context.close()

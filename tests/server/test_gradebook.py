@@ -20,6 +20,9 @@ def test_the_instructor_updates_the_gradebook_and_downloads_its_files(app, cours
     token = csrf_of(student.get("/a/assignment-1/1a").text)
     student.post("/a/assignment-1/1a", data={"csrf": token, "answer:": key_text("s28", course, "1a"), "action": "check"})
     student.post("/a/assignment-1/2a", data={"csrf": token, "answer:": "[1, 2]", "action": "check"})
+    copier = signed_in(app, "s09")  # writes s28's right answer: the copy check puts it in the review queue
+    copier.post("/a/assignment-1/1a", data={"csrf": csrf_of(copier.get("/a/assignment-1/1a").text),
+                                             "answer:": key_text("s28", course, "1a"), "action": "check"})
     instructor = signed_in(app, "prof", role="instructor")
     page = instructor.get("/instructor/assignment-1").text
     updated = instructor.post("/instructor/assignment-1/gradebook", data={"csrf": csrf_of(page)})
@@ -31,6 +34,10 @@ def test_the_instructor_updates_the_gradebook_and_downloads_its_files(app, cours
     assert float(rows["s28"]["2a"]) == 0.0
     assert instructor.get("/instructor/assignment-1/files/class-report.html").status_code == 200
     assert instructor.get("/instructor/assignment-1/files/review.csv").status_code == 200
+    queue = instructor.get("/instructor/assignment-1/review")
+    assert queue.status_code == 200 and "Review queue: Assignment 1" in queue.text
+    row = re.search(r'<tr><th scope="row">s09</th>.*?</tr>', queue.text, re.S)
+    assert row and "right for the numbers of s28" in row.group(0) and ">1a</a>" in row.group(0)
     assert instructor.get("/instructor/assignment-1/files/../server.sqlite").status_code == 404
     assert student.get("/instructor/assignment-1/files/grades.csv").status_code == 403
 
@@ -48,6 +55,7 @@ def test_the_instructor_updates_the_gradebook_and_downloads_its_files(app, cours
     assert attempts() == before
 
 
+@pytest.mark.slow
 def test_each_students_file_holds_every_items_counted_answers(app, course: Path) -> None:
     student = signed_in(app, "s29")
     token = csrf_of(student.get("/a/assignment-1/1a").text)

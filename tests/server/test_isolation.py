@@ -4,6 +4,7 @@ every route walked with another student's session and with none; and the limits 
 from __future__ import annotations
 
 import asyncio
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
@@ -24,7 +25,7 @@ WALK = [
     ("POST", "/a/assignment-1/1a/preview", "json"), ("POST", "/api/submit", "yaml"),
     ("GET", "/instructor/assignment-1", None), ("POST", "/instructor/assignment-1/gradebook", "form"),
     ("GET", "/instructor/assignment-1/files/grades.csv", None), ("GET", "/instructor/assignment-1/groups/1a", None),
-    ("POST", "/instructor/assignment-1/groups/1a", "form"),
+    ("POST", "/instructor/assignment-1/groups/1a", "form"), ("GET", "/instructor/assignment-1/review", None),
 ]
 
 
@@ -73,6 +74,7 @@ def _texts_of_first(app, course: Path) -> list[str]:
     return [MARKER, "4242", f"{key_text('s21', course, '1a')}"] + [f"P = {entry.drawn['P']}"]
 
 
+@pytest.mark.slow
 def test_another_student_reaches_nothing_of_the_first(app, first, course: Path) -> None:
     other = signed_in(app, "s22")
     token = csrf_of(other.get("/a/assignment-1").text)
@@ -152,7 +154,9 @@ def test_grading_processes_grade_and_a_full_queue_says_busy(course: Path, tmp_pa
                              texts={"": "[1, 2]"}) for _ in range(3)]
             return await asyncio.gather(*jobs, return_exceptions=True)
 
-        outcomes = asyncio.run(many())
+        # In a thread of its own: Playwright's session (the browser tests) keeps an event loop in this one.
+        with ThreadPoolExecutor(1) as thread:
+            outcomes = thread.submit(asyncio.run, many()).result()
     finally:
         pool.close()
     graded = [outcome for outcome in outcomes if not isinstance(outcome, BaseException)]

@@ -6,6 +6,7 @@ import re
 from datetime import datetime, timedelta, timezone
 from pathlib import Path
 
+import pytest
 from serverkit import csrf_of, forms_of, key_text, signed_in
 
 from cvgrader import api
@@ -18,6 +19,7 @@ def _prompt(page: str) -> str:
     return re.search(r'<div class="prompt">(.*?)</div>\n<form', page, re.S).group(1)
 
 
+@pytest.mark.slow
 def test_each_student_sees_their_own_numbers_as_on_their_sheet(app, course: Path) -> None:
     mine = _prompt(signed_in(app, "s10").get("/a/assignment-1/1a").text)
     theirs = _prompt(signed_in(app, "s11").get("/a/assignment-1/1a").text)
@@ -124,6 +126,7 @@ def test_an_unknown_exercise_or_part_is_not_found(app) -> None:
                         headers={"x-csrf-token": token}).status_code == 400
 
 
+@pytest.mark.slow
 def test_visible_result_shows_the_key_after_the_deadline_or_the_last_check(course: Path) -> None:
     exercise = next(e for e in api.load_assignment() if e.id == "1a")
     mine = api.student_variant(exercise, student="s20", course=load_course(course))

@@ -48,6 +48,7 @@ def _answers(folder: Path, course: Path) -> Path:
     return path
 
 
+@pytest.mark.slow
 def test_a_remote_run_prints_the_table_and_json_of_a_local_run(server: str, course: Path, tmp_path: Path,
                                                                  monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.chdir(tmp_path)

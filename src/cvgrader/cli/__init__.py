@@ -184,7 +184,7 @@ def _submit_remote(answers: Path, *, server: str, token: str | None, assignment:
                    outputs: dict[str, Path | str], fail_under: float | None, force: bool) -> None:
     """Grade on the course server and write what it sends back where a local run writes it; exit 2, with
     no score, when the server cannot be reached or refuses the file."""
-    from cvgrader.submit_remote import RemoteError, submit_remote  # lazy for start-up time: only --server needs it
+    from cvgrader.api.remote import RemoteError, submit_remote  # lazy for start-up time: only --server needs it
 
     if not token:
         _fail(api.OutputError("--server needs your token: --token TOKEN, or set CVGRADER_TOKEN"), EXIT_UNUSABLE)

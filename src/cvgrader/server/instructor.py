@@ -11,6 +11,8 @@ from starlette.responses import FileResponse, RedirectResponse, Response
 from starlette.routing import Route
 
 from cvgrader import api
+from cvgrader.batch.gradebook import Gradebook
+from cvgrader.batch.review import ReviewRow, pending
 from cvgrader.server import pages
 from cvgrader.server.gradebook import GRADEBOOK_FILE, gradebook_folder, write_gradebook
 from cvgrader.server.groups import answer_groups, apply_group_grades
@@ -132,9 +134,29 @@ async def grade_group(request: Request) -> Response:
                             status_code=303)
 
 
+async def review_queue(request: Request) -> Response:
+    """What waits for a person in the gradebook (free text, undecided answers, grader faults, answers right for
+    a classmate's numbers), as `cvgrade review export` lists it, with a link to each question's groups."""
+    session = require_instructor(request)
+    state: ServerState = request.app.state.server
+    chosen = pages.assignment_of(request)
+    db = gradebook_folder(state.settings, chosen.id) / GRADEBOOK_FILE
+
+    def read() -> list[ReviewRow] | None:
+        try:
+            with Gradebook.open(db, write=False, create=False) as book:
+                return pending(book, book.meta("policy") or "last")
+        except FileNotFoundError:
+            return None
+
+    rows = await run_in_threadpool(read)
+    return pages.html(request, "review.html.j2", session=session, assignment=chosen, rows=rows)
+
+
 def routes() -> list[Route]:
     return [Route("/instructor/{assignment}", class_table),
             Route("/instructor/{assignment}/gradebook", update_gradebook, methods=["POST"]),
             Route("/instructor/{assignment}/files/{name}", download),
+            Route("/instructor/{assignment}/review", review_queue),
             Route("/instructor/{assignment}/groups/{exercise}", groups_page, methods=["GET"]),
             Route("/instructor/{assignment}/groups/{exercise}", grade_group, methods=["POST"])]
