@@ -242,8 +242,9 @@ def release(roster: Path, out: Path, directory: Path | None, force: bool, config
     \b
     OUT/<id>/sheet.md, sheet.html  the student's own numbers in every prompt
     OUT/<id>/answers.yaml          the template to fill in
-    OUT/exercises/                 what `cvgrade submit --exercises OUT/exercises` needs to check that an
-                                   answers file can be read: no formula, mistake, solution, key or secret
+    OUT/exercises/                 the key-less bank: with it, `cvgrade submit
+                                   --exercises OUT/exercises` checks that answers
+                                   can be read, never whether they are right
     """
     try:
         made = api.release(out=out, roster=roster, exercises=directory, config=config, force=force)
