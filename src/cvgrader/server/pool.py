@@ -1,6 +1,6 @@
 """Grading in worker processes, bounded by counts: a slow answer holds one process, never the server.
 
-Each grading process loads the bank once (its initializer) and keeps it: that Bank is the only
+Each grading process loads the bank once (its initializer) and keeps it: that ServedCourse is the only
 state of a grading process. At most `graders * pending_per_grader` jobs wait at once; past that a
 student is told the server is busy and to try again, instead of a queue growing without end.
 """
