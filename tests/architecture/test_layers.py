@@ -12,7 +12,7 @@ PACKAGE = Path(__file__).resolve().parents[2] / "src" / "cvgrader"
 # Bottom to top. A module may import its own layer and the ones below it, never one above.
 LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("values", ("__init__", "registry", "paths", "yamlio", "values", "transforms", "exact", "cachedir", "course",
-                "parsing", "roster")),
+                "parsing", "roster", "safetext")),
     ("model", ("model", "parameters", "results", "classresults", "formatting", "prompts")),
     ("kinds and engine", ("kinds", "engine", "variants")),
     ("answer types", ("answers",)),

@@ -11,6 +11,7 @@ from markdown_it import MarkdownIt
 
 from cvgrader import api
 from cvgrader.core.results import GradedSubmission, Status
+from cvgrader.core.safetext import terminal_text
 from cvgrader.outputs.writers import OutputOptions
 from cvgrader.outputs.writers.github import (MAX_ANNOTATIONS, annotations, classroom_result, command, escape_data,
                                      escape_property, summary_markdown)
@@ -45,8 +46,10 @@ def test_an_annotation_round_trips_through_the_runners_decoding():
     line = command("error", f"line one\n{HOSTILE}", {"file": "a,b:c.yaml", "line": 3, "title": "1a: 0/2, wrong"})
     assert "\n" not in line and "\r" not in line
     kind, properties, message = parse_command(line)
+    # The lines are kept; in each, a control character or a `::` arrives as its escape, shown, not acted on.
     assert (kind, properties, message) == ("error", {"file": "a,b:c.yaml", "line": "3", "title": "1a: 0/2, wrong"},
-                                           f"line one\n{HOSTILE}")
+                                           f"line one\n{terminal_text(HOSTILE)}")
+    assert "\\x01" in message and ":\\x3aerror" in message
 
 
 def test_a_run_under_github_actions_writes_summary_annotations_and_the_classroom_result(tmp_path):

@@ -15,6 +15,7 @@ import pytest
 from markdown_it import MarkdownIt
 
 from cvgrader import api
+from cvgrader.core.safetext import terminal_text
 from cvgrader.grading.class_results import ClassResults, GradingStatus, SubmissionRecord
 from cvgrader.outputs.classwriters import CLASS_WRITERS
 
@@ -121,7 +122,8 @@ def test_a_payload_stays_text_in_every_output(tmp_path: Path, baseline: dict[str
     assert name == "result"
     assert json.loads(base64.b64decode(encoded))["tests"]
 
-    # The table shows the id and title as written: Rich markup is neither read nor dropped.
+    # The table shows the id and title as written, made safe for a terminal (safetext.terminal_text: a
+    # control character or a `::` as its escape): Rich markup is neither read nor dropped.
     table = texts["table"]
-    first = payload.splitlines()[0]
+    first = terminal_text(payload.splitlines()[0])
     assert first[:40] in table.replace("\n", "") or first[:20] in table, table[:400]

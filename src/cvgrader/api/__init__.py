@@ -23,7 +23,7 @@ from cvgrader.grading.copies import note_other_variants
 from cvgrader.io.course import Course, CourseConfigError, LmsSettings, load_course
 from cvgrader.engine.solve import solve
 from cvgrader.spec.extensions import ExtensionError, load_extensions
-from cvgrader.grading.submission import error_item, grade_submission
+from cvgrader.grading.submission import error_item, grade_submission, unusable_submission
 from cvgrader.core.model import Exercise
 from cvgrader.io.paths import assignment_title, display_path
 from cvgrader.core.results import GradedSubmission, ItemResult
@@ -36,9 +36,11 @@ from cvgrader.core.registry import Registry
 from cvgrader.io.roster import RosterError
 from cvgrader.spec.skeleton import SkeletonError, write_skeleton
 from cvgrader.outputs.gradescope_package import GradescopeError
+from cvgrader.core.safetext import terminal_text
 
 if TYPE_CHECKING:
     from cvgrader.batch import BatchSummary
+    from cvgrader.batch.cluster import DaskSettings
     from cvgrader.batch.regrade import RegradeResult
     from cvgrader.batch.review import ImportResult
     from cvgrader.outputs.preview import SpecPreview
@@ -202,11 +204,11 @@ def submit(*, answers: Path, exercises: Path | None = None, outputs: Mapping[str
     not recognise as its own earlier output (unless `force`; the platform's own step files are
     always added to).
     """
+    outputs = dict(outputs or {})
+    _check_destinations(outputs, answers, writers, force=force, platform_files=_platform_files(environ or {}))
     answers_file = read_answers(answers)
     course = load_course(config)
     folder = exercises if exercises is not None else paths.assignment_dir()
-    outputs = dict(outputs or {})
-    _check_destinations(outputs, answers, writers, force=force, platform_files=_platform_files(environ or {}))
     who = graded_student(answers_file, student=student, environ=environ, course=course)
     if course.variants and not who:
         raise AnswersFileError(display_path(answers), None, "this course gives every student their own numbers: "
@@ -439,15 +441,39 @@ def platform_outputs(environ: Mapping[str, str], *, classroom: bool, stdout_free
     return outputs
 
 
-def platform_failure(error: AnswersFileError, *, environ: Mapping[str, str], classroom: bool) -> list[str]:
-    """When an answers file cannot be graded: append a Classroom result saying why (with `classroom`),
-    and return the error annotation to print under GitHub Actions. Raises OSError when
-    $GITHUB_OUTPUT cannot be written."""
+# The CI formats that must say something even when nothing could be graded: a platform that finds no
+# file (JUnit, the step summary) or a result out of 0 points (Classroom) records nothing for that push.
+FAILURE_OUTPUTS = ("junit", "gradescope", "summary", "classroom")
+
+
+def platform_failure(error: AnswersFileError, *, outputs: Mapping[str, Path | str], answers: Path,
+                     exercises: Path | None = None, config: Path | None = None, student: str | None = None,
+                     environ: Mapping[str, str] | None = None, force: bool = False,
+                     writers: Registry[Writer] = WRITERS) -> list[str]:
+    """When an answers file cannot be graded: each CI output asked for (FAILURE_OUTPUTS among `outputs`)
+    says why, every exercise unread and 0 of the assignment's points; returns the error annotation to
+    print under GitHub Actions. The HTML report, the JSON and the table are not written. Raises
+    OutputError for a destination refused as `submit` refuses it, OSError when a file cannot be written."""
     from cvgrader.outputs.writers import github  # lazy for start-up time: only a failed run in CI needs it
 
-    if classroom and environ.get("GITHUB_OUTPUT"):
-        with Path(environ["GITHUB_OUTPUT"]).open("a", encoding="utf-8") as stream:
-            stream.write(github.output_line("result", github.classroom_failure(str(error), Path(error.file).name)))
+    environ = environ or {}
+    chosen = {name: destination for name, destination in outputs.items() if name in FAILURE_OUTPUTS}
+    folder = exercises if exercises is not None else paths.assignment_dir()
+    course = Course()
+    bank: list[Exercise] = []
+    try:
+        course = load_course(config)
+        bank = load_assignment(exercises=folder, course=course)
+    except (SpecError, CourseConfigError, ExtensionError, OSError):
+        pass  # the answers file is the problem reported; its outputs say so out of the points known
+    platform = identity.from_github(environ, repository_prefix=course.github.repository_prefix)
+    who = identity.bound(student).student if student else platform.student if platform else None
+    graded = unusable_submission(bank, str(error), student=who, assignment=folder.name,
+                                 title=assignment_title(folder.name))
+    _check_destinations(chosen, answers, writers, force=force, platform_files=_platform_files(environ))
+    settings = {"gradescope": {"visibility": course.gradescope.visibility},
+                "annotation_path": _workspace_path(answers, environ)}
+    write_outputs(graded, chosen, OutputOptions(answers_path=answers, extra=settings), writers=writers)
     if environ.get("GITHUB_ACTIONS") != "true":
         return []
     return [github.command("error", error.message, {"file": Path(error.file).as_posix(), "line": error.line,
@@ -551,6 +577,11 @@ def gradescope_build(*, output: Path, exercises: Path | None = None, config: Pat
     return notes
 
 
+# What is true on Gradescope: nothing alerts anyone, but the instructors see this run's output and its cause.
+GRADESCOPE_TELL_TEACHER = ("Please tell your teacher: they can see what went wrong in the autograder "
+                           "output of this submission. Your submission is kept; you do not need to submit again.")
+
+
 def gradescope_run(*, root: Path) -> dict[str, Any]:
     """Grade a Gradescope submission: root/submission/answers.yaml into root/results/results.json.
 
@@ -566,7 +597,12 @@ def gradescope_run(*, root: Path) -> dict[str, Any]:
         visibility = course.gradescope.visibility
         metadata = identity.read_gradescope_metadata(root / "submission_metadata.json",
                                                      field=course.gradescope.student)
-        answers = gradescope.find_answers(root / "submission")
+        try:
+            answers = gradescope.find_answers(root / "submission")
+        except gradescope.UnsafeSubmission as refused:
+            written = gradescope.failure_results(str(refused), visibility=visibility)
+            gradescope.write_results(results, written)
+            return written
         if answers is None:
             written = gradescope.failure_results(
                 f"Your submission has no {gradescope.ANSWERS_NAME} (or has several): upload your answers file, "
@@ -588,13 +624,14 @@ def gradescope_run(*, root: Path) -> dict[str, Any]:
         message = f"Your answers file could not be graded: {str(error).rstrip('.')}. Fix it and submit again."
     except (identity.IdentityError, gradescope.GradescopeError, SpecError, CourseConfigError, ExtensionError,
             OutputError, OSError) as error:
-        print(f"cvgrader: the autograder is misconfigured: {error}", file=sys.stderr)
+        print(terminal_text(f"cvgrader: the autograder is misconfigured: {error}", keep_newlines=True), file=sys.stderr)
         message = ("The autograder could not grade your submission because of its own setup, not because of "
-                   "your answers. Your teacher has been told; you do not need to submit again.")
+                   f"your answers. {GRADESCOPE_TELL_TEACHER}")
     except Exception:  # noqa: BLE001 - a student must get a results file, never a traceback
-        traceback.print_exc()  # Gradescope shows standard error to instructors only
+        # Gradescope shows standard error to instructors only; the cause may quote a submission.
+        print(terminal_text(traceback.format_exc(), keep_newlines=True), file=sys.stderr)
         message = ("The autograder failed while grading, through a fault of its own, not of your answers. "
-                   "Your teacher has been told; you do not need to submit again.")
+                   f"{GRADESCOPE_TELL_TEACHER}")
     written = gradescope.failure_results(message, visibility=visibility)
     gradescope.write_results(results, written)
     return written
@@ -604,7 +641,7 @@ def gradescope_run(*, root: Path) -> dict[str, Any]:
 
 def grade(*, submissions: list[Path], out: Path, db: Path | None = None, workers: int = 1, policy: str = "best",
           exercises: Path | None = None, config: Path | None = None, templates: Path | None = None,
-          shard: tuple[int, int] | None = None, dask: str | None = None,
+          shard: tuple[int, int] | None = None, dask: str | DaskSettings | None = None,
           progress: Callable[[int, int], None] | None = None, roster: Path | None = None,
           lms: LmsSettings | None = None, ids: str = "name") -> BatchSummary:
     """Grade a class's submissions into a gradebook (default OUT/gradebook.sqlite), each student's
@@ -612,7 +649,8 @@ def grade(*, submissions: list[Path], out: Path, db: Path | None = None, workers
     and the class report).
 
     `workers` processes grade (the parent alone writes); `dask` names a Dask scheduler to send
-    chunks to instead; `shard` (i, N) grades the i-th of N shares; `roster` (a roster CSV) and
+    chunks to instead (an address, or batch.cluster.DaskSettings with TLS certificates: plain TCP
+    only to this machine unless `insecure`, see docs/security.md); `shard` (i, N) grades the i-th of N shares; `roster` (a roster CSV) and
     `lms` (over the course config's [lms]) go to the exports. `ids` says who each submission is:
     "name", its folder's or file's name (a `student:` that disagrees is graded as the name, with
     the name's numbers, and reported), or "file", its `student:`. The exercises, config, roster and
@@ -620,7 +658,7 @@ def grade(*, submissions: list[Path], out: Path, db: Path | None = None, workers
     Assignment 1); the summary's notes say so. Returns the run's BatchSummary. Raises
     DiscoveryError for a missing input, SpecError, CourseConfigError or ExtensionError for an
     unusable bank or course, RosterError, GradebookBusy when another run holds the gradebook,
-    OutputError (ClassOutputError: settings an export cannot use), ValueError.
+    OutputError (ClassOutputError: settings an export cannot use), ValueError, DaskError.
     """
     from cvgrader.batch import grade_class  # lazy for start-up time: sqlite3 and multiprocessing
 

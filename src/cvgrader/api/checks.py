@@ -95,7 +95,9 @@ def check_sets(folders: Sequence[Path], *, solutions: Path, samples: int, secret
         findings += [Finding(problem.file, problem.line, "spec",
                              f"{problem.path}: {problem.message}" if problem.path else problem.message)
                      for problem in problems]
-        findings += _check_solutions(folder, exercises, solutions / f"{folder.name}.yaml", counts, answer_types)
+        broken = frozenset(Path(problem.file).stem for problem in problems)  # their own problems are listed
+        findings += _check_solutions(folder, exercises, solutions / f"{folder.name}.yaml", counts, answer_types,
+                                     broken=broken)
         findings += _check_variants(exercises, samples, secret, lines, counts, answer_types)
         findings += _check_rendering(folder, exercises, secret, lines, counts)
         findings += _check_choice_positions(folder, exercises, lines, counts)
@@ -112,7 +114,7 @@ def check_sets(folders: Sequence[Path], *, solutions: Path, samples: int, secret
 
 
 def _check_solutions(folder: Path, exercises: list[Exercise], key: Path, counts: dict[str, int],
-                     answer_types: Registry[AnswerType]) -> list[Finding]:
+                     answer_types: Registry[AnswerType], *, broken: frozenset[str] = frozenset()) -> list[Finding]:
     if not key.is_file():
         return [Finding(display_path(folder), None, "solution",
                         f"no solutions file {display_path(key)}: add the set's answers in the answers-file format, "
@@ -123,9 +125,10 @@ def _check_solutions(folder: Path, exercises: list[Exercise], key: Path, counts:
         return [Finding(error.file, error.line, "solution", error.message)]
     counts["solutions"] += 1
     file = display_path(key)
-    # The key is for the printed numbers: no student, no variants.
-    graded = grade_submission(exercises, answers_file.answers, student=None, assignment=folder.name,
-                              answer_types=answer_types)
+    # The key is for the printed numbers: no student, no variants. The answers of specs that failed to
+    # load are left out: their spec's problems say why, not "an exercise this assignment does not have".
+    answers = {key: value for key, value in answers_file.answers.items() if key not in broken}
+    graded = grade_submission(exercises, answers, student=None, assignment=folder.name, answer_types=answer_types)
     found = [Finding(file, None, "solution", warning) for warning in graded.warnings]
     for item in graded.items:
         line = answers_file.lines.get(item.exercise.id)
@@ -135,8 +138,12 @@ def _check_solutions(folder: Path, exercises: list[Exercise], key: Path, counts:
         counts["graded"] += 1
         if item.status not in (Status.CORRECT, Status.MANUAL):
             detail = f" ({item.error})" if item.error else ""
+            expected = "; ".join(f"{part.name + ': ' if part.name else ''}{part.expected.text}" for part in item.parts
+                                 if part.expected is not None and part.verdict.status is not Status.CORRECT)
+            wanted = f"; the spec expects {expected}" if expected else ""
             found.append(Finding(file, line, "solution", f"{item.exercise.id}: the solution scores "
-                                 f"{item.score:g}/{item.max_score:g} ({item.status.value}): {item.feedback}{detail}"))
+                                 f"{item.score:g}/{item.max_score:g} ({item.status.value}): {item.feedback}{detail}"
+                                 f"{wanted}"))
     return found
 
 

@@ -16,6 +16,7 @@ from cvgrader.core.formatting import points
 from cvgrader.core.model import Exercise
 from cvgrader.core.results import GradedSubmission, ItemResult, PartResult, Shown, Status, Verdict
 from cvgrader.io.roster import Roster
+from cvgrader.core.safetext import text_cell
 from cvgrader.outputs.writers import atomic_text
 from cvgrader.batch.gradebook import Attempt, Gradebook
 
@@ -188,13 +189,13 @@ def write_grades_csv(results: ClassResults, out: Path) -> Path:
     buffer = io.StringIO()
     table = csv.writer(buffer, lineterminator="\n")
     ids = [exercise.id for exercise in results.exercises]
-    table.writerow(["student", *ids, "total", "max", "percent", "late_days", "penalty", "grading_status", "reason"])
+    table.writerow(["student", *map(text_cell, ids), "total", "max", "percent", "late_days", "penalty", "grading_status", "reason"])
     for record in results.records:
         scores = {item.exercise.id: item.score for item in record.graded.items} if record.graded else {}
         percent = 100 * record.score / results.max_score if results.max_score else 0.0
-        table.writerow([record.student, *(points(scores[i]) if i in scores else "" for i in ids), points(record.score),
-                        points(results.max_score), f"{percent:.1f}", record.late_days, f"{record.penalty:g}",
-                        record.status.value, record.reason or ""])
+        table.writerow([text_cell(record.student), *(points(scores[i]) if i in scores else "" for i in ids),
+                        points(record.score), points(results.max_score), f"{percent:.1f}", record.late_days,
+                        f"{record.penalty:g}", record.status.value, text_cell(record.reason or "")])
     return write_if_changed(out / GRADES_FILE, buffer.getvalue())
 
 

@@ -152,7 +152,7 @@ class Grader:
         student = safe_id(answers.student) if by_file else submission.name
         drawn_for = answers.student if by_file else submission.name  # whose numbers: the id as written
         id_warning = None
-        if answers.student and safe_id(answers.student) != submission.name:
+        if answers.student and safe_id(answers.student).casefold() != submission.name.casefold():
             where = "folder" if submission.folder is not None else "file"
             id_warning = (f"the file says student: {answers.student!r} but its {where} is named "
                           f"{submission.name!r}; graded as {student}"

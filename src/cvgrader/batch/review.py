@@ -13,6 +13,7 @@ from pathlib import Path
 
 from cvgrader.io.course import LmsSettings
 from cvgrader.io.paths import display_path
+from cvgrader.core.safetext import cell_value, text_cell
 from cvgrader.batch.classexport import check_class_outputs, write_if_changed
 from cvgrader.batch.gradebook import Gradebook, now
 from cvgrader.batch.grader import GRADED
@@ -84,9 +85,8 @@ def _text(value: object) -> str:
 
 
 def _cell(value: object) -> str:
-    """A cell a spreadsheet shows as text: student text starting like a formula gets an apostrophe."""
-    text = _text(value)
-    return "'" + text if text.startswith(("=", "+", "-", "@", "\t", "\r")) else text
+    """A cell a spreadsheet shows as text (the class exports' one neutralising function)."""
+    return text_cell(_text(value))
 
 
 def export(*, db: Path, out: Path, policy: str | None = None) -> tuple[Path, Path, int]:
@@ -99,8 +99,8 @@ def export(*, db: Path, out: Path, policy: str | None = None) -> tuple[Path, Pat
     table = csv.writer(buffer, lineterminator="\n")
     table.writerow(COLUMNS)
     for row in rows:
-        table.writerow([row.student, row.attempt, row.exercise, row.part, row.reason, row.status, _cell(row.answer),
-                        f"{row.max_score:g}", "" if row.score is None else f"{row.score:g}", _cell(row.comment)])
+        table.writerow([text_cell(row.student), row.attempt, text_cell(row.exercise), text_cell(row.part), row.reason,
+                        row.status, _cell(row.answer), f"{row.max_score:g}", "" if row.score is None else f"{row.score:g}", _cell(row.comment)])
     write_if_changed(out, buffer.getvalue())
     page = out.with_suffix(".html")
     write_if_changed(page, review_page(rows, assignment, out.name))
@@ -146,6 +146,9 @@ def read_review(path: Path, book: Gradebook) -> list[ReviewRow]:
                            "cvgrade review export"])
     problems, rows = [], []
     for line, cells in enumerate(reader, start=2):
+        # The cells cvgrader neutralised for spreadsheets, as they were before.
+        cells = {key: cell_value(value) if key in ("student", "exercise", "part") and isinstance(value, str) else value
+                 for key, value in cells.items()}
         try:
             attempt_id = int(cells["attempt"])
         except (TypeError, ValueError):
@@ -176,7 +179,7 @@ def read_review(path: Path, book: Gradebook) -> list[ReviewRow]:
             problems.append(f"{where}:{line}: the comment has {len(comment)} characters; at most {MAX_COMMENT}")
             continue
         rows.append(ReviewRow(attempt.student, attempt_id, cells["exercise"], part["part"], cells.get("reason", ""),
-                              part["status"], "", part["max_score"], score, comment.removeprefix("'")))
+                              part["status"], "", part["max_score"], score, cell_value(comment)))
     if problems:
         raise ReviewError(problems)
     return rows

@@ -22,9 +22,10 @@ from cvgrader.core.results import Status
 from cvgrader.engine.variants import for_student
 from cvgrader.outputs.writers import OutputError, OutputOptions
 from cvgrader.batch import copyindex
+from cvgrader.batch.cluster import DaskSettings, check_trust, checked, guarded, open_client
 from cvgrader.batch.classexport import (check_class_outputs, class_files, class_output_notes, class_results, write_class_outputs,
                           write_if_changed)
-from cvgrader.batch.discovery import Submission, discover, in_shard
+from cvgrader.batch.discovery import Submission, discover, in_shard, one_spelling
 from cvgrader.batch.gradebook import Attempt, Gradebook, choose
 from cvgrader.batch.grader import GRADED, Grader, Outcome, Setup, inputs_hash, item_rows, render, varies, with_lateness, with_reviews_and_matches
 from cvgrader.batch.settings import ClassExport, Options, class_export, memory, memory_at, remembered_lms, settings_for
@@ -125,27 +126,32 @@ def _pool(setup: Setup, todo: Sequence[Submission], workers: int) -> Iterator[li
                              lambda pending: pending.get(), chunked(todo, size), 3 * workers)
 
 
-def _dask(setup: Setup, todo: Sequence[Submission], address: str) -> Iterator[list[Outcome]]:
-    from distributed import Client  # lazy for start-up time: the optional dask extra
+def _dask(setup: Setup, todo: Sequence[Submission], settings: DaskSettings) -> Iterator[list[Outcome]]:
+    def batches() -> Iterator[list[Outcome]]:
+        with open_client(settings) as client:
+            workers = max(1, len(client.scheduler_info().get("workers", {})))
+            size = max(1, min(64, len(todo) // (workers * 4) or 1))
 
-    with Client(address) as client:
-        workers = max(1, len(client.scheduler_info().get("workers", {})))
-        size = max(1, min(64, len(todo) // (workers * 4) or 1))
+            def send(chunk: list[Submission]) -> Any:
+                return chunk, client.submit(grade_chunk, setup, chunk, pure=False)
 
-        def collect(future: Any) -> list[Outcome]:
-            outcomes = future.result()
-            future.release()
-            return outcomes
+            def collect(pending: Any) -> list[Outcome]:
+                chunk, future = pending
+                outcomes = future.result()
+                future.release()
+                return checked(chunk, outcomes, settings)
 
-        yield from _windowed(lambda chunk: client.submit(grade_chunk, setup, chunk, pure=False), collect,
-                             chunked(todo, size), 3 * workers)
+            yield from _windowed(send, collect, chunked(todo, size), 3 * workers)
+
+    return guarded(settings, batches)
 
 
 # --- the run ----------------------------------------------------------------------------------------
 
 def grade_class(*, submissions: Sequence[Path], out: Path, exercises: Path | None = None, db: Path | None = None,
                 workers: int = 1, policy: str = "best", config: Path | None = None, templates: Path | None = None,
-                shard: tuple[int, int] | None = None, dask: str | None = None, progress: Progress | None = None,
+                shard: tuple[int, int] | None = None, dask: str | DaskSettings | None = None,
+                progress: Progress | None = None,
                 roster: Path | None = None, lms: LmsSettings | None = None,
                 default_exercises: Path | None = None, ids: str = "name") -> BatchSummary:
     """Grade every submission under `submissions` into the gradebook and `out` (see the module).
@@ -158,7 +164,8 @@ def grade_class(*, submissions: Sequence[Path], out: Path, exercises: Path | Non
     Raises DiscoveryError for a missing input, SpecError, CourseConfigError or ExtensionError for
     an unusable bank or course, RosterError for an unusable roster, ClassOutputError for settings
     an export cannot use, GradebookBusy when another run holds the gradebook, OutputError for an
-    output behind a link, ValueError when there are no exercises to grade with.
+    output behind a link, ValueError when there are no exercises to grade with, DaskError for a
+    Dask cluster refused by the trust policy, unreachable or failing (cluster.DaskSettings).
     """
     db = db if db is not None else out / "gradebook.sqlite"
     remembered = memory_at(db)
@@ -170,7 +177,10 @@ def grade_class(*, submissions: Sequence[Path], out: Path, exercises: Path | Non
     grader = _grader_for(setup)
     export = class_export(grader, chosen.lms)
     check_class_outputs(export.results(grader, ()))
-    found = discover(submissions)
+    if dask:
+        check_trust(dask if isinstance(dask, DaskSettings) else DaskSettings(dask))  # before anything is graded
+    found = discover(submissions, exclude=(out, db.parent))
+    found = one_spelling(found, export.roster.entries if export.roster is not None else ())
     if shard is not None:
         found = [submission for submission in found if in_shard(submission, *shard)]
     out.mkdir(parents=True, exist_ok=True)
@@ -190,7 +200,8 @@ def grade_class(*, submissions: Sequence[Path], out: Path, exercises: Path | Non
                 known.add(key)
                 todo.append(submission)
         if dask:
-            batches: Iterable[list[Outcome]] = _dask(setup, todo, dask)
+            batches: Iterable[list[Outcome]] = _dask(setup, todo, dask if isinstance(dask, DaskSettings)
+                                                     else DaskSettings(dask))
         elif workers > 1 and len(todo) > 1:
             batches = _pool(setup, todo, workers)
         else:

@@ -12,12 +12,20 @@ import click
 from cvgrader import api
 from cvgrader.core import formatting
 from cvgrader.core.results import Status
+from cvgrader.core.safetext import terminal_text
 from cvgrader.outputs.writers import WRITERS, OutputOptions
 from cvgrader.outputs.writers.base import atomic_text
 
 _DIR = click.Path(exists=True, file_okay=False, path_type=Path)
 _CONFIG = click.option("--config", type=click.Path(exists=True, dir_okay=False, path_type=Path),
                        help="The course config (default: cvgrade.toml or cvgrade.yaml here, if any).")
+
+
+
+def _echo(message: object = "", *, err: bool = False, nl: bool = True) -> None:
+    """A message on the terminal or in a CI log: whatever user text it quotes (a key, an id, a path, a
+    spec's field) cannot move the cursor, recolour the log or start a GitHub workflow command."""
+    click.echo(terminal_text(message, keep_newlines=True), err=err, nl=nl)
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
@@ -36,13 +44,13 @@ def validate(directory: Path | None, config: Path | None) -> None:
     except (api.CourseConfigError, api.ExtensionError) as error:
         _fail(error, 1)
     for problem in result.problems:
-        click.echo(str(problem), err=True)
+        _echo(str(problem), err=True)
     files = len(result.exercises) + len({problem.file for problem in result.problems})
     if result.ok:
-        click.echo(f"{len(result.exercises)} exercise specs are valid.")
+        _echo(f"{len(result.exercises)} exercise specs are valid.")
     else:
         bad = len({problem.file for problem in result.problems})
-        click.echo(f"{bad} of {files} spec files have problems ({len(result.problems)} in all).", err=True)
+        _echo(f"{bad} of {files} spec files have problems ({len(result.problems)} in all).", err=True)
         sys.exit(1)
 
 
@@ -51,7 +59,7 @@ def validate(directory: Path | None, config: Path | None) -> None:
 def _fail(error: Exception, code: int) -> None:
     problems = getattr(error, "problems", None)
     for line in ([str(problem) for problem in problems] if problems else [f"error: {error}"]):
-        click.echo(line, err=True)
+        _echo(line, err=True)
     sys.exit(code)
 
 
@@ -70,9 +78,9 @@ def key(directory: Path | None, student: str | None, config: Path | None, as_jso
         click.echo(json.dumps([entry.as_dict() for entry in entries], indent=2, ensure_ascii=False, allow_nan=False))
         return
     for entry in entries:
-        click.echo(f"{entry.exercise.id:>4}  {entry.exercise.title}")
+        _echo(f"{entry.exercise.id:>4}  {entry.exercise.title}")
         if entry.drawn:
-            click.echo("      params: " + ", ".join(f"{name} = {value}" for name, value in entry.drawn.items()))
+            _echo("      params: " + ", ".join(f"{name} = {value}" for name, value in entry.drawn.items()))
         for name, forms in formatting.describe_solution(entry.exercise, entry.expected).items():
             label = f"{name}: " if name is not None else ""
             line = f"      {label}{forms['text']}"
@@ -80,9 +88,9 @@ def key(directory: Path | None, student: str | None, config: Path | None, as_jso
                 line += f"  ≈ {forms['decimal']}"
             if forms.get("options"):
                 line += "  (" + "; ".join(forms["options"].values()) + ")"
-            click.echo(line)
+            _echo(line)
             if forms["latex"] != forms["text"] and "options" not in forms:
-                click.echo(f"      {' ' * len(label)}LaTeX: {forms['latex']}")
+                _echo(f"      {' ' * len(label)}LaTeX: {forms['latex']}")
 
 
 EXIT_GRADED, EXIT_BELOW_GATE, EXIT_UNUSABLE, EXIT_GRADER_FAULT = 0, 1, 2, 3
@@ -151,8 +159,14 @@ def submit(answers: Path, directory: Path | None, report: Path | str | None, jso
         graded = api.submit(answers=answers, exercises=directory, outputs=outputs, templates=templates, config=config,
                             student=student, environ=os.environ, force=force, instructor=instructor)
     except api.AnswersFileError as error:
-        for line in api.platform_failure(error, environ=os.environ, classroom=classroom):
-            click.echo(line)
+        try:  # the CI outputs asked for say why, scored 0 of the assignment's points
+            lines = api.platform_failure(error, outputs=outputs, answers=answers, exercises=directory, config=config,
+                                         student=student, environ=os.environ, force=force)
+        except (api.OutputError, OSError) as refused:
+            _echo(f"error: {refused}", err=True)
+            lines = []
+        for line in lines:
+            click.echo(line)  # a workflow command, every part escaped by its writer
         _fail(error, EXIT_UNUSABLE)
     except (api.SpecError, api.CourseConfigError, api.ExtensionError, api.OutputError) as error:
         _fail(error, EXIT_UNUSABLE)
@@ -162,12 +176,12 @@ def submit(answers: Path, directory: Path | None, report: Path | str | None, jso
         table_stream = sys.stderr
     WRITERS["table"].write(graded, table_stream, OutputOptions())
     if isinstance(report, Path):
-        click.echo(f"Report: {report}", err=table_stream is sys.stderr)
+        _echo(f"Report: {report}", err=table_stream is sys.stderr)
     if any(item.status is Status.ERROR for item in graded.items):
-        click.echo("error: cvgrader failed to grade some answers (status error); tell your teacher", err=True)
+        _echo("error: cvgrader failed to grade some answers (status error); tell your teacher", err=True)
         sys.exit(EXIT_GRADER_FAULT)
     if fail_under is not None and api.below(graded, fail_under):
-        click.echo(f"Below the pass mark: {formatting.points(graded.score)} of {formatting.points(graded.max_score)} "
+        _echo(f"Below the pass mark: {formatting.points(graded.score)} of {formatting.points(graded.max_score)} "
                    f"points is under {fail_under:g} %.", err=True)
         sys.exit(EXIT_BELOW_GATE)
 
@@ -195,7 +209,7 @@ def sheet(student: str, fmt: str, directory: Path | None, output: Path | None, a
         _fail(api.OutputError(f"{answers_path} is a symbolic link; cvgrader does not write through links"), 1)
     if answers_path.exists() and not force:
         # A filled-in answers file is a student's work: never overwrite it silently.
-        click.echo(f"error: {answers_path} exists; pass --force to overwrite it, or --answers PATH", err=True)
+        _echo(f"error: {answers_path} exists; pass --force to overwrite it, or --answers PATH", err=True)
         sys.exit(1)
     if str(output) != "-":
         if output.absolute() == answers_path.absolute():
@@ -214,12 +228,12 @@ def sheet(student: str, fmt: str, directory: Path | None, output: Path | None, a
         else:
             with atomic_text(output) as stream:
                 stream.write(made.text)
-            click.echo(f"Sheet: {output}", err=True)
+            _echo(f"Sheet: {output}", err=True)
         with atomic_text(answers_path) as stream:
             stream.write(made.answers_template)
     except (api.OutputError, OSError) as error:
         _fail(error, 1)
-    click.echo(f"Answers template: {answers_path}", err=True)
+    _echo(f"Answers template: {answers_path}", err=True)
 
 
 @main.command("check-variants")
@@ -236,9 +250,9 @@ def check_variants(directory: Path | None, samples: int, config: Path | None) ->
     bad = [check for check in checks if check.problems]
     for check in bad:
         for problem in check.problems:
-            click.echo(f"{check.exercise_id}: {problem}", err=True)
+            _echo(f"{check.exercise_id}: {problem}", err=True)
     varying = sum(check.samples > 1 for check in checks)
-    click.echo(f"{len(checks)} specs checked, {varying} with variants ({samples} drawn each): "
+    _echo(f"{len(checks)} specs checked, {varying} with variants ({samples} drawn each): "
                f"{'all sound' if not bad else f'{len(bad)} with problems'}.")
     if bad:
         sys.exit(1)
@@ -277,6 +291,10 @@ def check(directory: Path | None, solutions: Path | None, samples: int, codequal
 
     DIRECTORY is the exercises folder (default: ./exercises if there is one, else the bundled bank).
     Each problem is printed as file:line: message, and as an annotation under GitHub Actions.
+
+    Checking a pull request imports the course extensions its course config names: Python that
+    runs with the job's rights. Check an untrusted pull request only where that is harmless (a job
+    without secrets, on `pull_request`, not `pull_request_target`); see docs/security.md.
     """
     try:
         if codequality_path is not None:  # before the checks, which take a while
@@ -286,11 +304,11 @@ def check(directory: Path | None, solutions: Path | None, samples: int, codequal
     except (api.CourseConfigError, api.ExtensionError, api.OutputError) as error:
         _fail(error, 1)
     for line in api.check_annotations(report, os.environ):
-        click.echo(line)
+        click.echo(line)  # a workflow command, every part escaped by its writer
     for finding in report.findings:
-        click.echo(str(finding), err=True)
+        _echo(str(finding), err=True)
     for sentence in report.checked:
-        click.echo(f"checked: {sentence}")
+        _echo(f"checked: {sentence}")
     if codequality_path is not None:
         try:
             with atomic_text(codequality_path) as stream:
@@ -298,9 +316,9 @@ def check(directory: Path | None, solutions: Path | None, samples: int, codequal
         except (api.OutputError, OSError) as error:
             _fail(error, 1)
     if report.findings:
-        click.echo(f"{len(report.findings)} problems found.", err=True)
+        _echo(f"{len(report.findings)} problems found.", err=True)
         sys.exit(1)
-    click.echo("No problems found.")
+    _echo("No problems found.")
 
 
 @main.group()
@@ -327,8 +345,8 @@ def gradescope_build(directory: Path | None, config: Path | None, output: Path, 
             OSError) as error:
         _fail(error, 1)
     for note in notes:
-        click.echo(f"note: {note}", err=True)
-    click.echo(f"Autograder: {output}")
+        _echo(f"note: {note}", err=True)
+    _echo(f"Autograder: {output}")
 
 
 @gradescope.command("run")
@@ -338,7 +356,7 @@ def gradescope_build(directory: Path | None, config: Path | None, output: Path, 
 def gradescope_run(root: Path) -> None:
     """Grade root/submission/answers.yaml into root/results/results.json (what run_autograder calls)."""
     results = api.gradescope_run(root=root)
-    click.echo(f"score: {results.get('score')}; results: {root / 'results' / 'results.json'}")
+    _echo(f"score: {results.get('score')}; results: {root / 'results' / 'results.json'}")
 
 
 @main.command()
@@ -356,8 +374,8 @@ def new(exercise_id: str, kind: str, folder: Path, force: bool, config: Path | N
     except (api.SkeletonError, FileExistsError, api.CourseConfigError, api.ExtensionError) as error:
         _fail(error, 1)
     for problem in made.problems:
-        click.echo(str(problem), err=True)
-    click.echo(f"Wrote {made.path}; see it as a student will with: cvgrade preview {made.path}")
+        _echo(str(problem), err=True)
+    _echo(f"Wrote {made.path}; see it as a student will with: cvgrade preview {made.path}")
     if made.problems:
         sys.exit(1)
 
@@ -392,11 +410,11 @@ def preview(specs: tuple[Path, ...], student: str | None, output: Path, force: b
         else:
             with atomic_text(Path(destination)) as stream:
                 stream.write(page)
-            click.echo(f"Preview: {destination}", err=True)
+            _echo(f"Preview: {destination}", err=True)
     broken = [item for item in previews if not item.ok]
     for item in broken:
         for problem in item.problems:
-            click.echo(str(problem), err=True)
+            _echo(str(problem), err=True)
     if broken:
         sys.exit(1)
 
@@ -462,8 +480,9 @@ def _lms(title: str | None, canvas_assignment_id: str | None, moodle_identifier:
 
 def _batch_errors() -> tuple[type[Exception], ...]:
     from cvgrader.batch import DiscoveryError, GradebookError  # lazy for start-up time: sqlite3
+    from cvgrader.batch.cluster import DaskError  # lazy for start-up time, with the line above
 
-    return (DiscoveryError, GradebookError, api.SpecError, api.CourseConfigError, api.ExtensionError, api.OutputError,
+    return (DiscoveryError, GradebookError, DaskError, api.SpecError, api.CourseConfigError, api.ExtensionError, api.OutputError,
             FileNotFoundError, ValueError)
 
 
@@ -490,7 +509,7 @@ def _named(names: tuple[str, ...], shown: int = 20) -> str:
 
 
 def _print_summary(summary) -> None:  # noqa: ANN001 - a batch.BatchSummary
-    out = click.echo
+    out = _echo
     mean = "–" if summary.mean is None else f"{formatting.points(round(summary.mean, 2))} / " \
                                            f"{formatting.points(summary.max_score)}"
     out(f"Graded {summary.graded} students ({summary.graded_now} submissions new in this run, "
@@ -530,7 +549,16 @@ def _print_summary(summary) -> None:  # noqa: ANN001 - a batch.BatchSummary
 @click.option("--templates", type=_DIR, help="A folder of report templates that override the bundled ones.")
 @_CONFIG
 @click.option("--shard", type=_Shard(), help="Grade only the i-th of N shares (1/4 ... 4/4), for a CI matrix.")
-@click.option("--dask", "dask_address", metavar="ADDRESS", help="Send the grading to this Dask scheduler.")
+@click.option("--dask", "dask_address", metavar="ADDRESS", help="Send the grading to this Dask scheduler: "
+              "tls://host:port with certificates, or tcp://127.0.0.1:port on this machine (see docs/security.md).")
+@click.option("--dask-tls-ca", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              help="The CA certificate (PEM) the scheduler's certificate is checked against.")
+@click.option("--dask-tls-cert", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              help="This client's certificate (PEM), which the scheduler checks.")
+@click.option("--dask-tls-key", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              help="This client's private key (PEM), when it is not in --dask-tls-cert.")
+@click.option("--dask-insecure", is_flag=True, help="Allow plain tcp:// to another machine: only on a network "
+              "nobody else can use, since anyone on it could forge grades.")
 @click.option("--quiet", is_flag=True, help="No progress bar (a CI log).")
 @click.option("--ids", type=click.Choice(["name", "file"]), default="name", show_default=True,
               help="Who a submission is: its folder's or file's name (a student: line that disagrees is reported, "
@@ -538,7 +566,8 @@ def _print_summary(summary) -> None:  # noqa: ANN001 - a batch.BatchSummary
 @_export_options
 def grade(submissions: tuple[Path, ...], out: Path, db: Path | None, workers: int, policy: str,
           directory: Path | None, templates: Path | None, config: Path | None, shard: tuple[int, int] | None,
-          dask_address: str | None, quiet: bool, ids: str, roster: Path | None,
+          dask_address: str | None, dask_tls_ca: Path | None, dask_tls_cert: Path | None, dask_tls_key: Path | None,
+          dask_insecure: bool, quiet: bool, ids: str, roster: Path | None,
           **lms: str | tuple[str, ...] | None) -> None:
     """Grade a class: SUBMISSIONS is a folder of answers files, a folder of per-student folders each
     holding answers.yaml, or answers files. Unchanged submissions already in the gradebook are not
@@ -550,6 +579,10 @@ def grade(submissions: tuple[Path, ...], out: Path, db: Path | None, workers: in
     """
     from rich.console import Console  # lazy for start-up time: only a terminal's progress bar
     from rich.progress import MofNCompleteColumn, Progress
+
+    from cvgrader.batch.cluster import DaskSettings  # lazy for start-up time, as the lines above
+
+    dask = DaskSettings(dask_address, dask_tls_ca, dask_tls_cert, dask_tls_key, dask_insecure) if dask_address else None
 
     # Refreshed by hand, not by a thread of its own: worker processes are forked while it runs.
     bar = None if quiet or not sys.stderr.isatty() else Progress(
@@ -567,7 +600,7 @@ def grade(submissions: tuple[Path, ...], out: Path, db: Path | None, workers: in
     try:
         summary = _run_batch(lambda: api.grade(
             submissions=list(submissions), out=out, db=db, workers=workers, policy=policy, exercises=directory,
-            config=config, templates=templates, shard=shard, dask=dask_address, progress=progress, roster=roster,
+            config=config, templates=templates, shard=shard, dask=dask, progress=progress, roster=roster,
             lms=_lms(**lms), ids=ids))
     finally:
         if bar is not None:
@@ -595,12 +628,12 @@ def regrade(db: Path, directory: Path | None, config: Path | None, out: Path | N
                                             roster=roster, lms=_lms(**lms)))
     if not yes:
         for note in result.notes:
-            click.echo(f"  note: {note}", err=True)
+            _echo(f"  note: {note}", err=True)
     for line in changes_table(result.changes):
-        click.echo(line)
-    click.echo(f"{len(result.changes)} of {result.attempts} graded attempts change score.")
+        _echo(line)
+    _echo(f"{len(result.changes)} of {result.attempts} graded attempts change score.")
     if not yes:
-        click.echo("Nothing was written: run again with --yes to store these results." if result.changes else
+        _echo("Nothing was written: run again with --yes to store these results." if result.changes else
                    "Nothing to write.")
     elif result.summary is not None:
         _print_summary(result.summary)
@@ -619,7 +652,7 @@ def review() -> None:
 def review_export(db: Path, out: Path, force: bool) -> None:
     """Write the items that need a person (free text, undecided, grader faults, possible copies)."""
     csv_path, page, count = _run_batch(lambda: api.review_export(db=db, out=out, force=force))
-    click.echo(f"{count} answers to review: {csv_path} (fill in score and comment), {page} (to read).")
+    _echo(f"{count} answers to review: {csv_path} (fill in score and comment), {page} (to read).")
 
 
 @review.command("import")
@@ -637,7 +670,7 @@ def review_import(review_csv: Path, db: Path | None, out: Path | None, directory
     db = db if db is not None else review_csv.parent / "gradebook.sqlite"
     result = _run_batch(lambda: api.review_import(review=review_csv, db=db, out=out, exercises=directory,
                                                   config=config, roster=roster, lms=_lms(**lms)))
-    click.echo(f"{result.changed} reviewed answers changed"
+    _echo(f"{result.changed} reviewed answers changed"
                + (f", for {', '.join(result.students)}." if result.students else "."))
     if result.summary is not None:
         _print_summary(result.summary)

@@ -136,6 +136,7 @@ class GradedSubmission:
     items: tuple[ItemResult, ...]
     warnings: tuple[str, ...] = field(default=())
     title: str | None = None  # the assignment as people name it, e.g. "Assignment 1"
+    unreadable: str | None = None  # why the answers file could not be read at all (nothing was graded)
 
     @property
     def score(self) -> float:

@@ -9,6 +9,8 @@ from datetime import datetime
 from pathlib import Path
 from typing import Any
 
+from cvgrader.core.safetext import normal_id
+
 MAX_METADATA_BYTES = 5_000_000  # previous_submissions can be long, but not this long
 MAX_ID_LENGTH = 200
 
@@ -23,6 +25,10 @@ class Identity:
 
     student: str
     source: str
+
+    def __post_init__(self) -> None:
+        # A platform's name in the one form every other id takes (NFC, no surrounding blanks).
+        object.__setattr__(self, "student", normal_id(self.student))
 
 
 def bound(student: str) -> Identity:
@@ -86,7 +92,7 @@ def read_gradescope_metadata(path: Path, *, field: str = "email") -> GradescopeS
     if not isinstance(data, dict):
         raise IdentityError(f"{path.name} is not a JSON object")
     users = data.get("users")
-    ids = [str(user[field]).strip()[:MAX_ID_LENGTH] for user in users or ()
+    ids = [normal_id(str(user[field]))[:MAX_ID_LENGTH] for user in users or ()
            if isinstance(user, dict) and user.get(field) not in (None, "")] if isinstance(users, list) else []
     if not ids:
         raise IdentityError(f"{path.name} lists no user with a {field!r}; check gradescope.student in the course config")

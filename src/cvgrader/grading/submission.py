@@ -23,7 +23,7 @@ from cvgrader.core.results import GradedSubmission, ItemResult, PartResult, Stat
 
 MISSING_FEEDBACK = "You gave no answer."
 ERROR_FEEDBACK = ("cvgrader could not grade this answer because of a fault of its own, not of yours; "
-                  "your teacher has been told and will grade it.")
+                  "a person has to grade it: tell your teacher, unless they gave you this report.")
 
 
 def grade_submission(exercises: Sequence[Exercise], answers: Mapping[str, Any], *, student: str | None,
@@ -79,6 +79,24 @@ def error_item(exercise: Exercise, raw: Any, error: BaseException) -> ItemResult
                   for name, part_settings in settings.items())
     return ItemResult(exercise, Status.ERROR, 0.0, exercise.points, ERROR_FEEDBACK, None, parts,
                       error=f"{type(error).__name__}: {error}"[:2000])
+
+
+UNREAD_FEEDBACK = "Not graded: your answers file could not be read. Fix the problem it names, then push again."
+
+
+def unusable_submission(exercises: Sequence[Exercise], reason: str, *, student: str | None, assignment: str,
+                        title: str | None = None) -> GradedSubmission:
+    """What the CI outputs say of an answers file that cannot be read at all: every exercise unreadable,
+    0 of the assignment's points (so a platform records a 0, not nothing), and why as the one warning."""
+    items = []
+    for exercise in exercises:
+        settings = exercise.answer_settings()
+        points_each = exercise.points / len(settings) if settings else exercise.points
+        verdict = Verdict(Status.INVALID, 0.0, UNREAD_FEEDBACK)
+        parts = tuple(PartResult(name, part_settings, None, None, None, verdict, 0.0, points_each)
+                      for name, part_settings in settings.items())
+        items.append(ItemResult(exercise, Status.INVALID, 0.0, exercise.points, UNREAD_FEEDBACK, None, parts))
+    return GradedSubmission(student, assignment, tuple(items), (reason,), title=title, unreadable=reason)
 
 
 def grade_exercise(exercise: Exercise, raw: Any, solution: Solution,

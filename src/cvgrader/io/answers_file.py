@@ -7,6 +7,7 @@ from datetime import date, datetime, time, timezone
 from pathlib import Path
 from typing import Any
 
+from cvgrader.core.safetext import normal_id
 from cvgrader.io.paths import display_path
 from cvgrader.io.yamlio import YamlError, load_file
 
@@ -69,7 +70,7 @@ def read_answers(path: Path) -> AnswersFile:
         raise AnswersFileError(file, located.line_of(("explanations",)), "'explanations' must be a mapping")
     submitted = _submitted(data.get("submitted"), file, located.line_of(("submitted",)))
     return AnswersFile(
-        path=path, student=student,
+        path=path, student=normal_id(student) if student is not None else None,
         answers={str(key): value for key, value in answers.items()},
         assignment=str(data["assignment"]) if data.get("assignment") is not None else None,
         explanations={str(key): str(value) for key, value in explanations.items()},

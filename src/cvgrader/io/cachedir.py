@@ -11,6 +11,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+from cvgrader.core.safetext import terminal_text
+
 # Whoever can write a cache file chooses code that the grader runs (a pickle, Jinja bytecode), so a
 # folder, or a file in it, that someone else owns or may write is never read from or written to.
 _WRITABLE_BY_OTHERS = stat.S_IWGRP | stat.S_IWOTH
@@ -231,4 +233,4 @@ def _warn(subject: str, problem: str, advice: str) -> None:
     if subject in _warned:
         return
     _warned.add(subject)
-    print(f"cvgrader: not using the cache: {subject} {problem}; {advice}.", file=sys.stderr)
+    print(terminal_text(f"cvgrader: not using the cache: {subject} {problem}; {advice}."), file=sys.stderr)

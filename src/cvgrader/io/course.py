@@ -11,6 +11,7 @@ from datetime import date, datetime, timedelta
 from pathlib import Path
 from typing import Any
 
+from cvgrader.core.safetext import normal_id
 from cvgrader.io.paths import display_path
 from cvgrader.io.roster import RosterError, read_roster
 from cvgrader.io.yamlio import YamlError, load_file
@@ -272,8 +273,8 @@ def _roster(section: dict[str, Any], path: Path, where: str) -> tuple[tuple[str,
             lines = file.read_text(encoding="utf-8").splitlines()
         except (OSError, UnicodeDecodeError) as error:
             raise CourseConfigError(f"{where}: class.roster_file: cannot read {file}: {error}") from None
-        return tuple(line.strip() for line in lines if line.strip() and not line.startswith("#")), None
+        return tuple(normal_id(line) for line in lines if line.strip() and not line.startswith("#")), None
     roster = section.get("roster", [])
     if not isinstance(roster, list):
         raise CourseConfigError(f"{where}: class.roster: expected a list of student ids")
-    return tuple(str(student) for student in roster), None
+    return tuple(normal_id(str(student)) for student in roster), None

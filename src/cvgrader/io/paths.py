@@ -5,6 +5,8 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+from cvgrader.core.safetext import terminal_text
+
 _PACKAGE = Path(__file__).resolve().parent
 _CHECKOUT = _PACKAGE.parent.parent  # src/cvgrader -> the repository
 
@@ -26,12 +28,13 @@ def assignment_dir(assignment: str = DEFAULT_ASSIGNMENT) -> Path:
 
 
 def display_path(path: Path) -> str:
-    """A path as the user typed it: relative to the working directory where that is shorter."""
+    """A path as the user typed it, for a message: relative to the working directory where that is
+    shorter, and safe to print (a file name may hold a newline, an escape sequence or a `::`)."""
     try:
         relative = os.path.relpath(path)
     except ValueError:  # another drive on Windows
-        return str(path)
-    return relative if not relative.startswith("..") else str(path)
+        return terminal_text(path)
+    return terminal_text(relative if not relative.startswith("..") else str(path))
 
 
 def assignment_title(name: str) -> str:

@@ -9,6 +9,7 @@ from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
+from cvgrader.core.safetext import normal_id
 from cvgrader.io.paths import display_path
 
 MAX_ROSTER_BYTES = 10_000_000  # a roster of 100,000 students is a few megabytes
@@ -135,7 +136,7 @@ def parse_roster(text: str, *, where: str = "roster", source: Path | None = None
 
 
 def _entry(cells: dict[str, str], where: str, line: int) -> RosterEntry:
-    student = cells.get("student", "")
+    student = normal_id(cells.get("student", ""))
     if not student:
         raise RosterError(f"{where}:{line}: the student column is empty; give the id the student writes "
                           "in their answers file")
@@ -163,6 +164,6 @@ def roster_of_ids(students: Iterable[str]) -> Roster:
     """A roster of bare student ids (the course config's list, or a text file of one id a line): each id
     stands for the student's LMS login too, as it does for the exports without any roster."""
     entries: dict[str, RosterEntry] = {}
-    for student in students:
+    for student in map(normal_id, students):
         entries.setdefault(student, RosterEntry(student, username=student, sis_login_id=student))
     return Roster(entries)

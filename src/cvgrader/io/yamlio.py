@@ -144,6 +144,41 @@ def _open_or_colon(error: yaml.MarkedYAMLError) -> tuple[str, int] | None:
     return None
 
 
+# `key: [a, b] * 2`: a value that starts with a bracket is a YAML list (or mapping), and what follows it is an error.
+_FLOW_VALUE = re.compile(r"^\s*(?:-\s+)?[^\s:#'\"][^:#]*:\s+([\[{])")
+
+
+def _flow_value(error: yaml.MarkedYAMLError, lines: list[str]) -> tuple[str, int] | None:
+    """The error of an unquoted value that starts with a bracket and goes on past it (a formula such as
+    [a, b] * 2), said as that, at its line; None for any other. `lines` are the document's."""
+    mark = error.problem_mark
+    if mark is None:
+        return None
+    for number in sorted({mark.line, mark.line - 1}, reverse=True):
+        if not 0 <= number < len(lines):
+            continue
+        found = _FLOW_VALUE.match(lines[number])
+        if found is None:
+            continue
+        value = lines[number][found.start(1):].split(" #")[0].rstrip()
+        if _goes_on_after_closing(value):
+            bracket = found.group(1)
+            return (f"not valid YAML: a value that starts with '{bracket}' is read as a YAML "
+                    f"{'list' if bracket == '[' else 'mapping'}, and this one goes on after it; if it is a formula "
+                    f"or text, put it in quotes: \"{value}\"", number + 1)
+    return None
+
+
+def _goes_on_after_closing(value: str) -> bool:
+    """Whether text follows the bracket that closes `value`'s first one: `[a, b] * 2`, not `[a, [b]]` or `[a, b`."""
+    depth = 0
+    for index, char in enumerate(value):
+        depth += (char in "[{") - (char in "]}")
+        if depth == 0:
+            return bool(value[index + 1:].strip())
+    return False
+
+
 def _parse_on(events: Iterator[yaml.Event], depth: int, budget: int) -> None:
     # Only as far as the budgets allow: PyYAML's scanner does work proportional to the depth for
     # every token, so a deeply nested remainder would take minutes.
@@ -202,7 +237,8 @@ def _syntax_message(error: yaml.MarkedYAMLError, text: str) -> tuple[str, int | 
         return "a tab cannot indent YAML; indent with spaces", mark.line + 1
     if error.problem == "exceeded maximum nesting depth":  # libyaml's own bound, 1,000 levels
         return f"the document is nested more than {MAX_DEPTH} levels deep", mark.line + 1
-    return _open_or_colon(error) or (f"not valid YAML: {error.problem or error}", mark.line + 1)
+    return _flow_value(error, rows) or _open_or_colon(error) or (f"not valid YAML: {error.problem or error}",
+                                                                  mark.line + 1)
 
 
 def _shown_tag(tag: str) -> str:

@@ -4,6 +4,8 @@ course config) and what run_autograder needs to find in the /autograder tree."""
 from __future__ import annotations
 
 import json
+import os
+import stat
 import subprocess
 import sys
 import tempfile
@@ -75,7 +77,7 @@ mkdir -p "$ROOT/results"
 "$PYTHON" -m cvgrader gradescope run --root "$ROOT"
 if [ ! -s "$ROOT/results/results.json" ]; then
   # cvgrader itself could not start (setup failed?): the student still gets a true sentence.
-  printf '%s\n' '{"score": 0, "output": "The autograder could not run: this is a fault of the autograder, not of your submission. Your teacher has been told; you do not need to submit again.", "output_format": "text", "tests": []}' > "$ROOT/results/results.json"
+  printf '%s\n' '{"score": 0, "output": "The autograder could not run: this is a fault of the autograder, not of your submission. Please tell your teacher: they can see what went wrong in the autograder output of this submission. Your submission is kept; you do not need to submit again.", "output_format": "text", "tests": []}' > "$ROOT/results/results.json"
 fi
 exit 0
 """
@@ -210,14 +212,37 @@ def load_package(root: Path) -> Package:
     return Package(sets[0], config if config.is_file() else None)
 
 
+class UnsafeSubmission(Exception):
+    """A submission whose answers file is a link leading out of submission/, or not a regular file: str() is
+    what the student is told. Its target is never read, so no file of the machine can be probed through it."""
+
+
 def find_answers(submission: Path) -> Path | None:
-    """The submitted answers.yaml: at the top of the submission, else the one file of that name a few folders down."""
+    """The submitted answers.yaml: at the top of the submission, else the one file of that name a few folders
+    down; None when there is none, or several. Raises UnsafeSubmission for one that is a link leading out of
+    the submission (or that loops), or is not a regular file: it is refused, not followed."""
     top = submission / ANSWERS_NAME
-    if top.is_file():
-        return top
+    if os.path.lexists(top):
+        return _inside(top, submission)
     found = sorted(path for path in submission.rglob(ANSWERS_NAME)
-                   if path.is_file() and len(path.relative_to(submission).parts) <= MAX_SEARCH_DEPTH + 1)
-    return found[0] if len(found) == 1 else None
+                   if len(path.relative_to(submission).parts) <= MAX_SEARCH_DEPTH + 1)
+    return _inside(found[0], submission) if len(found) == 1 else None
+
+
+def _inside(path: Path, submission: Path) -> Path:
+    shown = path.relative_to(submission).as_posix()
+    try:
+        target = path.resolve(strict=True)
+        root = submission.resolve(strict=True)
+    except (OSError, RuntimeError):
+        raise UnsafeSubmission(f"Your {shown} is a link that leads nowhere; upload the answers file itself, not a "
+                               "link to it, and submit again.") from None
+    if root not in target.parents:
+        raise UnsafeSubmission(f"Your {shown} is a link to a file outside your submission, which is not read; "
+                               "upload the answers file itself, not a link to it, and submit again.")
+    if not stat.S_ISREG(target.stat().st_mode):
+        raise UnsafeSubmission(f"Your {shown} is not a regular file; upload the answers file itself and submit again.")
+    return path
 
 
 def failure_results(message: str, *, visibility: str = "visible") -> dict[str, Any]:

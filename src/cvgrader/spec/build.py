@@ -21,6 +21,7 @@ from cvgrader.engine.parameters import convert_params
 from cvgrader.parsing import AngleUnit
 from cvgrader.engine.prompts import placeholders
 from cvgrader.core.registry import Registry
+from cvgrader.engine.variants.constraints import CONSTRAINTS
 from cvgrader.engine.variants.distributions import check_distribution, drawn_shape
 from cvgrader.spec.declared import check_printed, finished_kind, provisional_kind, refuse_formula_keys
 from cvgrader.spec.messages import did_you_mean
@@ -96,7 +97,12 @@ def build_exercise(data: dict[str, Any], path: Path, kind: Kind, problems: Colle
               if isinstance(raw, dict)]
     for where, text in texts:
         for name in placeholders(text) if isinstance(text, str) else ():
-            if kind.param(name) is None:
+            if kind.param(name) is None and formula and isinstance(data.get("where"), Mapping) \
+                    and name in data["where"]:
+                problems.add(where, f"{{{{{name}}}}} is a where: step; a prompt shows parameters only, never a step "
+                             "(steps are computed from the numbers a student must use): show the parameters it "
+                             "is made of, or declare it as a parameter")
+            elif kind.param(name) is None:
                 known = [param.name for param in kind.params]
                 problems.add(where, f"{{{{{name}}}}} names no parameter of the {kind.name} kind{did_you_mean(name, known)}")
     # Options and detectors' feedback are shown as text too, with no placeholders filled in.
@@ -214,7 +220,10 @@ def _variant_rules(raw: Mapping[str, Any] | None, kind: Kind, problems: Collecto
             problems.add(("variants", "draw", name), f"draws {_shape_words(shape)}, but {name} is {_shape_words(wanted)}")
     if raw.get("fixed") and draw:
         problems.add(("variants", "draw"), "a fixed exercise draws nothing; remove draw or fixed")
-    return VariantRules(fixed=bool(raw.get("fixed", False)), draw=draw, constraints=tuple(raw.get("constraints", [])))
+    # A constraint naming no known test is the schema's to report ("unknown key"): it is not evaluated too.
+    constraints = tuple(constraint for constraint in raw.get("constraints", []) if isinstance(constraint, Mapping)
+                        and len(constraint) == 1 and next(iter(constraint)) in CONSTRAINTS)
+    return VariantRules(fixed=bool(raw.get("fixed", False)), draw=draw, constraints=constraints)
 
 
 def _param_shape(param: Param) -> tuple[int, ...] | None:

@@ -19,6 +19,7 @@ from cvgrader.answers import AnswerType
 from cvgrader.engine.kinds.formula import (FormulaProblem, Program, declared_param, describe_shape, program_kind, reserved, shape_of,
                              shape_problem, solver_of)
 from cvgrader.core.model import Kind, Param
+from cvgrader.parsing.formulas import FUNCTION_NAMES
 from cvgrader.core.registry import Registry
 from cvgrader.spec.messages import did_you_mean
 from cvgrader.spec.problems import Collector
@@ -51,13 +52,21 @@ def _steps(data: Mapping[str, Any], params: tuple[Param, ...], problems: Collect
     steps = []
     for name, text in raw.items() if isinstance(raw, Mapping) else ():
         if reserved(str(name)):
-            problems.add(("where", name), f"{name!r} is a function or constant of the formula language; name the step "
-                         "otherwise")
+            problems.add(("where", name), f"{name!r} is a function or constant of the formula language ({_meaning(name)}), "
+                         f"so a step cannot take its name, and the formulas that use {name} read the language's own: "
+                         f"name the step otherwise, e.g. {name}_{1}")
         elif name in declared:
             problems.add(("where", name), f"{name!r} is a declared parameter; name the step otherwise")
         else:
             steps.append((str(name), text))
     return tuple(steps)
+
+
+def _meaning(name: str) -> str:
+    """What a reserved name is in the formula language, said in a few words."""
+    known = {"R": "the 2D rotation R(θ)", "T": "the 2D translation T(tx, ty)", "S": "the scaling S(sx, sy)",
+             "pi": "the constant π", "e": "the constant e", "E": "the constant e"}
+    return known.get(name, "a function" if name in FUNCTION_NAMES else "a constant")
 
 
 def _formulas(data: Mapping[str, Any], answer_types: Registry[AnswerType],

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import copy
 import dataclasses
+import math
 import re
+from collections.abc import Iterator
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
@@ -83,6 +85,11 @@ def _schema_check(data: dict[str, Any], kinds: Registry[Kind], answer_types: Reg
             skip |= {_section((*path, name)) for name in error.validator_value if name not in present}
         else:
             skip.add(_section(path))
+    for path, value in non_finite(data):
+        # YAML's .inf and .nan are floats that pass every schema bound (NaN compares false with all).
+        problems.add(path, f"expected a finite number, got {value}: a spec's numbers (points, tolerances, "
+                           "credits, parameters, ranges) must be finite")
+        skip.add(_section(path))
     problems.harmless.update(unknown)
     if unknown:
         data = copy.deepcopy(data)
@@ -92,6 +99,18 @@ def _schema_check(data: dict[str, Any], kinds: Registry[Kind], answer_types: Reg
                 container = container[step]
             container.pop(name, None)
     return data, skip
+
+
+def non_finite(value: Any, path: tuple = ()) -> Iterator[tuple[tuple, float]]:
+    """Every number in a spec's data that is infinite or NaN, with its path; nowhere is one meant."""
+    if isinstance(value, float) and not math.isfinite(value):
+        yield path, value
+    elif isinstance(value, dict):
+        for key, item in value.items():
+            yield from non_finite(item, (*path, key))
+    elif isinstance(value, list):
+        for index, item in enumerate(value):
+            yield from non_finite(item, (*path, index))
 
 
 def _section(path: tuple) -> tuple:

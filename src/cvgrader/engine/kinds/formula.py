@@ -40,7 +40,8 @@ def declared_param(name: str, raw: Any) -> Param | str:
     found = DECLARATION.match(text) if isinstance(text, str) else None
     if found is None:
         return f"expected a type such as {DECLARATION_EXAMPLES}, got {exact.describe(text)}"
-    word = found.group(1).split()[0].rstrip("0123456789")
+    # By the groups the pattern matched, so that "matrix3x3" (no blank) is a matrix, not a number.
+    word = "vector" if found.group(2) else "matrix" if found.group(3) else found.group(1)
     if word == "vector":
         length = int(found.group(2))
         if not 1 <= length <= 64:

@@ -12,6 +12,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
+from cvgrader.core.safetext import normal_id
 from cvgrader.engine import exact
 from cvgrader.engine.solve import Solution, solve
 from cvgrader.core.model import Exercise, VariantRules
@@ -59,7 +60,7 @@ def variant(exercise: Exercise, *, student: str, secret: str, template: Template
         return default_variant(exercise)
     refused = "the spec's constraints"
     for attempt in range(MAX_ATTEMPTS):
-        stream = Stream(secret, student, exercise.id, attempt)
+        stream = Stream(secret, normal_id(student), exercise.id, attempt)  # one form per person, NFC
         drawn = {name: draw_value(distribution, stream) for name, distribution in rules.draw.items()}
         try:
             params = convert_params(exercise.kind, {**exercise.raw_params, **drawn}, exercise.symbols)

@@ -10,12 +10,17 @@ from cvgrader.core.model import Exercise, VariantRules
 from cvgrader.engine.variants.stream import VariantError
 
 
+CONSTRAINTS = ("nonzero", "positive", "distinct", "not_collinear")  # the tests a constraint may name
+
+
 def satisfies(exercise: Exercise, rules: VariantRules) -> bool:
     """Whether a set of parameters meets the spec's own constraints (the kind's are checked on conversion)."""
     return all(_constraint_holds(exercise, constraint) for constraint in rules.constraints)
 
 
 def _constraint_holds(exercise: Exercise, constraint: Mapping[str, Any]) -> bool:
+    if not isinstance(constraint, Mapping) or len(constraint) != 1:
+        raise VariantError(f"a constraint names one test of {', '.join(CONSTRAINTS)}, e.g. nonzero: x")
     (test, argument), = constraint.items()
     if test == "nonzero":
         return evaluate_formula(exercise, argument) != 0

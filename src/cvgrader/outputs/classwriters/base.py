@@ -10,6 +10,9 @@ from typing import Any, TextIO
 from cvgrader.answers import ANSWER_TYPES, AnswerType
 from cvgrader.grading.class_results import ClassResults
 from cvgrader.core.registry import Registry
+# The one neutralising function of every spreadsheet cell lives in safetext, so that the fallback
+# grades.csv and review.csv, outside this package, use the same; the writers import it from here.
+from cvgrader.core.safetext import FORMULA_STARTS, cell_value, starts_like_a_formula, text_cell  # noqa: F401
 from cvgrader.outputs.writers.base import STDOUT, OutputError, write_text
 
 Destination = Path | str
@@ -71,21 +74,10 @@ def class_writer(name: str, filename: str, *, description: str = "",
     return register
 
 
-# A spreadsheet reads a cell starting with one of these as a formula (OWASP's CSV injection list).
-FORMULA_STARTS = ("=", "+", "-", "@", "\t", "\r")
-
-
-def text_cell(value: object) -> str:
-    """Text for a spreadsheet cell, neutralised: a leading formula character gets a leading apostrophe,
-    which spreadsheets show as text. For student text (ids, answers, feedback quoting them)."""
-    text = "" if value is None else str(value)
-    return "'" + text if text.startswith(FORMULA_STARTS) else text
-
-
 def identifier_cell(value: str) -> str | None:
     """An id an LMS matches on, verbatim; None when it starts like a formula, since neutralising it would
     stop the LMS from matching it: the writer leaves that student out and says so."""
-    return None if value.startswith(FORMULA_STARTS) else value
+    return None if starts_like_a_formula(value) else value
 
 
 def number_cell(value: float, decimals: int = 4) -> str:

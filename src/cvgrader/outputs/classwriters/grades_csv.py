@@ -14,8 +14,8 @@ PENDING = (Status.MANUAL, Status.UNDECIDED, Status.ERROR)  # their points wait f
 
 def header(results: ClassResults) -> list[str]:
     """The column names of grades.csv for this assignment."""
-    return ["student", *(exercise.id for exercise in results.exercises), "total", "percent", "grading_status",
-            "late_days", "late_penalty", "waiting_for_a_person", "reason"]
+    return ["student", *(text_cell(exercise.id) for exercise in results.exercises), "total", "percent",
+            "grading_status", "late_days", "late_penalty", "waiting_for_a_person", "reason"]
 
 
 @class_writer("grades", "grades.csv")

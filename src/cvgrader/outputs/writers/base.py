@@ -88,9 +88,24 @@ class Writer:
             if path.is_symlink():
                 raise OutputError(f"{path} is a symbolic link; cvgrader does not write through links")
             with path.open("a", encoding="utf-8", newline="") as stream:
+                if not ends_a_line(path):
+                    stream.write("\n")  # else the first line added glues onto the file's last: earlier=1result=…
                 self.write(graded, stream, options)
             return
         write_text(destination, lambda stream: self.write(graded, stream, options))
+
+
+def ends_a_line(path: Path) -> bool:
+    """Whether what is added to the end of `path` starts a line of its own: the file is empty, missing,
+    or ends with a line break. Raises nothing."""
+    try:
+        with path.open("rb") as stream:
+            if stream.seek(0, os.SEEK_END) == 0:
+                return True
+            stream.seek(-1, os.SEEK_END)
+            return stream.read(1) == b"\n"  # a lone CR is a line end to some readers only
+    except OSError:
+        return True
 
 
 def write_text(destination: Destination, write: Callable[[TextIO], T]) -> T:

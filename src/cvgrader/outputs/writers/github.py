@@ -11,10 +11,12 @@ import base64
 import json
 import re
 from collections.abc import Callable, Mapping
+from pathlib import Path
 from typing import Any, TextIO
 
 from cvgrader.core.formatting import points
 from cvgrader.core.results import GradedSubmission, ItemResult, Status
+from cvgrader.core.safetext import terminal_text
 from cvgrader.outputs.writers.base import OutputOptions, writer
 from cvgrader.outputs.writers.feedback import WAITING, clip, feedback_lines, markdown_text
 
@@ -40,7 +42,7 @@ def write_summary(graded: GradedSubmission, out: TextIO, options: OutputOptions)
 def summary_markdown(graded: GradedSubmission, limit: int = SUMMARY_LIMIT) -> str:
     """The summary's Markdown, at most `limit` bytes: rows past the limit are counted, not shown."""
     who = f" for {markdown_text(graded.student)}" if graded.student else ""
-    head = [f"### {markdown_text(graded.assignment)}{who}: {points(graded.score)} / {points(graded.max_score)} points",
+    head = [f"### {markdown_text(graded.display_title)}{who}: {points(graded.score)} / {points(graded.max_score)} points",
             "", "| exercise | status | score | feedback |", "| --- | --- | ---: | --- |"]
     tail = [f"> {markdown_text(warning)}" for warning in graded.warnings]
     ending = "\n" + "\n".join(tail) + "\n" if tail else ""
@@ -78,10 +80,11 @@ def escape_property(text: str) -> str:
 
 
 def command(kind: str, message: str, properties: Mapping[str, Any] | None = None) -> str:
-    """One workflow command line, `::kind key=value,...::message`, every part escaped."""
-    props = ",".join(f"{key}={escape_property(str(value))}" for key, value in (properties or {}).items()
+    """One workflow command line, `::kind key=value,...::message`, every part escaped: first made safe
+    for a log (no control character shows as anything but its escape), then percent-encoded."""
+    props = ",".join(f"{key}={escape_property(terminal_text(value))}" for key, value in (properties or {}).items()
                      if value is not None and value != "")
-    return f"::{kind}{' ' + props if props else ''}::{escape_data(message)}"
+    return f"::{kind}{' ' + props if props else ''}::{escape_data(terminal_text(message, keep_newlines=True))}"
 
 
 def annotation_kind(item: ItemResult) -> str | None:
@@ -141,27 +144,43 @@ def classroom_result(graded: GradedSubmission, options: OutputOptions | None = N
     counts passed tests instead, so partial credit shows in the recorded points, not in that table.
     """
     timings = options.extra.get("timings", {}) if options is not None else {}
-    all_right = all(item.status is Status.CORRECT for item in graded.items)
-    return {
+    result: dict[str, Any]
+    # An answer a person grades (free text) has not failed: the run passes when every other answer is right.
+    all_right = all(item.status is Status.CORRECT or item.status in WAITING for item in graded.items)
+    result = {
         "version": CLASSROOM_VERSION,
         "status": "error" if any(item.status is Status.ERROR for item in graded.items)
         else "pass" if all_right else "fail",
         "max_score": graded.max_score,
         "tests": [{
             "name": f"{item.exercise.id} {item.exercise.title}".strip(),
-            "status": "pass" if item.status is Status.CORRECT else "error" if item.status is Status.ERROR else "fail",
+            "status": _test_status(item),
             "score": round(item.score, 4),
-            "message": None if item.status is Status.CORRECT else "\n".join(feedback_lines(item)),
+            "message": None if item.status is Status.CORRECT else
+            "Your teacher grades this answer; its points come later." if item.status in WAITING else
+            "\n".join(feedback_lines(item)),
             "test_code": f"{item.exercise.id}: {points(item.score)}/{points(item.max_score)} points ({item.status.value})",
             "filename": options.extra.get("annotation_path", "") if options is not None else "",
             "line_no": (options.lines.get(item.exercise.id) or 0) if options is not None else 0,
             "duration": round(timings.get(item.exercise.id, 0.0) * 1000),
         } for item in graded.items],
     }
+    if graded.unreadable is not None:  # nothing was read: the run errs, and its first test says why
+        name = options.extra.get("annotation_path") if options is not None else None
+        result["status"] = "error"
+        result["tests"].insert(0, classroom_failure(graded.unreadable, Path(name or "answers.yaml").name)["tests"][0])
+    return result
+
+
+def _test_status(item: ItemResult) -> str:
+    if item.status is Status.ERROR:
+        return "error"
+    return "pass" if item.status is Status.CORRECT or item.status in WAITING else "fail"
 
 
 def classroom_failure(message: str, name: str = "answers.yaml") -> dict[str, Any]:
-    """The Classroom result when nothing could be graded: one errored test saying why."""
+    """A Classroom result of one errored test saying why nothing could be graded (out of 0 points: the
+    reporter then records nothing, so `classroom_result` of an unusable submission uses its test only)."""
     return {"version": CLASSROOM_VERSION, "status": "error", "max_score": 0, "tests": [
         {"name": name, "status": "error", "score": 0, "message": message, "test_code": "", "filename": name,
          "line_no": 0, "duration": 0}]}

@@ -34,7 +34,7 @@ def gradescope_results(graded: GradedSubmission, options: OutputOptions) -> dict
     if visibility not in VISIBILITIES:
         raise ValueError(f"Gradescope visibility must be one of {', '.join(VISIBILITIES)}, not {visibility!r}")
     timings = options.extra.get("timings", {})
-    lines = [f"**{_md(graded.assignment)}**: {points(graded.score)} / {points(graded.max_score)} points."]
+    lines = [f"**{_md(graded.display_title)}**: {points(graded.score)} / {points(graded.max_score)} points."]
     waiting = [item.exercise.id for item in graded.items if item.status in WAITING]
     if waiting:
         lines.append(f"Your teacher grades {', '.join(_md(i) for i in waiting)}; those points come later.")

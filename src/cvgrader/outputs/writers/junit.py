@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import re
 import xml.etree.ElementTree as ET
+from pathlib import Path
 from typing import TextIO
 
 from cvgrader.core.formatting import points
@@ -27,6 +28,11 @@ def xml_text(text: object) -> str:
     return _NOT_XML.sub("\ufffd", str(text))
 
 
+def _seconds(value: float) -> str:
+    """A time as every JUnit schema reads it: seconds, at most three decimals (Surefire's, and Jenkins' xunit)."""
+    return f"{max(0.0, value):.3f}"
+
+
 _START = '<?xml version="1.0" encoding="UTF-8"?>\n<testsuites name="cvgrader" '  # how write_junit starts
 
 
@@ -38,6 +44,14 @@ def write_junit(graded: GradedSubmission, out: TextIO, options: OutputOptions) -
     counts = {"failures": 0, "errors": 0, "skipped": 0}
     cases = []
     seen: set[str] = set()
+    if graded.unreadable is not None:  # nothing was read: a first testcase, the answers file, says why
+        name = Path(options.extra.get("annotation_path") or options.answers_path or "answers.yaml").name
+        case = ET.Element("testcase", {"classname": suite_name, "name": xml_text(name), "time": _seconds(0.0)})
+        ET.SubElement(case, "failure", {"message": clip(xml_text(graded.unreadable), MAX_MESSAGE),
+                                        "type": "unreadable"}).text = xml_text(graded.unreadable)
+        counts["failures"] += 1
+        seen.add(case.get("name") or "")
+        cases.append(case)
     for item in graded.items:
         name = base = xml_text(f"{item.exercise.id} {item.exercise.title}".strip())
         copy = 1
@@ -46,7 +60,7 @@ def write_junit(graded: GradedSubmission, out: TextIO, options: OutputOptions) -
             name = f"{base} ({copy})"
         seen.add(name)
         case = ET.Element("testcase", {"classname": suite_name, "name": name,
-                                       "time": f"{timings.get(item.exercise.id, 0.0):.4f}"})
+                                       "time": _seconds(timings.get(item.exercise.id, 0.0))})
         lines = [xml_text(line) for line in feedback_lines(item)]
         if item.status is Status.ERROR:
             counts["errors"] += 1
@@ -61,10 +75,11 @@ def write_junit(graded: GradedSubmission, out: TextIO, options: OutputOptions) -
                 "\n".join(lines)
         ET.SubElement(case, "system-out").text = f"{score_text(item)} ({item.status.value})"
         cases.append(case)
-    total_time = f"{sum(timings.values()):.4f}"
+    total_time = _seconds(sum(timings.values()))
     attributes = {"name": suite_name, "tests": str(len(cases)), **{k: str(v) for k, v in counts.items()},
                   "time": total_time}
-    root = ET.Element("testsuites", {**attributes, "name": "cvgrader"})
+    # Jenkins' xunit schema (junit-10.xsd) allows no `skipped` on <testsuites>: the suite carries it.
+    root = ET.Element("testsuites", {**{k: v for k, v in attributes.items() if k != "skipped"}, "name": "cvgrader"})
     suite = ET.SubElement(root, "testsuite", attributes)
     properties = ET.SubElement(suite, "properties")
     for key, value in (("student", graded.student or ""), ("score", points(graded.score)),

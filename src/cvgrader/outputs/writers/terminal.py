@@ -1,6 +1,8 @@
 """The results as a terminal table: id, status, score and the feedback of each exercise.
 
-Student text (ids, answers quoted in feedback) is printed literally, never read as Rich markup.
+Student text (ids, answers quoted in feedback, answer keys in warnings) is printed literally, never
+read as Rich markup, and made safe for a terminal or a CI log first (safetext.terminal_text): no
+control character, and no line that could start a GitHub workflow command, wherever a line wraps.
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ from rich.text import Text
 
 from cvgrader.core.formatting import points
 from cvgrader.core.results import GradedSubmission, Status
+from cvgrader.core.safetext import terminal_text
 from cvgrader.outputs.writers.base import OutputOptions, writer
 
 STYLES = {Status.CORRECT: "green", Status.PARTIAL: "yellow", Status.INCORRECT: "red", Status.MISSING: "magenta",
@@ -43,7 +46,7 @@ def total_line(graded: GradedSubmission) -> str:
 def print_results(graded: GradedSubmission, console: Console) -> None:
     """The table of items and the total on `console`; student text printed literally."""
     who = f" for {graded.student}" if graded.student else ""
-    table = Table(title=Text(f"{graded.display_title}{who}"), title_justify="left", expand=True, show_lines=False)
+    table = Table(title=Text(terminal_text(f"{graded.display_title}{who}")), title_justify="left", expand=True, show_lines=False)
     table.add_column("id", no_wrap=True)
     table.add_column("status", no_wrap=True)
     table.add_column("score", justify="right", no_wrap=True)
@@ -51,9 +54,9 @@ def print_results(graded: GradedSubmission, console: Console) -> None:
     table.add_column("feedback", overflow="fold", ratio=1)
     for item in graded.items:
         feedback = " ".join(item.feedback.split())
-        table.add_row(Text(item.exercise.id), Text(item.status.value, style=STYLES[item.status]),
-                      f"{points(item.score)}/{points(item.max_score)}", Text(feedback))
+        table.add_row(Text(terminal_text(item.exercise.id)), Text(item.status.value, style=STYLES[item.status]),
+                      f"{points(item.score)}/{points(item.max_score)}", Text(terminal_text(feedback)))
     console.print(table)
     console.print(Text(total_line(graded), style="bold"))
     for warning in graded.warnings:
-        console.print(Text(f"warning: {warning}", style="yellow"))
+        console.print(Text(terminal_text(f"warning: {warning}"), style="yellow"))
