@@ -141,6 +141,7 @@ class GradedSubmission:
     title: str | None = None  # the assignment as people name it, e.g. "Assignment 1"
     late_days: int = 0  # days after a deadline it was handed in, by a source of times the instructor named
     penalty: float = 0.0  # the fraction of the score taken off for that, 0..1
+    unreadable: str | None = None  # why the answers file could not be read at all (nothing was graded)
 
     @property
     def score(self) -> float:
