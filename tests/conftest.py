@@ -1,8 +1,10 @@
-"""Shared test set-up: private folders for the run and for each test, a Hypothesis profile, one browser."""
+"""Shared test set-up: private folders for the run and for each test, a Hypothesis profile, one browser, spec files."""
 
 from __future__ import annotations
 
 import tempfile
+import textwrap
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -70,3 +72,14 @@ def private_folders(tmp_path_factory: pytest.TempPathFactory, monkeypatch: pytes
     monkeypatch.setattr(tempfile, "tempdir", str(folders.tmp))
     return folders
 
+
+@pytest.fixture
+def write_spec(tmp_path: Path) -> Callable[..., Path]:
+    """Writes a spec file NAME with TEXT (dedented) in the test's folder, or in `folder`, and returns its path."""
+
+    def write(name: str, text: str, folder: Path | None = None) -> Path:
+        path = (tmp_path if folder is None else folder) / name
+        path.write_text(textwrap.dedent(text), encoding="utf-8")
+        return path
+
+    return write

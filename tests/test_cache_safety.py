@@ -327,6 +327,7 @@ def deep_dict_key() -> bytes:
     return b"\x80\x04}" + b")" + b"\x85" * DEEP + b"Ns."
 
 
+@pytest.mark.slow
 def test_a_deep_pickle_planted_in_a_safe_folder_is_a_miss_not_a_crash(bank, cache, tmp_path):
     payload = deep_dict_key()
     assert len(payload) > DEEP

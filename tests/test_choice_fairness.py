@@ -55,6 +55,7 @@ def _class_mean(folder, course: Course, pick) -> tuple[float, float]:
     return earned / len(STUDENTS), chance / len(STUDENTS)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("folder", SETS, ids=["assignment-1", "lecture-12"])
 @pytest.mark.parametrize("strategy", STRATEGIES)
 @pytest.mark.parametrize("secret", [None, "a course secret of 24 chars"], ids=["no-secret", "secret"])

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
 import yaml
 
 from cvgrader import api
@@ -23,6 +24,7 @@ LECTURE_KINDS = {"translation_3d", "scaling_3d", "rotation_3d", "orthonormality"
                  "compose_camera"}
 
 
+@pytest.mark.slow
 def test_the_set_validates_and_covers_every_kind():
     result = api.validate(exercises=SET)
     assert not result.problems, "\n".join(map(str, result.problems))
@@ -31,6 +33,7 @@ def test_the_set_validates_and_covers_every_kind():
     assert kinds == LECTURE_KINDS
 
 
+@pytest.mark.slow
 def test_the_key_scores_full_marks():
     graded = api.submit(answers=KEY, exercises=SET)
     wrong = [(item.exercise.id, item.feedback) for item in graded.items if item.score != item.max_score]
@@ -46,6 +49,7 @@ def test_the_key_explains_every_exercise():
     assert all(len(text.strip()) > 80 for text in data["explanations"].values())
 
 
+@pytest.mark.slow
 def test_a_wrong_answers_file_earns_each_diagnosis_it_should():
     expected = expected_for(WRONG)
     assert set(expected) == {path.stem for path in SET.glob("*.yaml")}

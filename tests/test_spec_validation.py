@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import textwrap
 from pathlib import Path
 
 import pytest
@@ -13,7 +12,9 @@ from cvgrader import api
 from cvgrader.io import paths
 from cvgrader.cli import main
 from cvgrader.spec import schema_json
-from cvgrader.spec import SpecError, load_exercise
+from cvgrader.spec import load_exercise
+
+from spec_files import problems_of
 
 REPO = Path(__file__).resolve().parent.parent
 GOOD_2D = """\
@@ -32,18 +33,7 @@ answer:
 """
 
 
-def write(tmp_path: Path, name: str, text: str) -> Path:
-    path = tmp_path / name
-    path.write_text(textwrap.dedent(text), encoding="utf-8")
-    return path
-
-
-def problems_of(path: Path) -> list[str]:
-    with pytest.raises(SpecError) as caught:
-        load_exercise(path)
-    return [str(problem) for problem in caught.value.problems]
-
-
+@pytest.mark.slow
 def test_every_bundled_spec_validates():
     result = api.validate()
     assert result.problems == []
@@ -53,41 +43,42 @@ def test_every_bundled_spec_validates():
     assert expected <= ids
 
 
-def test_good_spec_loads_with_exact_params(tmp_path):
-    exercise = load_exercise(write(tmp_path, "2d.yaml", GOOD_2D))
+def test_good_spec_loads_with_exact_params(write_spec):
+    exercise = load_exercise(write_spec("2d.yaml", GOOD_2D))
     assert exercise.params["angle"] == 45 and exercise.kind.name == "rotate_about_point"
 
 
-def test_wrong_type_is_reported_with_file_line_and_path(tmp_path, monkeypatch):
+def test_wrong_type_is_reported_with_file_line_and_path(tmp_path, monkeypatch, write_spec):
     monkeypatch.chdir(tmp_path)
-    (tmp_path / "exercises" / "assignment-1").mkdir(parents=True)
-    path = write(tmp_path / "exercises" / "assignment-1", "2d.yaml", GOOD_2D.replace("angle: 45", "angle: [45]"))
+    folder = tmp_path / "exercises" / "assignment-1"
+    folder.mkdir(parents=True)
+    path = write_spec("2d.yaml", GOOD_2D.replace("angle: 45", "angle: [45]"), folder=folder)
     assert problems_of(path) == ["exercises/assignment-1/2d.yaml:9: params.angle: expected a number, got a list"]
 
 
-def test_an_unreadable_expression_is_reported_at_its_line(tmp_path):
-    path = write(tmp_path, "2d.yaml", GOOD_2D.replace("angle: 45", "angle: forty five"))
+def test_an_unreadable_expression_is_reported_at_its_line(write_spec):
+    path = write_spec("2d.yaml", GOOD_2D.replace("angle: 45", "angle: forty five"))
     [problem] = problems_of(path)
     assert ":9: params.angle: cannot read 'forty five'" in problem
 
 
-def test_all_problems_of_a_file_are_reported_together(tmp_path):
+def test_all_problems_of_a_file_are_reported_together(write_spec):
     broken = GOOD_2D.replace("  angle: 45\n", "").replace("points: 2", "points: -1").replace(
         "kind: rotate_about_point", "kind: rotate_about_point\ncolour: red")
-    problems = problems_of(write(tmp_path, "2d.yaml", broken))
+    problems = problems_of(write_spec("2d.yaml", broken))
     assert len(problems) == 3, problems
     assert any("points: expected a number > 0, got -1" in p for p in problems)
     assert any("colour: unknown key" in p for p in problems)
     assert any("params.angle: missing; the rotate_about_point kind needs it" in p for p in problems)
 
 
-def test_unknown_kind_lists_the_known_ones(tmp_path):
-    [problem] = problems_of(write(tmp_path, "2d.yaml", GOOD_2D.replace("rotate_about_point", "rotate_abuot_point")))
+def test_unknown_kind_lists_the_known_ones(write_spec):
+    [problem] = problems_of(write_spec("2d.yaml", GOOD_2D.replace("rotate_about_point", "rotate_abuot_point")))
     assert ":5: kind: unknown exercise kind 'rotate_abuot_point'; known kinds:" in problem
     assert "rotate_about_point" in problem
 
 
-def test_parameter_a_kind_cannot_use_is_refused(tmp_path):
+def test_parameter_a_kind_cannot_use_is_refused(write_spec):
     spec = """\
     id: 1a
     title: t
@@ -98,23 +89,23 @@ def test_parameter_a_kind_cannot_use_is_refused(tmp_path):
     params: {f: 10, P: [3, 2, 0]}
     answer: {type: vector}
     """
-    [problem] = problems_of(write(tmp_path, "1a.yaml", spec))
+    [problem] = problems_of(write_spec("1a.yaml", spec))
     assert "params.P: the point lies in the plane of the centre of projection" in problem
 
 
-def test_id_must_match_the_file_name(tmp_path):
-    [problem] = problems_of(write(tmp_path, "2e.yaml", GOOD_2D))
+def test_id_must_match_the_file_name(write_spec):
+    [problem] = problems_of(write_spec("2e.yaml", GOOD_2D))
     assert "id: '2d' does not match the file name '2e.yaml'" in problem
 
 
-def test_duplicate_keys_and_bad_yaml_are_reported_not_raised(tmp_path):
-    [duplicate] = problems_of(write(tmp_path, "2d.yaml", GOOD_2D + "points: 3\n"))
+def test_duplicate_keys_and_bad_yaml_are_reported_not_raised(write_spec):
+    [duplicate] = problems_of(write_spec("2d.yaml", GOOD_2D + "points: 3\n"))
     assert ":13: duplicate key 'points'" in duplicate
-    [syntax] = problems_of(write(tmp_path, "2d.yaml", GOOD_2D + "answer: [unclosed\n"))
+    [syntax] = problems_of(write_spec("2d.yaml", GOOD_2D + "answer: [unclosed\n"))
     assert "2d.yaml:" in syntax and "not valid YAML" in syntax
 
 
-def test_choice_needs_a_right_option_and_answer_type_must_fit_the_kind(tmp_path):
+def test_choice_needs_a_right_option_and_answer_type_must_fit_the_kind(write_spec):
     spec = """\
     id: 1c
     title: t
@@ -128,23 +119,23 @@ def test_choice_needs_a_right_option_and_answer_type_must_fit_the_kind(tmp_path)
         - {id: a, text: A}
         - {id: a, text: B}
     """
-    problems = problems_of(write(tmp_path, "1c.yaml", spec))
+    problems = problems_of(write_spec("1c.yaml", spec))
     assert any("answer.options.1.id: option id 'a' is used twice" in p for p in problems)
     assert any("answer.options: no option is marked correct: true" in p for p in problems)
     wrong_type = GOOD_2D.replace("type: vector", "type: matrix")
-    [problem] = problems_of(write(tmp_path, "2d.yaml", wrong_type))
+    [problem] = problems_of(write_spec("2d.yaml", wrong_type))
     assert "answer.type: the rotate_about_point kind computes a vector; grade it as:" in problem
 
 
-def test_a_mistake_formula_over_unknown_names_is_refused(tmp_path):
+def test_a_mistake_formula_over_unknown_names_is_refused(write_spec):
     spec = GOOD_2D + "mistakes:\n  - name: m\n    feedback: f\n    formula: [\"angle + q\", 0]\n"
-    [problem] = problems_of(write(tmp_path, "2d.yaml", spec))
+    [problem] = problems_of(write_spec("2d.yaml", spec))
     assert "mistake m: formula:" in problem and "names you can use: angle, centre1, centre2, point1, point2" in problem
 
 
-def test_validate_command_prints_problems_and_exits_1_without_traceback(tmp_path):
-    write(tmp_path, "2d.yaml", GOOD_2D.replace("angle: 45", "angle: true"))
-    write(tmp_path, "2a.yaml", GOOD_2D.replace("id: 2d", "id: 2a"))
+def test_validate_command_prints_problems_and_exits_1_without_traceback(tmp_path, write_spec):
+    write_spec("2d.yaml", GOOD_2D.replace("angle: 45", "angle: true"))
+    write_spec("2a.yaml", GOOD_2D.replace("id: 2d", "id: 2a"))
     result = CliRunner().invoke(main, ["validate", str(tmp_path)])
     assert result.exit_code == 1
     assert "params.angle: expected a number, got true" in result.output
@@ -191,13 +182,13 @@ def test_printed_prompts_are_what_the_assignment_prints():
     ("{decimals: 2, absolute: 0.001}", "decimals", 2, 0.001),
     ("{absolute: 0.05}", "absolute", 0.05, 0.05),
 ])
-def test_tolerance_settings_load(tmp_path, tolerance, mode, value, absolute):
-    exercise = load_exercise(write(tmp_path, "2d.yaml", GOOD_2D + f"tolerance: {tolerance}\n"))
+def test_tolerance_settings_load(tolerance, mode, value, absolute, write_spec):
+    exercise = load_exercise(write_spec("2d.yaml", GOOD_2D + f"tolerance: {tolerance}\n"))
     assert (exercise.tolerance.mode.value, exercise.tolerance.value, exercise.tolerance.absolute) == (mode, value, absolute)
 
 
-def test_mistake_names_must_be_unique(tmp_path):
+def test_mistake_names_must_be_unique(write_spec):
     spec = GOOD_2D + ("mistakes:\n  - {name: m, feedback: f, formula: [0, 0]}\n"
                       "  - {name: m, feedback: g, formula: [1, 1]}\n")
-    [problem] = problems_of(write(tmp_path, "2d.yaml", spec))
+    [problem] = problems_of(write_spec("2d.yaml", spec))
     assert "mistakes.1.name: mistake name 'm' is used twice" in problem

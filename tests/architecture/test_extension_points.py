@@ -208,6 +208,7 @@ mistakes:
 '''
 
 
+@pytest.mark.slow
 def test_a_course_adds_its_own_kind_from_its_folder(tmp_path: Path) -> None:
     (tmp_path / "course_kinds.py").write_text(COURSE_KINDS, encoding="utf-8")
     (tmp_path / "cvgrade.toml").write_text('extensions = ["course_kinds"]\n', encoding="utf-8")

@@ -3,8 +3,6 @@ constraints in the formula language, variants of the declared parameters, and th
 
 from __future__ import annotations
 
-import textwrap
-from pathlib import Path
 
 import pytest
 import sympy
@@ -13,8 +11,10 @@ from cvgrader import api
 from cvgrader.spec import cache as bankcache
 from cvgrader.engine.solve import solve, solve_with
 from cvgrader.grading.submission import grade_exercise
-from cvgrader.spec import SpecError, load_exercise
+from cvgrader.spec import load_exercise
 from cvgrader.engine.variants import for_student, template_for, variant
+
+from spec_files import problems_of
 
 VANISHING = """\
 id: vp
@@ -53,20 +53,8 @@ variants:
 """
 
 
-def write(folder: Path, text: str, name: str = "vp.yaml") -> Path:
-    path = folder / name
-    path.write_text(textwrap.dedent(text), encoding="utf-8")
-    return path
-
-
-def problems_of(path: Path) -> list[str]:
-    with pytest.raises(SpecError) as caught:
-        load_exercise(path)
-    return [str(problem) for problem in caught.value.problems]
-
-
-def test_a_formula_spec_declares_its_parameters_and_solves_exactly(tmp_path):
-    exercise = load_exercise(write(tmp_path, VANISHING))
+def test_a_formula_spec_declares_its_parameters_and_solves_exactly(write_spec):
+    exercise = load_exercise(write_spec("vp.yaml", VANISHING))
     assert [(param.name, param.type.value, param.length or param.shape) for param in exercise.kind.params] == [
         ("K", "matrix", (3, 3)), ("d", "vector", 3), ("A", "vector", 3)]
     assert exercise.kind.param("K").doc == "the intrinsic matrix" and exercise.kind.answer == "vector"
@@ -76,8 +64,8 @@ def test_a_formula_spec_declares_its_parameters_and_solves_exactly(tmp_path):
     assert exercise.kind.symbolic
 
 
-def test_answers_and_mistakes_are_graded_like_any_other_kind(tmp_path):
-    exercise = load_exercise(write(tmp_path, VANISHING))
+def test_answers_and_mistakes_are_graded_like_any_other_kind(write_spec):
+    exercise = load_exercise(write_spec("vp.yaml", VANISHING))
     solution = solve(exercise)
     assert grade_exercise(exercise, "[720, -160]", solution).score == 2
     swapped = grade_exercise(exercise, [-80, 640], solution)
@@ -85,8 +73,8 @@ def test_answers_and_mistakes_are_graded_like_any_other_kind(tmp_path):
     assert grade_exercise(exercise, [1440, -320, 2], solution).diagnosis == "not_dehomogenised"
 
 
-def test_variants_draw_the_declared_parameters_and_keep_the_constraints(tmp_path):
-    exercise = load_exercise(write(tmp_path, VANISHING))
+def test_variants_draw_the_declared_parameters_and_keep_the_constraints(write_spec):
+    exercise = load_exercise(write_spec("vp.yaml", VANISHING))
     template = template_for(exercise)
     assert template.solution is not None  # solved once with symbols, substituted per student
     for student in ("ada", "grace", "alan", "edsger"):
@@ -100,7 +88,7 @@ def test_variants_draw_the_declared_parameters_and_keep_the_constraints(tmp_path
         assert mine.solution.expected == (image[0] / image[2], image[1] / image[2])
 
 
-def test_a_spec_that_needs_a_large_solve_is_solved_per_student(tmp_path):
+def test_a_spec_that_needs_a_large_solve_is_solved_per_student(write_spec):
     spec = """\
     id: sq
     title: t
@@ -113,17 +101,17 @@ def test_a_spec_that_needs_a_large_solve_is_solved_per_student(tmp_path):
     answer: {type: vector, formula: "solve(A, b)"}
     variants: {draw: {b: {each: {range: [1, 9]}, length: 4}}}
     """
-    exercise = load_exercise(write(tmp_path, spec, "sq.yaml"))
+    exercise = load_exercise(write_spec("sq.yaml", spec))
     assert not exercise.kind.symbolic and template_for(exercise).solution is None
     mine = for_student(exercise, "ada", "s" * 16)
     assert sympy.Matrix(exercise.params["A"]) * sympy.Matrix(mine.solution.expected) == sympy.Matrix(mine.exercise.params["b"])
 
 
-def test_a_formula_spec_comes_back_whole_from_the_bank_cache(tmp_path, monkeypatch):
+def test_a_formula_spec_comes_back_whole_from_the_bank_cache(tmp_path, monkeypatch, write_spec):
     monkeypatch.setenv("CVGRADER_CACHE_DIR", str(tmp_path / "cache"))
     folder = tmp_path / "bank"
     folder.mkdir()
-    write(folder, VANISHING)
+    write_spec("vp.yaml", VANISHING, folder=folder)
     first = api.load_assignment(exercises=folder)
     cached = bankcache.load(folder)
     assert cached is not None and cached[0] is not first[0]
@@ -152,14 +140,14 @@ PROBLEMS = [
 
 
 @pytest.mark.parametrize(("edit", "where", "message"), PROBLEMS, ids=[where for _, where, _ in PROBLEMS])
-def test_a_faulty_formula_spec_is_reported_where_the_fault_is(tmp_path, edit, where, message):
+def test_a_faulty_formula_spec_is_reported_where_the_fault_is(edit, where, message, write_spec):
     old, new = edit
     assert VANISHING.count(old) == 1
-    problems = problems_of(write(tmp_path, VANISHING.replace(old, new)))
+    problems = problems_of(write_spec("vp.yaml", VANISHING.replace(old, new)))
     assert any(where in problem and message in problem for problem in problems), problems
 
 
-def test_only_a_formula_spec_has_declare_where_and_answer_formulas(tmp_path):
+def test_only_a_formula_spec_has_declare_where_and_answer_formulas(write_spec):
     spec = """\
     id: 2d
     title: t
@@ -171,13 +159,13 @@ def test_only_a_formula_spec_has_declare_where_and_answer_formulas(tmp_path):
     params: {point: [1, 1], angle: 45, centre: [2, 2]}
     answer: {type: vector, formula: "[1, 2]"}
     """
-    problems = problems_of(write(tmp_path, spec, "2d.yaml"))
+    problems = problems_of(write_spec("2d.yaml", spec))
     assert any(":7: declare: only a formula exercise has declare:" in problem for problem in problems)
     assert any(":9: answer.formula: the rotate_about_point kind computes this answer itself" in problem
                for problem in problems)
 
 
-def test_a_choice_part_is_keyed_in_the_spec_beside_computed_parts(tmp_path):
+def test_a_choice_part_is_keyed_in_the_spec_beside_computed_parts(write_spec):
     spec = """\
     id: mixed
     title: t
@@ -196,21 +184,21 @@ def test_a_choice_part_is_keyed_in_the_spec_beside_computed_parts(tmp_path):
             - {id: "yes", text: the lines meet, correct: true}
             - {id: "no", text: they are parallel}
     """
-    exercise = load_exercise(write(tmp_path, spec, "mixed.yaml"))
+    exercise = load_exercise(write_spec("mixed.yaml", spec))
     assert solve(exercise).expected == {"point": (1, 1), "finite": frozenset({"yes"})}
     keyed = spec.replace("          type: choice\n", "          type: choice\n          formula: l\n")
-    [problem] = problems_of(write(tmp_path, keyed, "mixed.yaml"))
+    [problem] = problems_of(write_spec("mixed.yaml", keyed))
     assert "answer.parts.finite.formula: a choice answer is keyed in the spec; remove formula" in problem
 
 
-def test_a_draw_of_the_wrong_length_is_refused_when_the_spec_loads(tmp_path):
+def test_a_draw_of_the_wrong_length_is_refused_when_the_spec_loads(write_spec):
     spec = VANISHING.replace("d: {entries: [{range: [-3, 3]}, {range: [-3, 3]}, {range: [1, 4]}]}",
                              "d: {each: {range: [1, 3]}, length: 2}")
-    [problem] = problems_of(write(tmp_path, spec))
+    [problem] = problems_of(write_spec("vp.yaml", spec))
     assert ":30: variants.draw.d: draws a vector of 2 entries, but d is a vector of 3 entries" in problem
 
 
-def test_an_angle_is_in_degrees_and_feeds_the_degrees_detector(tmp_path):
+def test_an_angle_is_in_degrees_and_feeds_the_degrees_detector(write_spec):
     spec = """\
     id: rot
     title: t
@@ -222,16 +210,16 @@ def test_an_angle_is_in_degrees_and_feeds_the_degrees_detector(tmp_path):
     params: {theta: 30, p: [2, 0]}
     answer: {type: vector, formula: "dehom(R(theta) hom(p))"}
     """
-    exercise = load_exercise(write(tmp_path, spec, "rot.yaml"))
+    exercise = load_exercise(write_spec("rot.yaml", spec))
     assert solve(exercise).expected == (sympy.sqrt(3), 1)
     wrong = [float(2 * sympy.cos(30)), float(2 * sympy.sin(30))]  # 30 read as radians
     assert grade_exercise(exercise, wrong, solve(exercise)).diagnosis == "degrees_as_radians"
 
 
-def test_a_formula_kind_is_cached_as_a_recipe_and_junk_makes_none(tmp_path):
+def test_a_formula_kind_is_cached_as_a_recipe_and_junk_makes_none(write_spec):
     from cvgrader.engine.kinds.formula import kind_from_recipe, recipe
 
-    exercise = load_exercise(write(tmp_path, VANISHING))
+    exercise = load_exercise(write_spec("vp.yaml", VANISHING))
     made = kind_from_recipe(recipe(exercise.kind))
     assert made == exercise.kind and made.params == exercise.kind.params
     assert made.solve(exercise.params) == (720, -160)

@@ -109,6 +109,7 @@ def test_a_broken_spec_is_previewed_with_its_problems_and_the_command_exits_1(tm
     assert "2d.yaml:20: mistakes.0.credit: expected a number <= 1, got 1.5" in result.output
 
 
+@pytest.mark.slow
 def test_the_preview_page_renders_in_chromium(tmp_path, chromium):
     page = tmp_path / "preview.html"
     shutil.copyfile(PLANTED, tmp_path / "2d.yaml")

@@ -111,6 +111,7 @@ def _printed(exercise_id: str) -> dict:
     return yaml.safe_load((SET / f"{exercise_id}.yaml").read_text(encoding="utf-8"))["params"]
 
 
+@pytest.mark.slow
 def test_the_set_is_nine_formula_exercises_that_validate():
     result = api.validate(exercises=SET)
     assert not result.problems, "\n".join(map(str, result.problems))
@@ -133,6 +134,7 @@ def test_drawn_keys_are_what_numpy_computes_for_the_drawn_numbers(bank, exercise
         assert_answer(exercise_id, mine.solution.expected, params)
 
 
+@pytest.mark.slow
 def test_the_answer_key_file_is_what_numpy_computes_and_scores_full_marks():
     key = yaml.safe_load(KEY.read_text(encoding="utf-8"))
     for exercise_id, raw in key["answers"].items():

@@ -25,6 +25,7 @@ def _claiming(submissions: Path, impostor: str, classmate: str) -> None:
     path.write_text(yaml.safe_dump(data))
 
 
+@pytest.mark.slow
 def test_a_student_line_naming_a_classmate_is_graded_as_the_file_with_its_own_numbers(variant_course, tmp_path):
     config, generated = variant_course
     submissions = Path(shutil.copytree(generated, tmp_path / "submissions"))
@@ -38,6 +39,7 @@ def test_a_student_line_naming_a_classmate_is_graded_as_the_file_with_its_own_nu
     assert sum(1 for student in attempts if student == "s00001") == 1
 
 
+@pytest.mark.slow
 def test_with_ids_from_the_files_the_student_line_decides_and_is_reported(variant_course, tmp_path):
     config, generated = variant_course
     submissions = Path(shutil.copytree(generated, tmp_path / "submissions"))
@@ -49,6 +51,7 @@ def test_with_ids_from_the_files_the_student_line_decides_and_is_reported(varian
     assert "upload-17" not in attempts
 
 
+@pytest.mark.slow
 def test_by_name_a_file_without_a_student_line_still_gets_its_own_numbers(variant_course, tmp_path):
     config, generated = variant_course
     submissions = Path(shutil.copytree(generated, tmp_path / "submissions"))

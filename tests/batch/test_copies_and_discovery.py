@@ -26,6 +26,7 @@ KEY = paths.bundled("solutions") / "assignment-1.yaml"
 
 
 # With workers, the exact checks run in forked processes: they must mark what one process marks.
+@pytest.mark.slow
 @pytest.mark.parametrize("workers", [1, 2])
 def test_the_class_index_marks_what_checking_every_classmate_marks(variant_course, tmp_path, workers):
     config, generated = variant_course

@@ -30,6 +30,7 @@ def grade(submissions: Path, out: Path, **options):
     return api.grade(submissions=[submissions], out=out, **options)
 
 
+@pytest.mark.slow
 def test_a_class_gets_a_report_and_results_each_a_gradebook_and_grades(submissions, tmp_path):
     out = tmp_path / "out"
     summary = grade(submissions, out)
@@ -105,6 +106,7 @@ def test_a_run_stopped_part_way_then_started_again_loses_and_duplicates_nothing(
         assert (out / report.relative_to(whole)).read_text() == report.read_text()
 
 
+@pytest.mark.slow
 def test_a_run_killed_at_any_moment_is_finished_by_the_next(submissions, tmp_path):
     whole = tmp_path / "whole"
     grade(submissions, whole)
@@ -267,6 +269,7 @@ def test_a_shard_is_i_of_n_counting_from_one(submissions, tmp_path, shard):
     assert result.exit_code == 2 and "e.g. 2/4" in result.output
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("with_variants", [False, True])
 def test_each_students_results_are_what_submit_gives_them(submissions, variant_course, tmp_path, with_variants):
     config, folder = variant_course if with_variants else (None, submissions)
@@ -284,6 +287,7 @@ def test_each_students_results_are_what_submit_gives_them(submissions, variant_c
     assert compared >= 5
 
 
+@pytest.mark.slow
 def test_progress_is_told_how_many_of_how_many_are_done(submissions, tmp_path):
     seen = []
     api.grade(submissions=[submissions], out=tmp_path / "out", workers=2, progress=lambda done, total: seen.append((done, total)))

@@ -60,6 +60,7 @@ def test_merged_shards_give_the_gradebook_and_reports_one_run_gives(submissions,
     assert content(tmp_path / "merged" / "gradebook.sqlite") == content(tmp_path / "whole" / "gradebook.sqlite")
 
 
+@pytest.mark.slow
 def test_shards_of_a_course_with_variants_check_copies_across_the_class_once_merged(variant_course, tmp_path):
     roster_config, generated = variant_course
     submissions = Path(shutil.copytree(generated, tmp_path / "submissions"))

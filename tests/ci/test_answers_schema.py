@@ -49,6 +49,7 @@ def test_every_answer_type_describes_its_raw_answers():
     assert all(ANSWER_TYPES[name].answer_schema(settings) for name in ANSWER_TYPES)
 
 
+@pytest.mark.slow
 def test_the_command_prints_the_schema_of_another_set(tmp_path):
     result = cvgrade(["schema", "--answers", "--exercises", str(EXAMPLES / "course-repo" / "exercises" / "week-1")],
                      cwd=tmp_path)

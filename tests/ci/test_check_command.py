@@ -35,6 +35,7 @@ def line_of(path: Path, text: str) -> int:
     return next(number for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1) if text in line)
 
 
+@pytest.mark.slow
 def test_the_example_course_passes_and_says_what_it_checked(course):
     result = cvgrade(["check", "exercises", "--codequality", "cq.json"], cwd=course)
     assert result.returncode == 0, result.stderr
@@ -52,6 +53,7 @@ def _check(course: Path, **environ: str):
     return result, json.loads((course / "cq.json").read_text())
 
 
+@pytest.mark.slow
 def test_a_key_that_does_not_score_full_marks_is_found_at_its_line(course):
     key = course / "solutions" / "week-1.yaml"
     replace(key, "w1b: [4, 1]", "w1b: [4, 2]")
@@ -60,6 +62,7 @@ def test_a_key_that_does_not_score_full_marks_is_found_at_its_line(course):
     assert issues[0]["check_name"] == "cvgrade-solution" and issues[0]["location"]["lines"]["begin"] == line_of(key, "w1b:")
 
 
+@pytest.mark.slow
 def test_a_mistake_that_equals_the_right_answer_is_found_at_the_mistake(course):
     path = spec(course, "w1a")
     replace(path, 'formula: ["X/Z", "Y/Z"]', 'formula: ["f*X/Z", "f*Y/Z"]')
@@ -70,6 +73,7 @@ def test_a_mistake_that_equals_the_right_answer_is_found_at_the_mistake(course):
     assert "cvgrade-spec" in {issue["check_name"] for issue in issues}
 
 
+@pytest.mark.slow
 def test_latex_that_does_not_render_is_found_at_the_prompt(course):
     path = spec(course, "w1b")
     replace(path, "Translate the point ${{point}}$", r"Translate the point $\left( {{point}}$")
@@ -78,6 +82,7 @@ def test_latex_that_does_not_render_is_found_at_the_prompt(course):
     assert "does not convert to MathML" in result.stderr
 
 
+@pytest.mark.slow
 def test_the_right_option_always_first_is_a_position_bias(course):
     for name in ("w1c", "w1e"):
         path = spec(course, name)
@@ -91,6 +96,7 @@ def test_the_right_option_always_first_is_a_position_bias(course):
     assert [issue["check_name"] for issue in issues] == ["cvgrade-choice-position"]
 
 
+@pytest.mark.slow
 def test_a_broken_spec_and_a_missing_key_are_found(course):
     path = spec(course, "w1b")
     replace(path, "t: [3, -1]", "t: [3, abc]")
@@ -105,6 +111,7 @@ def test_a_broken_spec_and_a_missing_key_are_found(course):
         assert set(issue["location"]) == {"path", "lines"} and issue["location"]["lines"]["begin"] >= 1
 
 
+@pytest.mark.slow
 def test_under_github_actions_each_problem_is_an_annotation(course):
     replace(course / "solutions" / "week-1.yaml", "w1d: rotation", "w1d: translation")
     result, _ = _check(course, GITHUB_ACTIONS="true")
@@ -116,6 +123,7 @@ def test_under_github_actions_each_problem_is_an_annotation(course):
     assert message.startswith("w1d: the solution scores 0/1")
 
 
+@pytest.mark.slow
 def test_the_bundled_bank_passes_every_check(tmp_path):
     result = cvgrade(["check", str(Path(__file__).resolve().parents[2] / "exercises"), "--samples", "5"], cwd=tmp_path)
     assert result.returncode == 0, result.stderr

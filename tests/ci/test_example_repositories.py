@@ -77,6 +77,7 @@ def run_grade_step(repo: Path, tmp_path: Path) -> tuple[int, dict]:
     return result.returncode, reporter_decode(github_outputs(tmp_path / "output")["result"])
 
 
+@pytest.mark.slow
 def test_the_template_as_shipped_grades_to_zero_and_fails_the_gate(student_repo, tmp_path):
     code, decoded = run_grade_step(student_repo, tmp_path)
     assert code == 1  # below --fail-under: the gate, not a crash
@@ -85,6 +86,7 @@ def test_the_template_as_shipped_grades_to_zero_and_fails_the_gate(student_repo,
     assert "jdoe: 0 / 60 points" in (tmp_path / "summary.md").read_text(encoding="utf-8")
 
 
+@pytest.mark.slow
 def test_the_filled_in_answers_pass_the_gate_and_classroom_records_every_point(student_repo, tmp_path):
     key = KEY.read_text(encoding="utf-8").replace("student:", "# student:")
     (student_repo / "answers.yaml").write_text(key, encoding="utf-8")
@@ -93,6 +95,7 @@ def test_the_filled_in_answers_pass_the_gate_and_classroom_records_every_point(s
     assert decoded["status"] == "pass" and sum(test["score"] for test in decoded["tests"]) == 60
 
 
+@pytest.mark.slow
 def test_the_student_gitlab_job_writes_the_junit_report_it_declares(student_repo):
     data = yaml.safe_load((student_repo / ".gitlab-ci.yml").read_text(encoding="utf-8"))
     job = data["grade"]
@@ -107,6 +110,7 @@ def test_the_student_gitlab_job_writes_the_junit_report_it_declares(student_repo
     assert tree.find("testsuite/properties/property[@name='student']").get("value") == "jdoe"
 
 
+@pytest.mark.slow
 def test_the_course_workflows_run_cvgrade_check_and_it_passes(tmp_path):
     repo = tmp_path / "course"
     shutil.copytree(COURSE, repo)

@@ -49,6 +49,7 @@ def test_an_annotation_round_trips_through_the_runners_decoding():
                                            f"line one\n{HOSTILE}")
 
 
+@pytest.mark.slow
 def test_a_run_under_github_actions_writes_summary_annotations_and_the_classroom_result(tmp_path):
     (tmp_path / "answers.yaml").write_bytes(WRONG.read_bytes())
     result = cvgrade(["submit", "answers.yaml", "--classroom", "--report", "none"], cwd=tmp_path,
@@ -91,6 +92,7 @@ def test_a_run_under_github_actions_writes_summary_annotations_and_the_classroom
     assert first["line_no"] == lines["1a"]
 
 
+@pytest.mark.slow
 def test_the_classroom_result_goes_to_standard_output_outside_github_actions(tmp_path):
     result = cvgrade(["submit", str(api.paths.bundled("solutions") / "assignment-1.yaml"), "--classroom",
                       "--report", "none"], cwd=tmp_path)

@@ -59,6 +59,7 @@ def run_autograder(root: Path, **extra: str) -> dict:
     return results
 
 
+@pytest.mark.slow
 def test_the_zip_has_the_scripts_at_its_root_and_a_wheel_of_this_checkout(autograder_zip):
     with zipfile.ZipFile(autograder_zip) as archive:
         names = archive.namelist()
@@ -76,6 +77,7 @@ def test_the_zip_has_the_scripts_at_its_root_and_a_wheel_of_this_checkout(autogr
     assert "after_due_date" in config
 
 
+@pytest.mark.slow
 def test_setup_installs_a_python_of_at_least_3_11(autograder_zip):
     with zipfile.ZipFile(autograder_zip) as archive:
         setup = archive.read("setup.sh").decode()
@@ -84,6 +86,7 @@ def test_setup_installs_a_python_of_at_least_3_11(autograder_zip):
     assert check.returncode == 0, check.stderr  # at least well-formed bash
 
 
+@pytest.mark.slow
 def test_a_good_submission_is_graded_with_the_metadatas_student(autograder_zip, tmp_path):
     root = unpack(autograder_zip, tmp_path / "autograder", answers=KEY.read_text(encoding="utf-8"))
     results = run_autograder(root)
@@ -94,12 +97,14 @@ def test_a_good_submission_is_graded_with_the_metadatas_student(autograder_zip, 
     assert "late" not in results["output"]
 
 
+@pytest.mark.slow
 def test_a_missing_submission_says_what_to_upload(autograder_zip, tmp_path):
     results = run_autograder(unpack(autograder_zip, tmp_path / "autograder", answers=None))
     assert results["score"] == 0 and results["tests"] == []
     assert "has no answers.yaml" in results["output"]
 
 
+@pytest.mark.slow
 def test_a_broken_submission_says_where_it_is_broken(autograder_zip, tmp_path):
     results = run_autograder(unpack(autograder_zip, tmp_path / "autograder", answers="answers:\n  w1a: [1, 2\n"))
     assert results["score"] == 0
@@ -107,6 +112,7 @@ def test_a_broken_submission_says_where_it_is_broken(autograder_zip, tmp_path):
     assert "Fix it and submit again" in results["output"]
 
 
+@pytest.mark.slow
 def test_a_late_submission_is_noted_and_a_student_line_of_another_is_refused(autograder_zip, tmp_path):
     late = {**METADATA, "created_at": "2024-07-03T10:00:00-07:00"}
     root = unpack(autograder_zip, tmp_path / "late", answers=KEY.read_text(encoding="utf-8"), metadata=late)
@@ -116,6 +122,7 @@ def test_a_late_submission_is_noted_and_a_student_line_of_another_is_refused(aut
     assert results["score"] == 0 and "graded as jdoe@uni.example" in results["output"]
 
 
+@pytest.mark.slow
 def test_missing_metadata_or_python_still_leaves_a_results_file(autograder_zip, tmp_path):
     root = unpack(autograder_zip, tmp_path / "autograder", answers=KEY.read_text(encoding="utf-8"), metadata=None)
     assert "its own setup, not because of your answers" in run_autograder(root)["output"]
@@ -124,6 +131,7 @@ def test_missing_metadata_or_python_still_leaves_a_results_file(autograder_zip, 
     assert results["score"] == 0 and "The autograder could not run" in results["output"]
 
 
+@pytest.mark.slow
 def test_gradescope_results_follow_the_specification(tmp_path):
     result = cvgrade(["submit", str(FIXTURES / "wrong-answers.yaml"), "--report", "none", "--gradescope",
                       "results.json"], cwd=tmp_path)

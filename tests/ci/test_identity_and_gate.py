@@ -32,6 +32,7 @@ def test_the_github_identity_rule(environ, prefix, expected):
     assert (found.student if found else None) == expected
 
 
+@pytest.mark.slow
 def test_student_binds_the_id_and_a_disagreeing_file_is_refused(tmp_path):
     result = cvgrade(["submit", str(FIXTURES / "wrong-answers.yaml"), "--student", "mallory", "--report", "none"],
                      cwd=tmp_path)
@@ -94,6 +95,7 @@ def test_course_config_platform_sections_are_checked(tmp_path):
         load_course(config)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("answers, gate, code", [(KEY, "100", 0), (FIXTURES / "wrong-answers.yaml", "50", 1),
                                                  (FIXTURES / "wrong-answers.yaml", "20", 0)])
 def test_fail_under_is_a_gate(tmp_path, answers, gate, code):

@@ -27,6 +27,7 @@ def junit_of(graded: GradedSubmission, tmp_path: Path) -> etree._ElementTree:
     return tree
 
 
+@pytest.mark.slow
 def test_each_exercise_is_a_testcase_and_each_answer_not_right_a_failure_with_its_feedback(tmp_path):
     result = cvgrade(["submit", str(FIXTURES / "wrong-answers.yaml"), "--report", "none", "--junit", "junit.xml"],
                      cwd=tmp_path)

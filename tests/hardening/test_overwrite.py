@@ -98,6 +98,7 @@ def test_a_long_output_is_known_by_its_start_even_cut_mid_line(tmp_path):
     assert not WRITERS["annotations"].may_overwrite(long)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("option", "name"), [("--report", "html"), ("--json", "json"), ("--junit", "junit"),
                                               ("--gradescope", "gradescope")])
 def test_submits_options_refuse_a_persons_file_unless_forced(bank, tmp_path, option, name):
@@ -112,6 +113,7 @@ def test_submits_options_refuse_a_persons_file_unless_forced(bank, tmp_path, opt
     assert cvgrade(base, cwd=tmp_path).returncode == 0  # now its own earlier output
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("variable", "name", "options"), [("GITHUB_STEP_SUMMARY", "summary", []),
                                                           ("GITHUB_OUTPUT", "classroom", ["--classroom"])])
 def test_the_platforms_own_step_files_are_added_to_whatever_they_hold(bank, tmp_path, variable, name, options):
@@ -132,6 +134,7 @@ def test_the_platforms_own_step_files_are_added_to_whatever_they_hold(bank, tmp_
     assert step_file.read_text(encoding="utf-8") == earlier
 
 
+@pytest.mark.slow
 def test_preview_output_refuses_a_persons_file_unless_forced(tmp_path):
     spec = EXAMPLES / "course-repo" / "exercises" / "week-1"
     page = tmp_path / "page.html"
@@ -152,6 +155,7 @@ def test_preview_output_refuses_a_persons_file_unless_forced(tmp_path):
     assert [path.name for path in folder.iterdir()] == [f"{first}.html"]
 
 
+@pytest.mark.slow
 def test_gradescope_build_output_refuses_a_persons_file_unless_forced(tmp_path):
     wheel = tmp_path / "cvgrader-0.0.0-py3-none-any.whl"
     wheel.write_bytes(b"a wheel's bytes: build_zip only carries them")
@@ -170,6 +174,7 @@ def test_gradescope_build_output_refuses_a_persons_file_unless_forced(tmp_path):
         assert "run_autograder" in archive.namelist()
 
 
+@pytest.mark.slow
 def test_check_codequality_refuses_a_persons_file_or_a_link_and_replaces_its_own_report(tmp_path):
     course = tmp_path / "course"
     shutil.copytree(EXAMPLES / "course-repo", course)

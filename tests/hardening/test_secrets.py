@@ -92,6 +92,7 @@ def test_the_search_would_find_a_classmates_numbers(tmp_path):
     assert found - {text for forms in mine.values() for text in forms}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("settings", "environ", "message"), [
     ('secret = "short"', {}, "variants.secret is too short; use at least 16 characters"),
     ('secret = ""', {}, "variants.secret is empty; use at least 16 characters"),

@@ -26,6 +26,7 @@ def markup_answers(folder: Path) -> Path:
     return answers
 
 
+@pytest.mark.slow
 def test_rich_markup_in_ids_answers_and_feedback_is_printed_literally(tmp_path):
     bank = small_bank(tmp_path)
     process = cvgrade(["submit", str(markup_answers(tmp_path)), "--exercises", str(bank), "--report", "none"],
@@ -55,6 +56,7 @@ def test_a_student_id_in_a_refusal_is_printed_literally(tmp_path):
     assert f"says student: {MARKUP}, but you are graded as [bold]x" in result.output
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("student", ["jdoe😀", "Zoë Ångström", "0123", "yes", "a b", "x" * 150])
 def test_a_sheet_for_any_id_is_graded_as_that_student(tmp_path, student):
     bank = small_bank(tmp_path)
@@ -87,6 +89,7 @@ def test_an_id_never_makes_sheet_write_outside_the_folder(tmp_path, monkeypatch,
     assert result.exit_code in (0, 1), result.output
 
 
+@pytest.mark.slow
 def test_sheet_writes_its_default_name_in_the_working_folder(tmp_path):
     bank = small_bank(tmp_path)
     made = cvgrade(["sheet", "--student", "../../escaped", "--exercises", str(bank)], cwd=tmp_path)
@@ -97,6 +100,7 @@ def test_sheet_writes_its_default_name_in_the_working_folder(tmp_path):
 
 # --- overwriting ------------------------------------------------------------------------------
 
+@pytest.mark.slow
 def test_report_refuses_a_file_cvgrader_did_not_write_unless_forced(tmp_path):
     bank = small_bank(tmp_path)
     answers = markup_answers(tmp_path)
@@ -115,6 +119,7 @@ def test_report_refuses_a_file_cvgrader_did_not_write_unless_forced(tmp_path):
     assert again.returncode == 0, again.stderr  # a previous report is replaced without --force
 
 
+@pytest.mark.slow
 def test_force_never_writes_over_the_answers_or_through_a_link(tmp_path):
     bank = small_bank(tmp_path)
     answers = markup_answers(tmp_path)
@@ -129,6 +134,7 @@ def test_force_never_writes_over_the_answers_or_through_a_link(tmp_path):
     assert answers.read_bytes() == before and target.read_text(encoding="utf-8") == "keep"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("fmt", ["md", "html"])
 def test_sheet_output_refuses_a_file_cvgrader_did_not_write_unless_forced(tmp_path, fmt):
     bank = small_bank(tmp_path)
@@ -144,6 +150,7 @@ def test_sheet_output_refuses_a_file_cvgrader_did_not_write_unless_forced(tmp_pa
     assert again.returncode == 0, again.stderr
 
 
+@pytest.mark.slow
 def test_sheet_refuses_links_and_one_file_for_both(tmp_path):
     bank = small_bank(tmp_path)
     target = tmp_path / "target.txt"

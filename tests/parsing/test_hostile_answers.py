@@ -325,6 +325,7 @@ def test_every_answer_type_has_exercises_to_attack():
     assert all(_exercises_with(answer_type) for answer_type in ANSWER_TYPES)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("answer_type", ANSWER_TYPES)
 @settings(max_examples=25, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(data=st.data())
@@ -420,6 +421,7 @@ def test_the_key_grades_full_marks_before_it_is_rewritten():
         assert grade_exercise(exercise, KEY[exercise_id], solution(exercise)).status is Status.CORRECT, exercise_id
 
 
+@pytest.mark.slow
 @settings(max_examples=60, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(data=st.data())
 def test_a_right_answer_rewritten_by_identities_is_never_marked_wrong(data):
@@ -433,6 +435,7 @@ def test_a_right_answer_rewritten_by_identities_is_never_marked_wrong(data):
         assert part.verdict.status in NEVER_WRONG, (part.name, part.verdict.status, part.verdict.feedback)
 
 
+@pytest.mark.slow
 @settings(max_examples=150, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(text=_texts(["x", "y", "pi"]))
 def test_any_text_parses_to_a_value_or_a_failure(text):

@@ -2,14 +2,11 @@
 
 from __future__ import annotations
 
-import os
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import pytest
-
-from browser import CHROMIUM
-from devtools import Page
 
 pytestmark = [pytest.mark.browser, pytest.mark.slow]  # a second or more, with the launch
 
@@ -30,19 +27,14 @@ answers:
 """
 
 
-@pytest.fixture(scope="module")
-def page(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Page]:
-    """A headless Chromium over its DevTools pipe; skips only without Chromium where CI does not require it."""
-    if not CHROMIUM.exists():
-        message = "the browser tests need Debian's chromium: apt-get install -y chromium"
-        if os.environ.get("CVGRADER_REQUIRE_BROWSER"):
-            pytest.fail(message)
-        pytest.skip(message)
-    browser = Page(tmp_path_factory.mktemp("chromium-profile"))
+@pytest.fixture
+def page(chromium: Any) -> Iterator[Any]:
+    """A fresh page of the run's one Chromium (a Playwright Page), in a context of its own."""
+    context = chromium.new_context(viewport={"width": 1000, "height": 800})
     try:
-        yield browser
+        yield context.new_page()
     finally:
-        browser.close()
+        context.close()
 
 
 @pytest.fixture(scope="module")
@@ -57,18 +49,18 @@ def report(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return folder / "report.html"
 
 
-def shown(page: Page) -> dict[str, tuple[bool, bool]]:
+def shown(page: Any) -> dict[str, tuple[bool, bool]]:
     """Each exercise's id: (whether it is fully right, whether it is on the page)."""
     return {section_id: ("status-correct" in classes.split(), visible)
             for section_id, classes, visible in page.evaluate(SECTIONS)}
 
 
-def hidden_by_the_checkbox(page: Page, page_file: Path) -> tuple[set[str], set[str], set[str]]:
+def hidden_by_the_checkbox(page: Any, page_file: Path) -> tuple[set[str], set[str], set[str]]:
     """Open the page, tick the checkbox by clicking its label, then untick it by clicking the box.
 
     Returns the fully right exercises, those hidden once ticked, and those hidden once unticked.
     """
-    page.open(page_file)
+    page.goto(page_file.as_uri(), wait_until="load")
     before = shown(page)
     assert all(visible for _, visible in before.values()), "every exercise is shown until the box is ticked"
     assert page.evaluate("document.getElementById('only-work').checked") is False
@@ -81,7 +73,7 @@ def hidden_by_the_checkbox(page: Page, page_file: Path) -> tuple[set[str], set[s
     return {section for section, (right, _) in before.items() if right}, ticked, unticked
 
 
-def test_ticking_only_what_needs_work_hides_exactly_the_right_exercises(page: Page, report: Path) -> None:
+def test_ticking_only_what_needs_work_hides_exactly_the_right_exercises(page: Any, report: Path) -> None:
     right, ticked, unticked = hidden_by_the_checkbox(page, report)
     assert {"exercise-1a", "exercise-1e", "exercise-2b", "exercise-2k"} <= right
     assert len(shown(page)) > len(right) >= 4  # wrong, partial, unreadable and missing ones too
@@ -89,7 +81,7 @@ def test_ticking_only_what_needs_work_hides_exactly_the_right_exercises(page: Pa
     assert unticked == set()
 
 
-def test_without_its_css_rule_the_checkbox_hides_nothing(page: Page, report: Path, tmp_path: Path) -> None:
+def test_without_its_css_rule_the_checkbox_hides_nothing(page: Any, report: Path, tmp_path: Path) -> None:
     """What the test above observes is the rule's doing: with the rule removed it would fail."""
     html = report.read_text(encoding="utf-8")
     assert html.count(RULE) == 1
