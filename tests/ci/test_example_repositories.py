@@ -110,6 +110,7 @@ def test_the_student_gitlab_job_runs_the_same_check(student_repo):
     assert result.returncode == 0 and "readable" in result.stdout, result.stderr
 
 
+@pytest.mark.slow
 def test_the_course_workflows_run_cvgrade_check_and_it_passes(tmp_path):
     repo = tmp_path / "course"
     shutil.copytree(COURSE, repo)
