@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import textwrap
 from pathlib import Path
 
@@ -201,3 +202,32 @@ def test_mistake_names_must_be_unique(tmp_path):
                       "  - {name: m, feedback: g, formula: [1, 1]}\n")
     [problem] = problems_of(write(tmp_path, "2d.yaml", spec))
     assert "mistakes.1.name: mistake name 'm' is used twice" in problem
+
+
+@pytest.mark.parametrize("spec, old, new, message", [
+    ("2c.yaml", "You rotated clockwise.", "You rotated clockwise by 45°.", "states 45, the printed value of angle"),
+    ("2c.yaml", "You rotated clockwise.", "For the printed point, you rotated clockwise.",
+     "speaks of the printed assignment"),
+    ("1e.yaml", "You multiplied by w.", "You multiplied (1, 1, 2) by w.", "states (1, 1, 2), the printed value of point"),
+    ("2h.yaml", "Let $M = {{M}}$.", "Let $M = {{M}}$ (in the printed assignment, the matrix of 2f).",
+     "speaks of the printed assignment"),
+])
+def test_a_varying_spec_may_not_speak_of_the_printed_numbers(tmp_path, spec, old, new, message):
+    source = (paths.assignment_dir() / spec).read_text(encoding="utf-8")
+    assert old in source
+    (tmp_path / spec).write_text(source.replace(old, new), encoding="utf-8")
+    with pytest.raises(api.SpecError, match=re.escape(message)):
+        load_exercise(tmp_path / spec)
+
+
+def test_a_fixed_spec_may_speak_of_its_printed_numbers(tmp_path):
+    source = (paths.assignment_dir() / "2c.yaml").read_text(encoding="utf-8")
+    fixed = source.split("variants:")[0] + "variants: {fixed: true}\n"
+    (tmp_path / "2c.yaml").write_text(fixed.replace("You rotated clockwise.", "You rotated clockwise by 45°."),
+                                      encoding="utf-8")
+    assert load_exercise(tmp_path / "2c.yaml").id == "2c"
+
+
+def test_1h_format_example_is_not_its_answer():
+    exercise = {exercise.id: exercise for exercise in api.load_assignment()}["1h"]
+    assert "3x4" not in exercise.prompt and "3x3" not in exercise.prompt

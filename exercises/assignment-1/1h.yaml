@@ -7,7 +7,8 @@ prompt: |
   Given the projection matrix $M = K[I|0]$, write the dimensions of $M$ and of the submatrices
   $K$, $I$ and $0$.
 
-  Write each as rows x columns, e.g. `{M: 3x4, K: 3x3, I: 3x3, "0": 3x1}`.
+  Write each as rows x columns (`2x5` is 2 rows and 5 columns), by name:
+  `{M: ..., K: ..., I: ..., "0": ...}`.
 params:
   space: 3
 answer:

@@ -4,8 +4,7 @@ topic: modeling transformations
 points: 2
 kind: inverse_matrix
 prompt: |
-  Let $M = {{M}}$ (in the printed assignment, the matrix of 2f). What transformation matrix
-  reverses its effect?
+  Let $M = {{M}}$. What transformation matrix reverses its effect?
 
   Write the 3x3 matrix as a list of rows, e.g. `[[a, b, c], [d, e, f], [g, h, i]]`, with its
   bottom-right entry 1.

@@ -13,6 +13,7 @@ params:
 answer:
   type: transform_product
   form: [elementary_factors]  # "in terms of a rotation and a translation matrix": not (R T)^-1
+  form_credit: 0  # (R T)^-1 restates the question: no step of the inverse is done (docs/credit.md)
 variants:
   draw:
     product: {format: "R({a}) T({x}, {y})", with: {a: {family: readable_angles}, x: {range: [-5, 5], exclude: [0]},

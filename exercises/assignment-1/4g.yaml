@@ -7,7 +7,7 @@ prompt: |
   Given the CIE RGB colour model and its conversion to the XYZ model, explain the use of the
   luminance component $Y$.
 
-  The second part is a computation added to the printed question. Answer the first part with the
+  The second part is a computation added to the course's question. Answer the first part with the
   id of one option, and the second with a number.
 params:
   rgb: [1, 0, 0]
@@ -55,6 +55,15 @@ answer:
     Y:
       type: number
       label: the luminance Y of the CIE RGB colour {{rgb}}, using Y = 0.17697 R + 0.81240 G + 0.01063 B
+mistakes:
+  - name: divided_by_0_17697
+    part: Y
+    formula: "(0.17697*rgb1 + 0.81240*rgb2 + 0.01063*rgb3)/0.17697"
+    credit: 0
+    feedback: >-
+      You divided by 0.17697 as well. The weights given are already normalised (they sum to 1, so
+      white, (1, 1, 1), has Y = 1): the factor 1/0.17697 belongs only to the other form of the
+      matrix, whose weights are not. Use Y = 0.17697 R + 0.81240 G + 0.01063 B as it stands.
 variants:
   draw:
     rgb: {each: {range: [0, 1], step: "1/10"}, length: 3}

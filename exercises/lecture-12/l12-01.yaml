@@ -16,7 +16,7 @@ params:
 answer:
   parts:
     matrix: {type: matrix, label: the translation matrix T}
-    inverse: {type: matrix, label: its inverse T⁻¹}
+    inverse: {type: matrix, label: its inverse T⁻¹, uses: [matrix]}
 mistakes:
   - name: inverse_not_negated
     part: inverse
@@ -25,6 +25,14 @@ mistakes:
     feedback: >-
       That is T itself. The inverse moves the point back: it translates by −dx, −dy, −dz, and
       T⁻¹ T = I.
+  - name: transpose_as_inverse
+    part: inverse
+    formula: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [t1, t2, t3, 1]]
+    credit: 0
+    feedback: >-
+      That is the transpose of T. Only a rotation has its transpose as inverse (it is
+      orthonormal); a translation is not: its inverse translates back, by −dx, −dy, −dz, in the
+      last column.
 variants:
   draw:
     t: {each: {range: [-6, 6], exclude: [0]}, length: 3}

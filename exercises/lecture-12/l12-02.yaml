@@ -16,7 +16,7 @@ params:
 answer:
   parts:
     matrix: {type: matrix, label: the scaling matrix S}
-    inverse: {type: matrix, label: its inverse S⁻¹}
+    inverse: {type: matrix, label: its inverse S⁻¹, uses: [matrix]}
 mistakes:
   - name: inverse_negated
     part: inverse

@@ -19,7 +19,7 @@ params:
 answer:
   parts:
     matrix: {type: matrix, label: the rotation R_θ about z}
-    inverse: {type: matrix, label: its inverse}
+    inverse: {type: matrix, label: its inverse, uses: [matrix]}
 mistakes:
   - name: clockwise_rotation
     part: matrix

@@ -17,7 +17,7 @@ params:
 answer:
   parts:
     matrix: {type: matrix, label: the rotation about y}
-    inverse: {type: matrix, label: its inverse}
+    inverse: {type: matrix, label: its inverse, uses: [matrix]}
 mistakes:
   - name: sign_pattern_of_x_and_z
     part: matrix

@@ -21,8 +21,8 @@ answer:
       type: choice
       label: is R orthonormal?
       options:
-        - {id: "yes", text: "Yes: each row has length 1 and the rows are mutually perpendicular.", feedback: "Each row · itself is 1 (for the printed R, (4 + 1 + 4)/9) and each pair of rows gives 0: R Rᵀ = I."}
-        - {id: "no", text: "No.", feedback: "Compute the dot products: 1 on the diagonal (for the printed R, (4 + 1 + 4)/9), 0 off it."}
+        - {id: "yes", text: "Yes: each row has length 1 and the rows are mutually perpendicular.", feedback: "Each row · itself is 1 (the squares of its entries sum to 1) and each pair of rows gives 0: R Rᵀ = I."}
+        - {id: "no", text: "No.", feedback: "Compute the dot products of your R's rows: 1 on the diagonal (the squares of a row's entries sum to 1), 0 off it."}
     inverse: {type: matrix, label: R⁻¹}
     determinant: {type: number, label: det R}
 mistakes:

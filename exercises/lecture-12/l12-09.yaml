@@ -20,8 +20,8 @@ params:
 answer:
   parts:
     matrix: {type: matrix, label: the perspective matrix P}
-    homogeneous: {type: homogeneous, label: "C_h = P (X, Y, Z, 1)"}
-    image: {type: vector, label: "the image point (x, y)"}
+    homogeneous: {type: homogeneous, label: "C_h = P (X, Y, Z, 1)", uses: [matrix]}
+    image: {type: vector, label: "the image point (x, y)", uses: [homogeneous]}
 mistakes:
   - name: pinhole_without_lens_offset
     part: image

@@ -28,7 +28,7 @@ params:
 answer:
   parts:
     homogeneous: {type: homogeneous, label: C_h}
-    image: {type: vector, label: "the image point (x, y)"}
+    image: {type: vector, label: "the image point (x, y)", uses: [homogeneous]}
 mistakes:
   - name: object_rotated_not_camera
     part: image
@@ -54,6 +54,13 @@ mistakes:
     feedback: >-
       You tilted before panning (R_θ R_α instead of R_α R_θ). The matrices act right to left in
       the order the camera was moved: G first, then R_θ, then R_α, then C, then P.
+  - name: divided_by_ch3
+    part: image
+    formula: ["ch1/ch3", "ch2/ch3"]
+    credit: 0
+    feedback: >-
+      You divided by the third entry of C_h. Its fourth entry is the homogeneous scale: the image
+      point is (c_h1/c_h4, c_h2/c_h4), and c_h3 carries no image information.
 variants:
   draw:
     G: {entries: [{range: [-3, 3]}, {range: [-3, 3]}, {range: [0, 2]}]}

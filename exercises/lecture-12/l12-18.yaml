@@ -50,7 +50,7 @@ mistakes:
       That is the right normal with the wrong sign: it points behind the camera. M is known only up
       to scale, so (a41, a42, a43) may point either way; a point in front of the camera has
       ch4 > 0 when the normal points at it. The world origin is in front and its ch4 is a44, so take
-      (a41, a42, a43) as printed when a44 > 0 and negate it when a44 < 0.
+      (a41, a42, a43) as given when a44 > 0 and negate it when a44 < 0.
   - name: first_row_as_normal
     part: facing
     formula: [a11, a12, a13]

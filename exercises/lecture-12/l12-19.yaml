@@ -28,16 +28,16 @@ answer:
   parts:
     scale: {type: number, label: "|γ| = ‖(m̂31, m̂32, m̂33)‖"}
     sigma: {type: number, label: the sign σ}
-    T_z: {type: number, label: T_z}
-    r3: {type: vector, label: r3}
-    o_x: {type: number, label: o_x}
-    o_y: {type: number, label: o_y}
-    f_x: {type: number, label: f_x}
-    f_y: {type: number, label: f_y}
-    r1: {type: vector, label: r1}
-    r2: {type: vector, label: r2}
-    T_x: {type: number, label: T_x}
-    T_y: {type: number, label: T_y}
+    T_z: {type: number, label: T_z, uses: [scale, sigma]}
+    r3: {type: vector, label: r3, uses: [scale, sigma]}
+    o_x: {type: number, label: o_x, uses: [scale]}
+    o_y: {type: number, label: o_y, uses: [scale]}
+    f_x: {type: number, label: f_x, uses: [scale, o_x]}
+    f_y: {type: number, label: f_y, uses: [scale, o_y]}
+    r1: {type: vector, label: r1, uses: [scale, sigma, o_x, f_x]}
+    r2: {type: vector, label: r2, uses: [scale, sigma, o_y, f_y]}
+    T_x: {type: number, label: T_x, uses: [scale, sigma, o_x, f_x]}
+    T_y: {type: number, label: T_y, uses: [scale, sigma, o_y, f_y]}
 mistakes:
   - name: sigma_wrong_sigma
     part: sigma
@@ -45,56 +45,56 @@ mistakes:
     credit: 0
     feedback: >-
       Your sign σ is wrong. T_z = σ m̂34/|γ| must be positive, since the world origin is in front
-      of the camera: σ is the sign of m̂34 (for the printed M̂, m̂34 < 0 and σ = −1), and it
-      multiplies T_z, r3, r1, r2, T_x and T_y.
+      of the camera: σ is the sign of your M̂'s m̂34, and it multiplies T_z, r3, r1, r2, T_x
+      and T_y.
   - name: sigma_wrong_T_z
     part: T_z
     params: {origin: behind}
     credit: 0
     feedback: >-
       Your sign σ is wrong. T_z = σ m̂34/|γ| must be positive, since the world origin is in front
-      of the camera: σ is the sign of m̂34 (for the printed M̂, m̂34 < 0 and σ = −1), and it
-      multiplies T_z, r3, r1, r2, T_x and T_y.
+      of the camera: σ is the sign of your M̂'s m̂34, and it multiplies T_z, r3, r1, r2, T_x
+      and T_y.
   - name: sigma_wrong_r3
     part: r3
     params: {origin: behind}
     credit: 0
     feedback: >-
       Your sign σ is wrong. T_z = σ m̂34/|γ| must be positive, since the world origin is in front
-      of the camera: σ is the sign of m̂34 (for the printed M̂, m̂34 < 0 and σ = −1), and it
-      multiplies T_z, r3, r1, r2, T_x and T_y.
+      of the camera: σ is the sign of your M̂'s m̂34, and it multiplies T_z, r3, r1, r2, T_x
+      and T_y.
   - name: sigma_wrong_r1
     part: r1
     params: {origin: behind}
     credit: 0
     feedback: >-
       Your sign σ is wrong. T_z = σ m̂34/|γ| must be positive, since the world origin is in front
-      of the camera: σ is the sign of m̂34 (for the printed M̂, m̂34 < 0 and σ = −1), and it
-      multiplies T_z, r3, r1, r2, T_x and T_y.
+      of the camera: σ is the sign of your M̂'s m̂34, and it multiplies T_z, r3, r1, r2, T_x
+      and T_y.
   - name: sigma_wrong_r2
     part: r2
     params: {origin: behind}
     credit: 0
     feedback: >-
       Your sign σ is wrong. T_z = σ m̂34/|γ| must be positive, since the world origin is in front
-      of the camera: σ is the sign of m̂34 (for the printed M̂, m̂34 < 0 and σ = −1), and it
-      multiplies T_z, r3, r1, r2, T_x and T_y.
+      of the camera: σ is the sign of your M̂'s m̂34, and it multiplies T_z, r3, r1, r2, T_x
+      and T_y.
   - name: sigma_wrong_T_x
     part: T_x
     params: {origin: behind}
     credit: 0
     feedback: >-
       Your sign σ is wrong. T_z = σ m̂34/|γ| must be positive, since the world origin is in front
-      of the camera: σ is the sign of m̂34 (for the printed M̂, m̂34 < 0 and σ = −1), and it
-      multiplies T_z, r3, r1, r2, T_x and T_y.
+      of the camera: σ is the sign of your M̂'s m̂34, and it multiplies T_z, r3, r1, r2, T_x
+      and T_y.
   - name: sigma_wrong_T_y
     part: T_y
     params: {origin: behind}
     credit: 0
     feedback: >-
       Your sign σ is wrong. T_z = σ m̂34/|γ| must be positive, since the world origin is in front
-      of the camera: σ is the sign of m̂34 (for the printed M̂, m̂34 < 0 and σ = −1), and it
-      multiplies T_z, r3, r1, r2, T_x and T_y.
+      of the camera: σ is the sign of your M̂'s m̂34, and it multiplies T_z, r3, r1, r2, T_x
+      and T_y.
   - name: scale_squared
     part: scale
     formula: "scale^2"

@@ -34,7 +34,7 @@ ROWS = [
     # up_to_scale: only a homogeneous quantity is "the same in homogeneous terms"
     ("1e", [1, 1], I, None, "(1, 1, 2) with w dropped, not divided: a Cartesian point is no multiple"),
     ("2a", [6, 8], I, None, "twice a translated point is another point"),
-    ("2k", [2, 5], I, None, "the bare direction is not the projection"),
+    ("2k", [2, 5], I, "given_back", "the bare direction is not the projection: it is the given one"),
     ("2b", [4, 6], I, None, "a multiple of a scaled point is another point"),
     ("2h", [[2, 0, 0], [0, 3, 0], [0, 0, 6]], P, "up_to_scale", "a 2D homogeneous transform at another scale"),
     ("l12-14", None, None, None, "placeholder replaced below: a DLT matrix at another scale"),
@@ -69,6 +69,16 @@ ROWS = [
     ("2c", ["cos(45 rad) - sin(45 rad)", "sin(45 rad) + cos(45 rad)"], P, "degrees_as_radians",
      "45 written in radians"),
     ("2c", ["cos 45 - sin 45", "sin 45 + cos 45"], C, None, "a bare 45 is read in degrees here: no such mistake"),
+    # given_back: a value the question gives, written back, earns nothing, before any partial credit
+    ("1e", [1, 1, 2], I, "given_back", "issue 18: 1e's point written back, no longer 0.5 as not_dehomogenised"),
+    ("1e", "(1, 1, 2)", I, "given_back", "the same point, as a string"),
+    ("2c", [1, 1], I, "given_back", "the point to rotate, not rotated"),
+    ("1a", [3, 2, 1], I, "given_back", "the world point, not projected"),
+    ("2i", "R(45) T(1, 2)", I, "given_back", "the product to invert, not inverted"),
+    ("l12-03", {"matrix": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], "inverse": 30}, I, None,
+     "a number part's 30 is the angle, but the part is a matrix: no comparison across shapes"),
+    ("1e", [2, 2, 4], P, "not_dehomogenised", "a multiple of the given point is not the given point"),
+    ("2c", [0, 1], I, None, "a 1 that is also in the point is a coincidence, never given_back"),
 ]
 ROWS = [row for row in ROWS if row[1] is not None]
 
@@ -76,6 +86,18 @@ ROWS = [row for row in ROWS if row[1] is not None]
 @pytest.mark.parametrize("exercise_id, raw, status, diagnosis, note", ROWS, ids=[f"{r[0]}-{r[4]}" for r in ROWS])
 def test_each_generic_detector_applies_only_where_its_sentence_is_true(exercise_id, raw, status, diagnosis, note):
     assert diagnosis_of(exercise_id, raw) == (status, diagnosis), note
+
+
+def test_given_back_names_what_was_given_and_a_spec_can_reweight_it(tmp_path: Path) -> None:
+    item = grade_exercise(BANK["1e"], [1, 1, 2], solve(BANK["1e"]))
+    assert item.score == 0 and "a value the question gives you (the homogeneous point" in item.feedback
+    source = (paths.assignment_dir() / "1e.yaml").read_text(encoding="utf-8")
+    (tmp_path / "1e.yaml").write_text(source + "detectors:\n  given_back: {credit: 0.1}\n", encoding="utf-8")
+    reweighted = load_exercise(tmp_path / "1e.yaml")
+    assert grade_exercise(reweighted, [1, 1, 2], solve(reweighted)).score == pytest.approx(0.1)
+    (tmp_path / "1e.yaml").write_text(source + "detectors:\n  given_back: off\n", encoding="utf-8")
+    off = load_exercise(tmp_path / "1e.yaml")
+    assert grade_exercise(off, [1, 1, 2], solve(off)).diagnosis == "not_dehomogenised"
 
 
 def test_a_dlt_matrix_at_another_scale_is_up_to_scale():

@@ -36,7 +36,7 @@ def line_of(path: Path, text: str) -> int:
 
 
 def test_the_example_course_passes_and_says_what_it_checked(course):
-    result = cvgrade(["check", "exercises", "--codequality", "cq.json"], cwd=course)
+    result = cvgrade(["check", "exercises", "--draws", "200", "--codequality", "cq.json"], cwd=course)
     assert result.returncode == 0, result.stderr
     checked = [line for line in result.stdout.splitlines() if line.startswith("checked: ")]
     assert len(checked) == 5
@@ -47,7 +47,7 @@ def test_the_example_course_passes_and_says_what_it_checked(course):
 
 
 def _check(course: Path, **environ: str):
-    result = cvgrade(["check", "exercises", "--codequality", "cq.json"], cwd=course, **environ)
+    result = cvgrade(["check", "exercises", "--draws", "200", "--codequality", "cq.json"], cwd=course, **environ)
     assert result.returncode == 1, result.stdout + result.stderr
     return result, json.loads((course / "cq.json").read_text())
 
@@ -117,6 +117,7 @@ def test_under_github_actions_each_problem_is_an_annotation(course):
 
 
 def test_the_bundled_bank_passes_every_check(tmp_path):
-    result = cvgrade(["check", str(Path(__file__).resolve().parents[2] / "exercises"), "--samples", "5"], cwd=tmp_path)
+    result = cvgrade(["check", str(Path(__file__).resolve().parents[2] / "exercises"), "--samples", "5", "--draws", "20"],
+                     cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     assert "3 solutions files graded (67 answers)" in result.stdout

@@ -175,15 +175,17 @@ def test_check_codequality_refuses_a_persons_file_or_a_link_and_replaces_its_own
     shutil.copytree(EXAMPLES / "course-repo", course)
     report = course / "cq.json"
     report.write_text(MINE, encoding="utf-8")
-    refused = cvgrade(["check", "exercises", "--codequality", "cq.json"], cwd=course)
+    refused = cvgrade(["check", "exercises", "--draws", "200", "--codequality", "cq.json"], cwd=course)
     assert refused.returncode == 1 and "cq.json exists and is not a Code Quality report cvgrader wrote" in refused.stderr
     assert "checked:" not in refused.stdout  # refused before the checks ran
     assert report.read_text(encoding="utf-8") == MINE
-    assert cvgrade(["check", "exercises", "--codequality", "cq.json", "--force"], cwd=course).returncode == 0
+    assert cvgrade(["check", "exercises", "--draws", "200", "--codequality", "cq.json", "--force"],
+                   cwd=course).returncode == 0
     assert json.loads(report.read_text(encoding="utf-8")) == []
     spec = course / "exercises" / "week-1" / "w1b.yaml"
     spec.write_text(spec.read_text(encoding="utf-8").replace("points: 1", "points: -1"), encoding="utf-8")
-    found = cvgrade(["check", "exercises", "--codequality", "cq.json"], cwd=course)  # its own report, now with issues
+    # its own report, now with issues
+    found = cvgrade(["check", "exercises", "--draws", "200", "--codequality", "cq.json"], cwd=course)
     assert found.returncode == 1 and json.loads(report.read_text(encoding="utf-8"))
     assert api.is_codequality_report(report)
 
@@ -191,6 +193,6 @@ def test_check_codequality_refuses_a_persons_file_or_a_link_and_replaces_its_own
     target.write_text(MINE, encoding="utf-8")
     report.unlink()
     report.symlink_to(target)
-    linked = cvgrade(["check", "exercises", "--codequality", "cq.json", "--force"], cwd=course)
+    linked = cvgrade(["check", "exercises", "--draws", "200", "--codequality", "cq.json", "--force"], cwd=course)
     assert linked.returncode == 1 and "symbolic link" in linked.stderr
     assert target.read_text(encoding="utf-8") == MINE

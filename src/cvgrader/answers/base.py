@@ -2,12 +2,16 @@
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable, Collection, Iterator, Mapping
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
+import sympy
+
 from cvgrader.core import formatting
-from cvgrader.core.model import AnswerSettings, Exercise, LiteralAnswer, Mistake, Tolerance
+from cvgrader.core.model import AnswerSettings, Exercise, LiteralAnswer, Mistake, Param, ParamType, Tolerance
+from cvgrader.engine.prompts import placeholders
 from cvgrader.parsing import AngleReading, AngleUnit, FormatFailure
 from cvgrader.core.registry import Registry
 from cvgrader.core.results import EntryVerdict, Shown, Status, Verdict
@@ -162,6 +166,15 @@ class AnswerType:
         """Generic mistakes this type can recognise, tried after the spec's own."""
         return iter(())
 
+    def same_as_given(self, answer: Any, value: Any, context: Context) -> bool:
+        """Whether an answer is a given parameter's value as it stands (the given_back detector).
+
+        The type's own match, with any scaling turned off: a multiple of a given vector is
+        something done to it (and other detectors may name it), not the given value written back.
+        """
+        strict = dataclasses.replace(context, settings=dataclasses.replace(context.settings, up_to_scale=False))
+        return self.match(answer, self.conform(value, strict), strict).equal
+
     def show(self, value: Any, context: Context) -> Shown:
         return Shown(value, _plain_and_latex)
 
@@ -190,17 +203,54 @@ class AnswerType:
         return Verdict(Status.INCORRECT, 0.0, self.mismatch_feedback(answer, match, context), entries=match.entries)
 
     def diagnose(self, answer: Any, context: Context) -> Diagnosis | None:
+        # A value the question gives, written back, earns nothing even where a partial-credit
+        # mistake matches it too (1e's given point is also "not dehomogenised"); a spec's own
+        # mistake of no credit says more about it, so it still speaks first.
+        given = given_back(self, answer, context) if applies("given_back", context) else None
         for mistake, value in context.mistakes:
             reading = read_and_match(self, answer, value, context)
-            if reading.undecided is not None and mistake.credit > 0:
+            if reading.undecided is not None and mistake.credit > 0 and given is None:
                 raise reading.undecided  # it might be this mistake, which earns credit: a person decides
             if reading.equal:
+                if given is not None and mistake.credit > 0:
+                    return given
                 return Diagnosis(mistake.name, mistake.feedback, mistake.credit)
-        found = next((found for found in self.detectors(answer, context) if applies(found.name, context)), None)
+        detected = next((found for found in self.detectors(answer, context) if applies(found.name, context)), None)
+        found = detected if detected is not None and (given is None or detected.name in _SAYS_MORE_THAN_GIVEN) \
+            else given or detected
         if found is not None and found.name in context.exercise.detectors:
             credit, feedback = context.exercise.detectors[found.name]
             found = Diagnosis(found.name, feedback or found.feedback, found.credit if credit is None else credit)
         return found
+
+
+# Detectors of no credit that say more of a given value written back than given_back does: 2j's
+# given v is parallel to v, and that is what the student has to hear.
+_SAYS_MORE_THAN_GIVEN = frozenset({"parallel_not_perpendicular"})
+
+_GIVEN_TYPES = frozenset({ParamType.NUMBER, ParamType.VECTOR, ParamType.MATRIX, ParamType.PRODUCT})
+
+
+def given_parameters(exercise: Exercise) -> list[Param]:
+    """The parameters a student is shown: those the prompt or a part's label prints."""
+    texts = [exercise.prompt, *(settings.label or "" for settings in exercise.answer_settings().values())]
+    shown = {name for text in texts for name in placeholders(text)}
+    return [param for param in exercise.kind.params if param.name in shown and param.type in _GIVEN_TYPES]
+
+
+def given_back(answer_type: AnswerType, answer: Any, context: Context) -> Diagnosis | None:
+    """The given_back mistake, naming the parameter, if the answer is a value the question gives."""
+    for param in given_parameters(context.exercise):
+        value = context.exercise.params.get(param.name)
+        if isinstance(value, sympy.Expr) and value in (0, 1, -1):
+            continue  # a 0 or a 1 is as likely a coincidence as a copy
+        try:
+            if not answer_type.same_as_given(answer, value, context):
+                continue
+        except (ShapeError, Undecided, TypeError, ValueError, AttributeError, IndexError):
+            continue  # not of the answer's shape: it cannot have been written back
+        return Diagnosis("given_back", GIVEN_BACK.format(doc=param.doc), GENERIC["given_back"].credit)
+    return None
 
 
 def applies(detector: str, context: Context) -> bool:
@@ -295,7 +345,11 @@ class Detector:
         return Diagnosis(self.name, self.feedback, self.credit)
 
 
+GIVEN_BACK = ("Your answer is a value the question gives you ({doc}), written back unchanged, so it earns no "
+              "credit. Work out what the question asks for from it.")
+
 GENERIC: dict[str, Detector] = {detector.name: detector for detector in (
+    Detector("given_back", GIVEN_BACK.format(doc="one of its parameters"), 0.0),
     Detector("sign_flip", "Every sign of your answer is flipped. Check where a minus sign enters: a formula "
              "with the wrong sign, or a direction taken the wrong way round.", 0.0),
     Detector("not_dehomogenised", "You gave the homogeneous coordinates. Divide by the last coordinate (w) "
@@ -309,6 +363,11 @@ GENERIC: dict[str, Detector] = {detector.name: detector for detector in (
     Detector("swapped_coordinates", "You swapped the coordinates: the first entry is x, the second y.", 0.25),
     Detector("rounded_too_coarsely", "Your value is close but rounded too coarsely. Give at least three "
              "significant figures, or the exact value (a fraction or a root).", 0.5),
+    Detector("angle_wrapped", "Your angle points the right way, but it is outside the range the question asks "
+             "for: add or subtract a full turn (360°) to bring it into that range.", 0.5),
+    Detector("parallel_not_perpendicular", "Your vector is parallel to the given one, but the question asks for a "
+             "perpendicular one: its dot product with the given vector must be 0 (swap the entries and negate one).",
+             0.0),
     Detector("up_to_scale", "Your answer is a multiple of the expected one: the same in homogeneous terms, "
              "but the question asks for exact values (the last entry normalised to 1).", 0.5),
 )}
@@ -326,5 +385,6 @@ def invalid(failure: FormatFailure) -> Verdict:
 
 
 __all__ = ["ANSWER_TYPES", "AnswerType", "Context", "Diagnosis", "GENERIC", "Match", "Noted", "RIGHT", "Reading",
-           "ShapeError", "Undecided", "answer_type", "applies", "invalid", "noted", "read_and_match",
+           "ShapeError", "Undecided", "answer_type", "applies", "given_back", "given_parameters", "invalid", "noted",
+           "read_and_match",
            "undecided_verdict"]

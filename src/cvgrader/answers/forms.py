@@ -30,11 +30,16 @@ class Form:
     name: str
     asks_for: str  # completes "the question asks for …"
     types: frozenset[str]  # the answer types it applies to
-    credit: float  # what a right value in another form earns
     holds: Callable[[Any, Any, Context], bool]  # (raw answer, value read, context) -> whether it is in form
 
-    def feedback(self) -> str:
-        return f"Your value is right, but the question asks for {self.asks_for}."
+    def feedback(self, credit: float) -> str:
+        """Why a right value earns `credit` only (the part's form_credit)."""
+        earns = (f"it earns {_share(credit)} of the points" if credit > 0 else "it earns no points")
+        return f"Your value is right, but the question asks for {self.asks_for}; in another form {earns}."
+
+
+def _share(credit: float) -> str:
+    return {0.5: "half", 0.25: "a quarter", 0.75: "three quarters"}.get(credit, f"{credit:.0%}")
 
 
 FORMS: Registry[Form] = Registry("answer form")
@@ -42,8 +47,14 @@ FORMS: Registry[Form] = Registry("answer form")
 _INVERSE_OF_GROUP = re.compile(r"\)\s*(?:\^\s*\(?\s*-\s*1\s*\)?|\*\*\s*\(?\s*-\s*1\s*\)?|⁻¹)|\binv\s*\(")
 
 
+# inv(T(3, -5)) is one factor inverted, as T(3, -5)^-1 is: the form asks for the factors "each
+# inverted if need be", so either spelling of it is in form.
+_INVERTED_FACTOR = re.compile(r"\binv\s*\(\s*([A-Za-z]\w*\s*\([^()]*\))\s*\)")
+
+
 def _elementary_factors(raw: Any, value: Any, context: Context) -> bool:
-    parsed = parse_product(str(raw), arity=ELEMENTARY_ARITY, symbols=context.exercise.symbols)
+    text = _INVERTED_FACTOR.sub(lambda match: f"{match.group(1)}^-1", str(raw)[:DEFAULT_LIMITS.max_length])
+    parsed = parse_product(text, arity=ELEMENTARY_ARITY, symbols=context.exercise.symbols)
     return not isinstance(parsed, FormatFailure)
 
 
@@ -121,13 +132,13 @@ _NUMERIC = frozenset({"number", "vector", "matrix", "expression", "homogeneous",
 for _form in (
     Form("elementary_factors", "the transform as a product of elementary transforms T(tx, ty), R(θ) and "
          "S(sx, sy), each inverted if need be: write the factors out, not an inverse of their product",
-         frozenset({"transform_product"}), 0.0, _elementary_factors),
+         frozenset({"transform_product"}), _elementary_factors),
     Form("no_inverse_of_product", "the inverse worked out, not written as the inverse of a product: "
-         "(AB)⁻¹ = B⁻¹A⁻¹", frozenset({"transform_product"}), 0.0, _no_inverse_of_product),
+         "(AB)⁻¹ = B⁻¹A⁻¹", frozenset({"transform_product"}), _no_inverse_of_product),
     Form("dehomogenised", "the representative with last coordinate 1: divide every entry by the last one",
-         frozenset({"homogeneous", "vector"}), 0.5, _dehomogenised),
+         frozenset({"homogeneous", "vector"}), _dehomogenised),
     Form("simplified", "the value simplified: carry out the arithmetic left in your answer",
-         _NUMERIC, 0.5, _simplified),
-    Form("exact", "the exact value (a fraction or a root), not a decimal", _NUMERIC, 0.5, _exact),
+         _NUMERIC, _simplified),
+    Form("exact", "the exact value (a fraction or a root), not a decimal", _NUMERIC, _exact),
 ):
     FORMS.add(_form.name, _form)

@@ -8,10 +8,12 @@ from typing import Any
 from cvgrader.core.results import Status, Verdict
 from cvgrader.answers.base import AnswerType, Context, Match, answer_type, noted
 from cvgrader.core.model import AnswerSettings
-from cvgrader.answers.numeric import ANGLES_SETTING, VECTOR_SCHEMA, conform_vector, example_numbers, read_with_notes, same, scale_between
+from cvgrader.answers.numeric import (ANGLES_SETTING, VECTOR_SCHEMA, conform_vector, example_numbers, parallel_to_given, read_with_notes,
+                      same, scale_between)
 
 
 class _UpToScale(AnswerType):
+    generic = ("given_back",)
     what = ""
     names = ("x", "y", "w")  # what the example calls the entries
     after = ""  # what the example says after its numbers
@@ -34,6 +36,11 @@ class _UpToScale(AnswerType):
 
     def match(self, answer: Any, target: Any, context: Context) -> Match:
         return Match(isinstance(target, tuple) and scale_between(answer, target, context.tolerance) is not None)
+
+    def same_as_given(self, answer: Any, value: Any, context: Context) -> bool:
+        # Entry by entry: a multiple of a given vector is something done to it, not the vector written back.
+        given = conform_vector(value)
+        return len(given) == len(answer) and all(same(a, g, context.tolerance) for a, g in zip(answer, given))
 
     def mismatch_feedback(self, answer: Any, match: Match, context: Context) -> str:
         expected = context.expected
@@ -76,6 +83,7 @@ class DirectionAnswer(_UpToScale):
     name = "direction"
     what = "direction"
     names = ("x", "y")
+    generic = ("given_back", "parallel_not_perpendicular")
     after = "; any nonzero multiple is accepted"
     example = "Write the direction as [x, y], e.g. [-3, 1]; any nonzero multiple is accepted."
     hint = "a direction, e.g. [-3, 1]"
@@ -92,6 +100,9 @@ class DirectionAnswer(_UpToScale):
             return super().match(answer, target, context)
         k = scale_between(answer, target, context.tolerance) if isinstance(target, tuple) else None
         return Match(k is not None and bool(k > 0))
+
+    def detectors(self, answer: Any, context: Context):
+        yield from parallel_to_given(answer, context)
 
     def mismatch_feedback(self, answer: Any, match: Match, context: Context) -> str:
         expected = context.expected

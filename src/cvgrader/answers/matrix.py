@@ -29,7 +29,7 @@ class MatrixAnswer(AnswerType):
     display = "entries"
     settings_schema = {"up_to_scale": {"type": "boolean", "description": "any nonzero multiple is right"},
                        **ANGLES_SETTING, **UNIT_SETTING}
-    generic = ("transposed", "sign_flip", "rounded_too_coarsely", "up_to_scale", "degrees_as_radians")
+    generic = ("given_back", "transposed", "sign_flip", "rounded_too_coarsely", "up_to_scale", "degrees_as_radians")
 
     def conform(self, value: Any, context: Context) -> Any:
         if isinstance(value, tuple) and value and all(isinstance(row, tuple) for row in value):

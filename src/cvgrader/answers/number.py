@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
-from cvgrader.answers.base import AnswerType, Context, Match, answer_type, noted
+import sympy
+
+from cvgrader.answers import tolerance as tol
+from cvgrader.answers.base import GENERIC, AnswerType, Context, Diagnosis, Match, answer_type, noted
 from cvgrader.core.model import AnswerSettings
 from cvgrader.parsing import AngleUnit, FormatFailure, parse_expression
 from cvgrader.core.angles import convert
@@ -21,7 +25,7 @@ class NumberAnswer(AnswerType):
     name = "number"
     example = "Write a number, e.g. 0.177 or 34/29."
     hint = "a number, e.g. 0.177 or 34/29"
-    generic = ("sign_flip", "rounded_too_coarsely", "degrees_as_radians")
+    generic = ("given_back", "angle_wrapped", "sign_flip", "rounded_too_coarsely", "degrees_as_radians")
     settings_schema = {**ANGLES_SETTING, **UNIT_SETTING}
     wanted = "one number"
 
@@ -63,7 +67,31 @@ class NumberAnswer(AnswerType):
         return super().mismatch_feedback(answer, match, context)
 
     def detectors(self, answer: Any, context: Context):
+        if _wrapped(answer, context):
+            found = GENERIC["angle_wrapped"].found()
+            if context.settings.unit is AngleUnit.RADIANS:
+                found = Diagnosis(found.name, found.feedback.replace("(360°)", "(2π rad)"), found.credit)
+            yield found
         yield from common_detectors((answer,), (context.expected,), context)
+
+
+_MAX_TURNS = 4  # more full turns than this is another mistake, not a range written differently
+
+
+def _wrapped(answer: Any, context: Context) -> bool:
+    """Whether an angle is the key plus a whole number of full turns (−202.62° for 157.38°)."""
+    unit = context.settings.unit
+    if unit is None or not getattr(answer, "is_number", False) or not getattr(context.expected, "is_number", False):
+        return False
+    turn = sympy.Integer(360) if unit is AngleUnit.DEGREES else 2 * sympy.pi
+    try:
+        a, e = tol.answer_number(answer), tol.numeric(context.expected)
+    except Undecided:
+        return False
+    if a is None or e is None or not tol.is_real(a) or not tol.is_real(e):
+        return False
+    k = round(float((a.real - e.real) / (360 if unit is AngleUnit.DEGREES else 2 * math.pi)))
+    return 0 < abs(k) <= _MAX_TURNS and same(answer, context.expected + k * turn, context.tolerance)
 
 
 def shows_key(text: str, context: Context) -> bool:

@@ -15,7 +15,7 @@ from cvgrader.core.model import Tolerance
 from cvgrader.parsing import DEFAULT_LIMITS, AngleUnit, Expecting, FormatFailure, describe_raw, evaluate, parse_with_angles
 from cvgrader.core.results import EntryVerdict
 from cvgrader.answers import tolerance as tol
-from cvgrader.answers.base import GENERIC, Context, ShapeError, Undecided
+from cvgrader.answers.base import GENERIC, Context, Diagnosis, ShapeError, Undecided, given_parameters
 
 
 # What an editor can check of an answer before cvgrader reads it: the YAML shapes parse_value takes.
@@ -252,6 +252,23 @@ def _rounded_too_coarsely(answer: tuple, expected: tuple, tolerance: Tolerance) 
                for a, e in pairs)
 
 
+def parallel_to_given(answer: tuple, context: Context):
+    """parallel_not_perpendicular: the answer is a multiple of a given vector the key is perpendicular to."""
+    expected = context.expected
+    if not isinstance(expected, tuple):
+        return
+    for param in given_parameters(context.exercise):
+        given = context.exercise.params.get(param.name)
+        if not isinstance(given, tuple) or len(given) != len(answer) or len(given) != len(expected):
+            continue
+        try:
+            if sum(e * g for e, g in zip(expected, given)) == 0 and scale_between(answer, given, context.tolerance):
+                yield GENERIC["parallel_not_perpendicular"].found()
+                return
+        except (TypeError, Undecided):
+            continue
+
+
 def degrees_as_radians(answer: Any, context: Context):
     """Re-solve with every angle in degrees taken as radians, and see whether that is the answer."""
     angles = [param.name for param in context.exercise.kind.params if param.unit == "degrees"]
@@ -262,6 +279,22 @@ def degrees_as_radians(answer: Any, context: Context):
         target = context.resolve(replaced)
     except (ValueError, ArithmeticError):
         return
-    if isinstance(target, tuple) and isinstance(answer, tuple) and len(target) == len(answer):
+    if isinstance(target, sympy.MatrixBase):
+        target = flat(target)  # a matrix part (rotation_3d, euler_angles) is compared entry by entry
+    elif not isinstance(target, tuple):
+        target = (target,)
+    if isinstance(answer, tuple) and len(target) == len(answer):
         if all(same(a, e, context.tolerance) for a, e in zip(answer, target)):
-            yield GENERIC["degrees_as_radians"].found()
+            yield degrees_as_radians_found(context.exercise.params[angles[0]])
+
+
+def degrees_as_radians_found(angle: Any) -> Diagnosis:
+    """degrees_as_radians, said of the student's own angle: 150 means 150° = 5π/6 rad."""
+    found = GENERIC["degrees_as_radians"].found()
+    if not isinstance(angle, sympy.Expr) or not angle.is_number:
+        return found
+    radians = sympy.nsimplify(angle * sympy.pi / 180)
+    shown = sympy.sstr(radians).replace("pi", "π").replace("*", "")
+    return Diagnosis(found.name, found.feedback.replace("45 means 45° = π/4 rad",
+                                                        f"{sympy.sstr(angle)} means {sympy.sstr(angle)}° = {shown} rad"),
+                     found.credit)

@@ -123,7 +123,7 @@ class TransformProductAnswer(AnswerType):
     name = "transform_product"
     example = "Write a product of transforms, e.g. T(1, 2) R(45) or R^T (P - T)."
     hint = "a product such as T(1, 2) R(45)"
-    generic = ("reversed_order",)
+    generic = ("given_back", "reversed_order")
 
     def conform(self, value: Any, context: Context) -> Any:
         if not isinstance(value, Product) and not getattr(value, "is_Matrix", False):

@@ -8,7 +8,7 @@ from cvgrader.core.model import AnswerSettings
 from cvgrader.answers.base import GENERIC, AnswerType, Context, Match, answer_type, noted
 from cvgrader.answers.hints import entries_feedback
 from cvgrader.answers.numeric import (ANGLES_SETTING, UNIT_SETTING, VECTOR_SCHEMA, common_detectors, conform_vector, entrywise,
-                      example_numbers, read_with_notes, same, scale_between)
+                      example_numbers, parallel_to_given, read_with_notes, same, scale_between)
 
 
 @answer_type
@@ -19,7 +19,7 @@ class VectorAnswer(AnswerType):
     display = "entries"
     settings_schema = {"up_to_scale": {"type": "boolean", "description": "any nonzero multiple is right"},
                        **ANGLES_SETTING, **UNIT_SETTING}
-    generic = ("not_dehomogenised", "swapped_coordinates", "sign_flip", "rounded_too_coarsely", "up_to_scale",
+    generic = ("given_back", "parallel_not_perpendicular", "not_dehomogenised", "swapped_coordinates", "sign_flip", "rounded_too_coarsely", "up_to_scale",
                "degrees_as_radians")
 
     def conform(self, value: Any, context: Context) -> Any:
@@ -56,6 +56,7 @@ class VectorAnswer(AnswerType):
         if len(answer) == len(expected) == 2 and expected[0] != expected[1]:
             if same(answer[0], expected[1], context.tolerance) and same(answer[1], expected[0], context.tolerance):
                 yield GENERIC["swapped_coordinates"].found()
+        yield from parallel_to_given(answer, context)
         yield from common_detectors(answer, expected, context)
 
 

@@ -19,6 +19,7 @@ from cvgrader.grading import identity
 from cvgrader.io import paths
 from cvgrader.io.answers_file import AnswersFile, AnswersFileError, read_answers
 from cvgrader.api.checks import CheckReport, check_sets, codequality
+from cvgrader.spec.soundness import DRAWS
 from cvgrader.grading.copies import note_other_variants
 from cvgrader.io.course import Course, CourseConfigError, LmsSettings, load_course
 from cvgrader.engine.solve import solve
@@ -474,7 +475,7 @@ def answers_schema(*, exercises: Path | None = None, config: Path | None = None)
 
 
 def check(*, directory: Path | None = None, solutions: Path | None = None, samples: int = 20,
-          config: Path | None = None) -> CheckReport:
+          draws: int = DRAWS, config: Path | None = None) -> CheckReport:
     """Every check an exercise repository's CI runs (see cvgrader.api.checks) on the sets under `directory`
     (default: ./exercises where there is one, else the bundled bank), with keys in `solutions`
     (default: the solutions folder beside the exercises folder, e.g. exercises/../solutions).
@@ -486,7 +487,7 @@ def check(*, directory: Path | None = None, solutions: Path | None = None, sampl
     if solutions is None:
         exercises_root = top.parent if folders == [top] else top
         solutions = exercises_root.parent / "solutions"
-    return check_sets(folders, solutions=solutions, samples=samples, secret="cvgrade-check")
+    return check_sets(folders, solutions=solutions, samples=samples, draws=draws, secret="cvgrade-check")
 
 
 def check_annotations(report: CheckReport, environ: Mapping[str, str]) -> list[str]:

@@ -27,7 +27,7 @@ from cvgrader.core.registry import Registry
 from cvgrader.outputs.report.mathml import markdown_to_html
 from cvgrader.core.results import Status
 from cvgrader.outputs.sheets import sheet_html, sheet_markdown
-from cvgrader.spec.soundness import check_spec
+from cvgrader.spec.soundness import DRAWS, check_spec, prove_draws
 from cvgrader.spec import load_exercises
 from cvgrader.engine.variants import for_student
 from cvgrader.io.yamlio import Located, YamlError, load_file
@@ -80,7 +80,7 @@ class _Lines:
         return located.line_of(path) if located is not None else None
 
 
-def check_sets(folders: Sequence[Path], *, solutions: Path, samples: int, secret: str,
+def check_sets(folders: Sequence[Path], *, solutions: Path, samples: int, secret: str, draws: int = DRAWS,
                answer_types: Registry[AnswerType] = ANSWER_TYPES) -> CheckReport:
     """Run every check on each exercise set in `folders`, with keys in `solutions`/<set>.yaml.
 
@@ -88,7 +88,8 @@ def check_sets(folders: Sequence[Path], *, solutions: Path, samples: int, secret
     """
     findings: list[Finding] = []
     lines = _Lines()
-    counts = {"specs": 0, "solutions": 0, "graded": 0, "mistakes": 0, "variants": 0, "rendered": 0, "choices": 0}
+    counts = {"specs": 0, "solutions": 0, "graded": 0, "mistakes": 0, "variants": 0, "rendered": 0, "choices": 0,
+              "varying": 0, "drawn": 0, "distinct": 0, "redrawn": 0}
     for folder in folders:
         exercises, problems = load_exercises(folder)
         counts["specs"] += len(exercises) + len({problem.file for problem in problems})
@@ -97,6 +98,7 @@ def check_sets(folders: Sequence[Path], *, solutions: Path, samples: int, secret
                      for problem in problems]
         findings += _check_solutions(folder, exercises, solutions / f"{folder.name}.yaml", counts, answer_types)
         findings += _check_variants(exercises, samples, secret, lines, counts, answer_types)
+        findings += _check_draws(exercises, draws, secret, lines, counts)
         findings += _check_rendering(folder, exercises, secret, lines, counts)
         findings += _check_choice_positions(folder, exercises, lines, counts)
     checked = (
@@ -105,6 +107,9 @@ def check_sets(folders: Sequence[Path], *, solutions: Path, samples: int, secret
         "their own, so each set's solutions file is the example that must score full marks",
         f"{counts['mistakes']} mistakes compared with the right answer over {counts['variants']} drawn variants "
         f"(up to {samples} a spec)",
+        f"{counts['drawn']} students' variants drawn ({draws} for each of {counts['varying']} varying specs, "
+        f"{counts['distinct']} distinct draws): each accepted, with no declared mistake within tolerance of its key "
+        f"({counts['redrawn']} drawn again for that or a constraint)",
         f"{counts['rendered']} prompts and labels rendered, their LaTeX converted to MathML, and each set's sheet",
         f"{counts['choices']} single-answer choice questions checked for the right option's position and length",
     )
@@ -150,6 +155,22 @@ def _check_variants(exercises: list[Exercise], samples: int, secret: str, lines:
         for problem in result.problems:
             found.append(Finding(_file(exercise), _problem_line(exercise, problem, lines), "variants",
                                  f"{exercise.id}: {problem}"))
+    return found
+
+
+def _check_draws(exercises: list[Exercise], draws: int, secret: str, lines: _Lines,
+                 counts: dict[str, int]) -> list[Finding]:
+    """Every one of `draws` students gets a variant that tests its skill (soundness.prove_draws)."""
+    found = []
+    for exercise in exercises if draws else ():
+        proof = prove_draws(exercise, draws=draws, secret=secret)
+        if proof.draws:
+            counts["varying"] += 1
+        counts["drawn"] += proof.draws
+        counts["distinct"] += proof.distinct
+        counts["redrawn"] += proof.redrawn
+        found += [Finding(_file(exercise), lines.of(exercise, "variants"), "variants", f"{exercise.id}: {problem}")
+                  for problem in proof.problems]
     return found
 
 

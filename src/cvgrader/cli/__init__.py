@@ -266,13 +266,15 @@ def schema(for_answers: bool, directory: Path | None, config: Path | None) -> No
               "exercises folder).")
 @click.option("--samples", type=click.IntRange(1, 10_000), default=20, show_default=True,
               help="Variants to draw per spec when comparing mistakes with the right answer.")
+@click.option("--draws", type=click.IntRange(0, 1_000_000), default=10_000, show_default=True,
+              help="Students' variants to draw per spec, proving each is accepted and tests its skill (0: skip).")
 @click.option("--codequality", "codequality_path", type=click.Path(dir_okay=False, path_type=Path),
               help="Also write the problems as GitLab Code Quality JSON to this file.")
 @click.option("--force", is_flag=True, help="Let --codequality overwrite a file that is not a Code Quality report "
               "cvgrader wrote.")
 @_CONFIG
-def check(directory: Path | None, solutions: Path | None, samples: int, codequality_path: Path | None, force: bool,
-          config: Path | None) -> None:
+def check(directory: Path | None, solutions: Path | None, samples: int, draws: int, codequality_path: Path | None,
+          force: bool, config: Path | None) -> None:
     """Check an exercise repository: specs, solutions, mistakes, rendering, choice bias; exit 1 on any problem.
 
     DIRECTORY is the exercises folder (default: ./exercises if there is one, else the bundled bank).
@@ -282,7 +284,7 @@ def check(directory: Path | None, solutions: Path | None, samples: int, codequal
         if codequality_path is not None:  # before the checks, which take a while
             api.check_overwrite(codequality_path, what="Code Quality report", force=force,
                                 recognises=api.is_codequality_report)
-        report = api.check(directory=directory, solutions=solutions, samples=samples, config=config)
+        report = api.check(directory=directory, solutions=solutions, samples=samples, draws=draws, config=config)
     except (api.CourseConfigError, api.ExtensionError, api.OutputError) as error:
         _fail(error, 1)
     for line in api.check_annotations(report, os.environ):

@@ -28,6 +28,9 @@ class ParamType(Enum):
 
 REQUIRED: Any = object()
 
+# The course default for follow-through credit; docs/credit.md argues the value.
+FOLLOW_THROUGH = 0.75
+
 
 @dataclass(frozen=True, slots=True)
 class Param:
@@ -81,6 +84,9 @@ class Kind:
     # The kind's own formula language for mistakes, overrides and constraints: (params, formula as
     # written) -> value. None: answer-shaped formulas over formula_names, read like a student's answer.
     evaluate: Callable[[Params, Any], Any] | None = None
+    # Solves again with some answer parts' values given (a student's own earlier steps) in place of
+    # the computed ones, for follow-through credit: (params, part -> value) -> every part.
+    follow: Callable[[Params, Mapping[str, Any]], Any] | None = None
 
     def __hash__(self) -> int:
         return hash(self.name)  # registered names are unique; the fields hold unhashable mappings
@@ -158,6 +164,12 @@ class AnswerSettings:
     # Settings of an answer type a course registered, as its own schema fragment declares them.
     extra: Mapping[str, Any] = field(default_factory=dict)
     form: tuple[str, ...] = ()  # forms a right answer must be written in (answers.forms), e.g. elementary_factors
+    # What a right value written in another form earns: the value is the skill, the form the
+    # finish (docs/credit.md argues the default).
+    form_credit: float = 0.5
+    # The earlier parts this one is computed from: a part wrong but right for the student's own
+    # values of these earns the exercise's follow_through credit.
+    uses: tuple[str, ...] = ()
     angles: AngleUnit | None = None  # a bare number under sin, cos and tan is in this unit; None: the exercise's
     unit: AngleUnit | None = None  # the unit of the angle this answer is, where it is one: 45° is then 45 or pi/4
     # The key written in the spec itself (a choice's right options, a model answer), where no kind
@@ -223,6 +235,8 @@ class Exercise:
     detectors: Mapping[str, tuple[float | None, str | None]] = field(default_factory=dict)
     detectors_off: frozenset[str] = frozenset()  # generic detectors the spec switches off
     angles: AngleUnit | None = None  # a bare number under sin, cos and tan is in this unit; None: as the kind's angles
+    # What a part earns that is wrong but right for the student's own earlier answers (docs/credit.md).
+    follow_through: float = FOLLOW_THROUGH
 
     @property
     def has_parts(self) -> bool:

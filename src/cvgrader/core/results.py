@@ -9,6 +9,7 @@ from typing import Any
 
 import sympy
 
+from cvgrader.core import echo
 from cvgrader.core.model import AnswerSettings, Exercise
 from cvgrader.parsing import FormatFailure
 
@@ -79,6 +80,10 @@ class Shown:
         return self._made["text"], self._made["latex"]
 
 
+# Answer types whose reading adds nothing to what was typed, or says less.
+_NO_READING = frozenset({"choice", "text", "dimensions", "transform_product"})
+
+
 @dataclass(frozen=True, slots=True)
 class PartResult:
     name: str | None  # None for a single-part exercise
@@ -89,6 +94,34 @@ class PartResult:
     verdict: Verdict
     score: float
     max_score: float
+
+    @property
+    def written(self) -> str | None:
+        """The answer as the student typed it (0.154 stays 0.154), or None when none was given."""
+        return None if self.raw is None else echo.written(self.raw)
+
+    @property
+    def reading(self) -> Shown | None:
+        """The answer as read, where its form differs from what was typed (2 cos(45°) read as √2);
+        None where it would only repeat the typed numbers in other digits (0.154 as 77/500)."""
+        return self.answer if self.reading_text is not None else None
+
+    @property
+    def reading_text(self) -> str | None:
+        """The reading as text, its plain-number entries as typed ([2 cos(45°), -41.7] reads as
+        [sqrt(2), -41.7]); None where that is what was typed."""
+        if self.answer is None or self.raw is None or echo.plain_numbers(self.raw):
+            return None
+        if self.settings.type in _NO_READING:
+            return None  # an option id reads as itself; a product multiplied out is a matrix the student never wrote
+        text = self.answer.text
+        typed, read = echo.entry_texts(self.raw), self.answer.entries
+        if typed is not None and read is not None and [len(row) for row in typed] == [len(row) for row in read]:
+            rows = [[mine if echo.plain_numbers(mine) else theirs for mine, theirs in zip(typed_row, read_row)]
+                    for typed_row, read_row in zip(typed, read)]
+            text = ("[" + ", ".join(rows[0]) + "]" if not isinstance(self.raw[0], (list, tuple)) else
+                    "[" + ", ".join("[" + ", ".join(row) + "]" for row in rows) + "]")
+        return None if "".join(text.split()) == "".join(str(self.written).split()) else text
 
 
 @dataclass(frozen=True, slots=True)

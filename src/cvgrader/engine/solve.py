@@ -114,7 +114,10 @@ def evaluate_formula(exercise: Exercise, formula: Any) -> Any:
         return exercise.kind.evaluate(exercise.params, formula)
     names = exercise.kind.formula_names(exercise.params)
     template, placeholders = _compiled_formula(exercise, formula, names)
-    substitution = {placeholders[name]: value for name, value in names.items()}
+    # Only the names the formula uses: a kind may compute some names only when asked (camera_chain's ch).
+    used = set().union(*(entry.free_symbols for entry in template)) if isinstance(template, tuple) \
+        else template.free_symbols
+    substitution = {placeholders[name]: names[name] for name in names if placeholders[name] in used}
     # Exact values, compared by value, never shown: no simplification is owed them.
     if isinstance(template, tuple):
         return tuple(entry.xreplace(substitution) for entry in template)

@@ -13,7 +13,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from cvgrader.answers import ANSWER_TYPES, AnswerType, Context
-from cvgrader.answers.base import invalid, read_and_match, undecided_verdict
+from cvgrader.answers.base import ShapeError, invalid, read_and_match, undecided_verdict
 from cvgrader.answers.forms import FORMS
 from cvgrader.engine.solve import Solution, part_of, solve
 from cvgrader.core.model import Exercise, LiteralAnswer, Reveal
@@ -92,11 +92,14 @@ def grade_exercise(exercise: Exercise, raw: Any, solution: Solution,
         return _item(exercise, tuple(PartResult(name, part_settings, raw, None, None, invalid(failure), 0.0, points_each)
                                      for name, part_settings in settings.items()))
     read_answers: dict[str, Any] = {}
+    earlier: dict[str, PartResult] = {}
     parts = []
     unknown = sorted(str(key) for key in raw if str(key) not in settings) if exercise.has_parts and raw else []
     for name in settings:
         part_raw = raw if name is None else (raw or {}).get(name)
-        part = _grade_part(exercise, name, part_raw, solution, points_each, read_answers, answer_types)
+        part = _grade_part(exercise, name, part_raw, solution, points_each, read_answers, answer_types, earlier)
+        if name is not None:
+            earlier[name] = part
         if part.verdict.status is Status.MISSING and unknown:
             part = dataclasses.replace(part, verdict=dataclasses.replace(
                 part.verdict, feedback=f"{MISSING_FEEDBACK} {unknown_parts_sentence(unknown, list(settings))}"))
@@ -114,7 +117,8 @@ def unknown_parts_sentence(unknown: list[str], parts: list[str | None]) -> str:
 
 
 def _grade_part(exercise: Exercise, name: str | None, raw: Any, solution: Solution, points: float,
-                read_answers: dict[str, Any], answer_types: Registry[AnswerType]) -> PartResult:
+                read_answers: dict[str, Any], answer_types: Registry[AnswerType],
+                earlier: Mapping[str, PartResult] | None = None) -> PartResult:
     settings = exercise.answer_settings()[name]
     answer_type = answer_types[settings.type]
     expected = solution.part(name)
@@ -140,11 +144,38 @@ def _grade_part(exercise: Exercise, name: str | None, raw: Any, solution: Soluti
     verdict = answer_type.grade(reading.value, context, reading.match)
     if verdict.status is Status.CORRECT:
         verdict = _in_form(verdict, raw, reading.value, context)
+    elif settings.uses and earlier:
+        verdict = _followed_through(verdict, reading.value, answer_type, context, earlier, read_answers)
     verdict = _with_notes(verdict, reading.notes)
     if exercise.reveal is Reveal.VERDICT:
         verdict = Verdict(verdict.status, verdict.credit, "", None, verdict.entries)
     return PartResult(name, settings, raw, answer_type.show(reading.value, context), shown_expected, verdict,
                       verdict.credit * points, points)
+
+
+def _followed_through(verdict: Verdict, answer: Any, answer_type: AnswerType, context: Context,
+                      earlier: Mapping[str, PartResult], read_answers: Mapping[str, Any]) -> Verdict:
+    """A part wrong but right for the student's own values of the earlier parts it uses earns the
+    exercise's follow_through credit, and is told so: one slip is marked once, where it is made."""
+    exercise, settings = context.exercise, context.settings
+    wrong = [used for used in settings.uses if used in earlier and used in read_answers
+             and earlier[used].verdict.status is not Status.CORRECT]
+    credit = exercise.follow_through
+    if not wrong or exercise.kind.follow is None or verdict.credit >= credit:
+        return verdict
+    given = {used: read_answers[used] for used in settings.uses if used in read_answers}
+    try:
+        target = part_of(exercise.kind.follow(exercise.params, given), context.part)
+        reading = read_and_match(answer_type, answer, target, context)
+    except (ValueError, ArithmeticError, TypeError, KeyError, ShapeError):
+        return verdict  # the student's values leave this step undefined (a zero scale): no credit to follow
+    if not reading.equal:
+        return verdict
+    yours = ", ".join(f"{used} = {earlier[used].written}" for used in wrong)
+    them = " and ".join(wrong)
+    feedback = (f"Right for your {yours}; {them} {'itself is' if len(wrong) == 1 else 'themselves are'} wrong, "
+                f"so this step earns {credit:.0%} of its points. Correct {them} and this step follows.")
+    return Verdict(Status.PARTIAL, credit, feedback, "follow_through", verdict.entries)
 
 
 def _with_notes(verdict: Verdict, notes: tuple[str, ...]) -> Verdict:
@@ -153,12 +184,13 @@ def _with_notes(verdict: Verdict, notes: tuple[str, ...]) -> Verdict:
 
 
 def _in_form(verdict: Verdict, raw: Any, value: Any, context: Context) -> Verdict:
-    """A right value written in a form the question does not ask for earns the form's credit only."""
+    """A right value written in a form the question does not ask for earns the part's form_credit, and is told why."""
+    credit = context.settings.form_credit
     for name in context.settings.form:
         form = FORMS[name]
         if not form.holds(raw, value, context):
-            status = Status.PARTIAL if form.credit > 0 else Status.INCORRECT
-            return Verdict(status, form.credit, form.feedback(), f"form_{name}", verdict.entries)
+            status = Status.PARTIAL if credit > 0 else Status.INCORRECT
+            return Verdict(status, credit, form.feedback(credit), f"form_{name}", verdict.entries)
     return verdict
 
 

@@ -15,8 +15,8 @@ from cvgrader.answers import ANSWER_TYPES, AnswerType
 from cvgrader.answers.base import GENERIC
 from cvgrader.answers.forms import FORMS
 from cvgrader.engine.kinds.formula import FORMULA
-from cvgrader.core.model import (AnswerSettings, ChoiceOption, Exercise, Kind, Mistake, Param, ParamType, Reveal, Tolerance,
-                     ToleranceMode, VariantRules)
+from cvgrader.core.model import (FOLLOW_THROUGH, AnswerSettings, ChoiceOption, Exercise, Kind, Mistake, Param, ParamType, Reveal,
+                     Tolerance, ToleranceMode, VariantRules)
 from cvgrader.engine.parameters import convert_params
 from cvgrader.parsing import AngleUnit
 from cvgrader.engine.prompts import placeholders
@@ -27,7 +27,7 @@ from cvgrader.spec.messages import did_you_mean
 from cvgrader.spec.problems import Collector
 
 # Keys every answer (or part) may carry, whatever its type; the rest belong to the type.
-COMMON_SETTINGS = ("type", "label", "tolerance", "form", "formula")
+COMMON_SETTINGS = ("type", "label", "tolerance", "form", "form_credit", "uses", "formula")
 
 _GREEK = {"alpha": "α", "beta": "β", "gamma": "γ", "theta": "θ", "phi": "φ", "lambda": "λ", "sigma": "σ",
           "omega": "ω", "delta": "δ", "mu": "μ"}
@@ -128,6 +128,8 @@ def build_exercise(data: dict[str, Any], path: Path, kind: Kind, problems: Colle
                    if isinstance(setting, Mapping)},
         detectors_off=frozenset(name for name, setting in detectors.items() if not isinstance(setting, Mapping)),
         angles=_unit(data.get("angles")) if ("angles",) not in skip else None,
+        follow_through=float(data.get("follow_through", FOLLOW_THROUGH)) if ("follow_through",) not in skip
+        else FOLLOW_THROUGH,
     )
 
 
@@ -299,10 +301,20 @@ def _answer_settings(raw: dict[str, Any], where: tuple, kind: Kind, computed: st
         type=type_name, label=raw.get("label"), options=options, select=raw.get("select", "one"),
         model=raw.get("model"), up_to_scale=bool(raw.get("up_to_scale", False)),
         distinct_from=raw.get("distinct_from"), tolerance=_tolerance(raw.get("tolerance")),
-        form=tuple(raw.get("form", ())), angles=_unit(raw.get("angles")), unit=_unit(raw.get("unit")),
+        form=tuple(raw.get("form", ())), form_credit=float(raw.get("form_credit", 0.5)),
+        uses=tuple(str(name) for name in raw.get("uses", ())), angles=_unit(raw.get("angles")),
+        unit=_unit(raw.get("unit")),
         extra={key: value for key, value in raw.items() if key in own and key not in known},
     )
     found = list(answer_type.check_settings(settings, computed=computed is not None, parts=parts))
+    here = str(where[-1]) if len(where) == 3 else None
+    for index, name in enumerate(settings.uses):
+        if name not in parts or here is None or parts.index(name) >= parts.index(here):
+            found.append((("uses", index), f"{name!r} is no earlier part of this answer; a part uses only the parts "
+                                           f"above it ({', '.join(parts[:parts.index(here)]) if here in parts else 'none'})"))
+        elif kind.follow is None:
+            found.append((("uses", index), f"the {kind.name} kind cannot solve a part again from a student's own "
+                                           "earlier values, so it has no follow-through credit"))
     for index, name in enumerate(settings.form):
         if type_name not in FORMS[name].types:
             found.append((("form", index), f"the {name} form does not apply to a {type_name} answer; it applies to "

@@ -9,6 +9,8 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
+import sympy
+
 from cvgrader.engine import exact
 from cvgrader.core import formatting
 from cvgrader.answers import ANSWER_TYPES, AnswerType, Context
@@ -18,6 +20,7 @@ from cvgrader.engine.kinds import KINDS
 from cvgrader.core.model import Exercise, Kind, LiteralAnswer, Mistake, VariantRules
 from cvgrader.parsing import FormatFailure
 from cvgrader.io.paths import display_path
+from cvgrader.engine.prompts import PLACEHOLDER
 from cvgrader.core.registry import Registry
 from cvgrader.engine.variants import MIN_ACCEPTANCE, VariantError, acceptance, satisfies, variant
 from cvgrader.io.yamlio import YamlError, load_file
@@ -117,6 +120,8 @@ def _check_solved(exercise: Exercise, indices: list[int], problems: Collector,
     rules = sound.variants
     if rules is not None and not problems.under(("variants",)):
         _check_printed_numbers(sound, rules, problems)
+        if rules.varies:
+            _check_own_numbers(sound, rules, problems)
         if rules.varies and not problems.under(("variants",)):
             _sample_variant(sound, problems)
 
@@ -213,6 +218,52 @@ def _check_printed_numbers(exercise: Exercise, rules: VariantRules, problems: Co
             continue
         if not ok:
             problems.add(where, "the printed parameters do not meet this constraint")
+
+
+_PRINTED = re.compile(r"\bprinted\b", re.IGNORECASE)
+
+
+def _student_texts(exercise: Exercise) -> list[tuple[tuple, str]]:
+    """Every text a student is shown, with its place in the spec: prompt, labels, options, feedback."""
+    texts: list[tuple[tuple, str]] = [(("prompt",), exercise.prompt)]
+    for name, settings in exercise.answer_settings().items():
+        where = ("answer",) if name is None else ("answer", "parts", name)
+        if settings.label:
+            texts.append(((*where, "label"), settings.label))
+        for index, option in enumerate(settings.options):
+            texts.append(((*where, "options", index, "text"), option.text))
+            if option.feedback:
+                texts.append(((*where, "options", index, "feedback"), option.feedback))
+    texts += [(("mistakes", index, "feedback"), mistake.feedback) for index, mistake in enumerate(exercise.mistakes)]
+    texts += [(("detectors", name, "feedback"), feedback) for name, (_, feedback) in exercise.detectors.items()
+              if feedback]
+    return texts
+
+
+def _literal_texts(value: Any) -> list[str]:
+    """How a printed value would be written in a text: 45, 0.5; (1, 3) and [1, 3] for a vector."""
+    if isinstance(value, sympy.Expr) and value.is_number:
+        # Small integers are in every sentence (3x4, step 2); a drawn 45 or 0.25 is a value.
+        return [formatting.plain(value)] if not (value.is_Integer and abs(value) < 10) else []
+    if isinstance(value, tuple) and value and all(isinstance(entry, sympy.Expr) for entry in value):
+        entries = ", ".join(formatting.plain(entry) for entry in value)
+        return [f"({entries})", f"[{entries}]"]
+    return []
+
+
+def _check_own_numbers(exercise: Exercise, rules: VariantRules, problems: Collector) -> None:
+    """A varying spec speaks to each student of their own numbers: no text may state a drawn
+    parameter's printed value or refer to the printed assignment (`{{name}}` shows theirs)."""
+    for where, text in _student_texts(exercise):
+        bare = PLACEHOLDER.sub("", text)
+        if _PRINTED.search(bare):
+            problems.add(where, "speaks of the printed assignment, but each student gets their own numbers: say it "
+                                "of theirs with a {{name}} placeholder, or leave the printed ones out")
+        for name in rules.draw:
+            for literal in _literal_texts(exercise.params.get(name)):
+                if re.search(rf"(?<![\w.]){re.escape(literal)}(?![\w.])", bare):
+                    problems.add(where, f"states {literal}, the printed value of {name}, which each student draws "
+                                        f"anew: write {{{{{name}}}}} to show theirs, or leave it out")
 
 
 def _sample_variant(exercise: Exercise, problems: Collector) -> None:

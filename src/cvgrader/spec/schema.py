@@ -119,6 +119,11 @@ def _answer_schema(answer_types: Registry[AnswerType], with_parts: bool) -> dict
                     "description": "kind formula: what computes this answer, over the declared parameters and steps"},
         "form": {"type": "array", "items": {"enum": list(FORMS)}, "uniqueItems": True,
                  "description": "forms a right answer must be written in, checked on what the student wrote"},
+        "uses": {"type": "array", "items": {"type": "string"}, "uniqueItems": True,
+                 "description": "the earlier parts this part is computed from, for follow-through credit"},
+        "form_credit": {"type": "number", "minimum": 0, "maximum": 1, "default": 0.5,
+                        "description": "what a right value in another form than `form` asks earns (a fraction of "
+                                       "the part's points)"},
     }
     for _, answer_type in answer_types.items():
         for key, fragment in answer_type.settings_schema.items():
@@ -198,6 +203,9 @@ def exercise_schema(kinds: Registry[Kind] = KINDS, answer_types: Registry[Answer
             "answer": {"$ref": "#/$defs/answer"},
             "tolerance": {"$ref": "#/$defs/tolerance"},
             "reveal": {"enum": [reveal.value for reveal in Reveal]},
+            "follow_through": {"type": "number", "minimum": 0, "maximum": 1,
+                               "description": "what a part earns that is wrong but right for the student's own "
+                                              "values of the earlier parts it uses (default 0.75)"},
             "angles": {"enum": [unit.value for unit in AngleUnit],
                        "description": "the unit of a bare number under sin, cos and tan in this exercise's answers "
                                       "(default: degrees where its kind's angles are in degrees, else radians)"},

@@ -9,7 +9,7 @@ from cvgrader.answers import ANSWER_TYPES, AnswerType, Context
 from cvgrader.answers.base import read_and_match
 from cvgrader.core.model import Exercise, VariantRules
 from cvgrader.core.registry import Registry
-from cvgrader.engine.variants import Variant, VariantError, for_student, satisfies
+from cvgrader.engine.variants import Stream, Variant, VariantError, cached_template, draw_value, for_student, satisfies, variant
 
 MAX_PROBLEMS = 10  # a broken spec fails every draw the same way: ten say enough
 
@@ -67,3 +67,49 @@ def _indistinguishable(mine: Variant, answer_types: Registry[AnswerType]) -> lis
             shown = dict(mine.drawn) or "the printed parameters"
             found.append(f"mistake {mistake.name} gives the right answer for {shown}")
     return found
+
+
+DRAWS = 10_000  # students a check draws per spec: 4 bad draws in 2,000 is a class's worth of students
+
+
+@dataclass(frozen=True, slots=True)
+class DrawProof:
+    """What drawing many students' variants of one spec found."""
+
+    exercise_id: str
+    draws: int  # students drawn (0 for a spec that does not vary)
+    distinct: int  # distinct accepted draws among them
+    redrawn: int  # students whose first draw was refused (a constraint, a check, or a mistake at the key)
+    problems: tuple[str, ...]  # students for whom no draw was accepted
+
+
+def prove_draws(exercise: Exercise, *, draws: int = DRAWS, secret: str) -> DrawProof:
+    """Draw `draws` students' variants: each must be accepted within MAX_ATTEMPTS, and every accepted
+    draw keeps every declared mistake outside the key's tolerance (variant() redraws until it does)."""
+    rules = exercise.variants
+    if rules is None or not rules.varies:
+        return DrawProof(exercise.id, 0, 0, 0, ())
+    template = cached_template(exercise)
+    memo: dict[str, Variant | str] = {}
+    accepted: set[int] = set()
+    redrawn = 0
+    problems: list[str] = []
+    for index in range(draws):
+        student = f"draw-{index:05d}"
+        try:
+            mine = variant(exercise, student=student, secret=secret, template=template, memo=memo)
+        except (VariantError, ArithmeticError, ValueError, TypeError) as error:
+            problems.append(f"{student}: {error}")
+            if len(problems) >= MAX_PROBLEMS:
+                break
+            continue
+        accepted.add(id(mine))
+        redrawn += mine is not memo.get(repr(sorted(_first_draw(exercise, student, secret).items())))
+    return DrawProof(exercise.id, draws, len(accepted), redrawn, tuple(problems))
+
+
+def _first_draw(exercise: Exercise, student: str, secret: str) -> dict:
+    rules = exercise.variants
+    assert rules is not None
+    stream = Stream(secret, student, exercise.id, 0)
+    return {name: draw_value(distribution, stream) for name, distribution in rules.draw.items()}

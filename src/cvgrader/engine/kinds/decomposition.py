@@ -3,6 +3,9 @@ centre (the null space, where back-projected rays meet) and its orientation (the
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import Any
+
 import sympy
 
 from cvgrader.engine.kinds.base import Param, Params, ParamType, kind
@@ -28,17 +31,23 @@ def _dot(u: sympy.MatrixBase, v: sympy.MatrixBase) -> sympy.Expr:
     return sum((a * b for a, b in zip(u, v)), sympy.Integer(0))
 
 
-def decompose(M: sympy.MatrixBase, origin: str = "front") -> dict[str, object]:
-    """Every step of the decomposition, as the lecture takes them, plus R, T and the centre (the null space of M)."""
+def decompose(M: sympy.MatrixBase, origin: str = "front", given: Mapping[str, Any] | None = None) -> dict[str, object]:
+    """Every step of the decomposition, as the lecture takes them, plus R, T and the centre (the null space of M).
+
+    `given` puts a student's own values of earlier steps (scale, sigma, o_x, o_y, f_x, f_y) in place
+    of the computed ones, so each later step is what a student who carried them on would get.
+    """
+    given = given or {}
     M = sympy.Matrix(M)
-    scale = _s(sympy.sqrt(_dot(M[2, :3], M[2, :3])))
+    scale = given.get("scale", _s(sympy.sqrt(_dot(M[2, :3], M[2, :3]))))
     N = M / scale
     m34 = N[2, 3]
     sign_m34 = 1 if m34 > 0 else -1
-    sigma = sympy.Integer(sign_m34 if origin == "front" else -sign_m34)
+    sigma = given.get("sigma", sympy.Integer(sign_m34 if origin == "front" else -sign_m34))
     q1, q2, q3 = N[0, :3], N[1, :3], N[2, :3]
-    o_x, o_y = _s(_dot(q1, q3)), _s(_dot(q2, q3))
-    f_x, f_y = _s(sympy.sqrt(_dot(q1, q1) - o_x**2)), _s(sympy.sqrt(_dot(q2, q2) - o_y**2))
+    o_x, o_y = given.get("o_x", _s(_dot(q1, q3))), given.get("o_y", _s(_dot(q2, q3)))
+    f_x = given.get("f_x", _s(sympy.sqrt(_dot(q1, q1) - o_x**2)))
+    f_y = given.get("f_y", _s(sympy.sqrt(_dot(q2, q2) - o_y**2)))
     r1 = tuple(_s(sigma * (o_x * q3[i] - q1[i]) / f_x) for i in range(3))
     r2 = tuple(_s(sigma * (o_y * q3[i] - q2[i]) / f_y) for i in range(3))
     r3 = tuple(_s(sigma * q3[i]) for i in range(3))
@@ -99,6 +108,7 @@ def _matrix_names(params: Params) -> dict[str, sympy.Expr]:
     answer=_DECOMPOSED,
     check=lambda params: _decomposable(params["M"]),
     namespace=_matrix_names,
+    follow=lambda params, given: decompose(params["M"], params["origin"], given),
 )
 def decompose_camera(params: Params) -> dict[str, object]:
     """|q3|, σ, T_z and r3, o_x = q1·q3, o_y = q2·q3, f_x, f_y, r1, r2, T_x, T_y from a camera matrix."""

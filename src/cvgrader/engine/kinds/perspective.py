@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterator, Mapping
+from typing import Any
+
 import sympy
 
 from cvgrader.engine.kinds.base import Param, Params, ParamType, column, kind
@@ -19,6 +22,17 @@ def _image(h: sympy.MatrixBase) -> tuple[sympy.Expr, ...]:
     if w == 0:
         raise ValueError("the point lies in the plane of the lens (ch4 = 0) and has no image")
     return (sympy.radsimp(sympy.cancel(x / w)), sympy.radsimp(sympy.cancel(y / w)))
+
+
+def _from_given(found: dict, point: tuple, given: Mapping[str, Any]) -> dict:
+    """Follow-through: C_h from the student's own matrix, the image from their own C_h."""
+    found = dict(found)
+    if isinstance(given.get("matrix"), sympy.MatrixBase):
+        found["homogeneous"] = tuple(sympy.Matrix(given["matrix"]) * column((*point, sympy.Integer(1))))
+    h = given.get("homogeneous", found["homogeneous"])
+    if isinstance(h, tuple) and len(h) == 4 and h[3] != 0:
+        found["image"] = (h[0] / h[3], h[1] / h[3])
+    return found
 
 
 _F = Param("f", ParamType.NUMBER, "the focal length")
@@ -40,6 +54,7 @@ def _not_in_lens_plane(params: Params) -> list[tuple[str, str]]:
     check=_not_in_lens_plane,
     namespace=lambda params: {"f": params["f"], "X": params["P"][0], "Y": params["P"][1], "Z": params["P"][2]},
     homogeneous=frozenset({"matrix", "homogeneous"}),
+    follow=lambda params, given: _from_given(perspective_projection.solve(params), params["P"], given),
 )
 def perspective_projection(params: Params) -> dict[str, object]:
     """The perspective matrix, C_h = P (X, Y, Z, 1), and the image point (fX/(f − Z), fY/(f − Z))."""
@@ -56,6 +71,39 @@ def chain_matrix(params: Params) -> sympy.ImmutableMatrix:
     product = (perspective(params["f"]) * translation(*(-c for c in C)) * R_alpha * R_theta
                * translation(*(-g for g in G)))
     return sympy.ImmutableMatrix(product.applyfunc(lambda entry: sympy.radsimp(sympy.expand(entry))))
+
+
+class _ChainNames(Mapping):
+    """The parameters' names (G1, theta, C3, f, P2, …) and the chain's homogeneous image ch1..ch4,
+    so a mistake can divide by the wrong one of them. The chain is multiplied out only when a
+    formula uses ch: constraints, checked for every draw, do not."""
+
+    def __init__(self, params: Params):
+        self._params = params
+        names: dict[str, Any] = {"theta": params["theta"], "alpha": params["alpha"], "f": params["f"]}
+        for vector in ("G", "C", "P"):
+            names |= {f"{vector}{index}": entry for index, entry in enumerate(params[vector], start=1)}
+        self._names = names
+        self._image: tuple[sympy.Expr, ...] | None = None
+
+    def __getitem__(self, name: str) -> Any:
+        if name in self._names:
+            return self._names[name]
+        if name in _CH:
+            if self._image is None:
+                h = chain_matrix(self._params) * column((*self._params["P"], sympy.Integer(1)))
+                self._image = tuple(sympy.radsimp(sympy.expand(entry)) for entry in h)
+            return self._image[_CH.index(name)]
+        raise KeyError(name)
+
+    def __iter__(self) -> Iterator[str]:
+        return iter((*self._names, *_CH))
+
+    def __len__(self) -> int:
+        return len(self._names) + len(_CH)
+
+
+_CH = ("ch1", "ch2", "ch3", "ch4")
 
 
 def _chain_check(params: Params) -> list[tuple[str, str]]:
@@ -81,7 +129,9 @@ def _chain_check(params: Params) -> list[tuple[str, str]]:
     ),
     answer={"matrix": "matrix", "homogeneous": "vector", "image": "vector"},
     check=_chain_check,
+    namespace=_ChainNames,
     homogeneous=frozenset({"matrix", "homogeneous"}),
+    follow=lambda params, given: _from_given(camera_chain.solve(params), params["P"], given),
 )
 def camera_chain(params: Params) -> dict[str, object]:
     """The image of a world point through C_h = P C R_α R_θ G W_h, dehomogenised: (ch1/ch4, ch2/ch4)."""

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import Any
+
 import sympy
 
 from cvgrader.engine.kinds.base import Param, Params, ParamType, degrees, kind
@@ -48,7 +51,16 @@ _ANGLE = Param("angle", ParamType.NUMBER, "the rotation angle in degrees, counte
 _PARTS = {"matrix": "matrix", "inverse": "matrix"}
 
 
-@kind(params=(_T,), answer=_PARTS, homogeneous=frozenset(_PARTS))
+def _with_inverse_of_given(found: dict, given: Mapping[str, Any]) -> dict:
+    """Follow-through for (matrix, inverse) kinds: the inverse of the student's own matrix."""
+    matrix = given.get("matrix")
+    if isinstance(matrix, sympy.MatrixBase) and matrix.is_square and matrix.det() != 0:
+        found = {**found, "inverse": sympy.ImmutableMatrix(sympy.Matrix(matrix).inv())}
+    return found
+
+
+@kind(params=(_T,), answer=_PARTS, homogeneous=frozenset(_PARTS),
+      follow=lambda params, given: _with_inverse_of_given(translation_3d.solve(params), given))
 def translation_3d(params: Params) -> dict[str, sympy.ImmutableMatrix]:
     """The 4x4 translation T(dx, dy, dz) and its inverse T(-dx, -dy, -dz)."""
     t = params["t"]
@@ -57,14 +69,16 @@ def translation_3d(params: Params) -> dict[str, sympy.ImmutableMatrix]:
 
 @kind(params=(_S,), answer=_PARTS,
       check=lambda params: [("s", "a scale factor of 0 has no inverse")] if 0 in params["s"] else [],
-      homogeneous=frozenset(_PARTS))
+      homogeneous=frozenset(_PARTS),
+      follow=lambda params, given: _with_inverse_of_given(scaling_3d.solve(params), given))
 def scaling_3d(params: Params) -> dict[str, sympy.ImmutableMatrix]:
     """The 4x4 scaling S(sx, sy, sz) and its inverse S(1/sx, 1/sy, 1/sz)."""
     s = params["s"]
     return {"matrix": scaling(*s), "inverse": scaling(*(1 / entry for entry in s))}
 
 
-@kind(params=(_AXIS, _ANGLE), answer=_PARTS, homogeneous=frozenset(_PARTS))
+@kind(params=(_AXIS, _ANGLE), answer=_PARTS, homogeneous=frozenset(_PARTS),
+      follow=lambda params, given: _with_inverse_of_given(rotation_3d.solve(params), given))
 def rotation_3d(params: Params) -> dict[str, sympy.ImmutableMatrix]:
     """The 4x4 counter-clockwise rotation about x, y or z, and its inverse, which is its transpose."""
     matrix = rotation(params["axis"], params["angle"])

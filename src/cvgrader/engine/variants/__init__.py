@@ -17,6 +17,7 @@ from cvgrader.engine.solve import Solution, solve
 from cvgrader.core.model import Exercise, VariantRules
 from cvgrader.engine.parameters import convert_params
 from cvgrader.engine.variants.constraints import satisfies
+from cvgrader.engine.variants.distinct import mistake_at_key
 from cvgrader.engine.variants.distributions import READABLE_ANGLES, draw_value
 from cvgrader.engine.variants.stream import Stream, VariantError
 from cvgrader.engine.variants.templates import Template, cached_template, remember_template, solution_for, substitute, template_for
@@ -52,8 +53,13 @@ def for_student(exercise: Exercise, student: str | None, secret: str | None) -> 
     return variant(exercise, student=student, secret=secret, template=cached_template(exercise))
 
 
-def variant(exercise: Exercise, *, student: str, secret: str, template: Template | None = None) -> Variant:
-    """The student's variant of an exercise; raises VariantError if no draw meets the constraints."""
+def variant(exercise: Exercise, *, student: str, secret: str, template: Template | None = None,
+            memo: dict[str, Variant | str] | None = None) -> Variant:
+    """The student's variant of an exercise; raises VariantError if no draw meets the constraints.
+
+    `memo` (drawn values -> the variant or why it was refused) lets a check of many students
+    decide each distinct draw once; it changes no outcome.
+    """
     rules = exercise.variants
     if rules is None or not rules.varies:
         return default_variant(exercise)
@@ -61,18 +67,35 @@ def variant(exercise: Exercise, *, student: str, secret: str, template: Template
     for attempt in range(MAX_ATTEMPTS):
         stream = Stream(secret, student, exercise.id, attempt)
         drawn = {name: draw_value(distribution, stream) for name, distribution in rules.draw.items()}
-        try:
-            params = convert_params(exercise.kind, {**exercise.raw_params, **drawn}, exercise.symbols)
-        except exact.ValueProblem as problem:
-            refused = str(problem)  # the kind's own check refused this draw (a zero depth, a singular matrix)
-            continue
-        assert params is not None
-        mine = dataclasses.replace(exercise, params=params, raw_params={**exercise.raw_params, **drawn})
-        if not satisfies(mine, rules):
-            refused = "the spec's constraints"
-            continue
-        return Variant(mine, solution_for(mine, params, template), drawn)
+        key = repr(sorted(drawn.items())) if memo is not None else ""
+        outcome = memo.get(key) if memo is not None else None
+        if outcome is None:
+            outcome = _attempt(exercise, rules, drawn, template)
+            if memo is not None:
+                memo[key] = outcome
+        if isinstance(outcome, Variant):
+            return outcome
+        refused = outcome
     raise VariantError(f"{exercise.id}: no draw in {MAX_ATTEMPTS} met the constraints (last refusal: {refused})")
+
+
+def _attempt(exercise: Exercise, rules: VariantRules, drawn: dict[str, Any], template: Template | None) -> Variant | str:
+    """The variant of one draw, or why it is refused."""
+    try:
+        params = convert_params(exercise.kind, {**exercise.raw_params, **drawn}, exercise.symbols)
+    except exact.ValueProblem as problem:
+        return str(problem)  # the kind's own check refused this draw (a zero depth, a singular matrix)
+    assert params is not None
+    mine = dataclasses.replace(exercise, params=params, raw_params={**exercise.raw_params, **drawn})
+    if not satisfies(mine, rules):
+        return "the spec's constraints"
+    solution = solution_for(mine, params, template)
+    # A draw on which a declared mistake is right cannot test the skill it names: drawn again,
+    # from the student's next attempt, so the same student always gets the same numbers.
+    hit = mistake_at_key(mine, solution)
+    if hit is not None:
+        return f"mistake {hit} would be within tolerance of the right answer"
+    return Variant(mine, solution, drawn)
 
 
 def acceptance(exercise: Exercise, *, attempts: int = 60, secret: str = "acceptance-check") -> float:

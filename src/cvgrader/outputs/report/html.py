@@ -17,6 +17,7 @@ from jinja2.runtime import Context
 from markupsafe import Markup
 
 from cvgrader.io import cachedir
+from cvgrader.core import echo
 from cvgrader.io import paths
 from cvgrader.answers import ANSWER_TYPES, AnswerType
 from cvgrader.core.registry import Registry
@@ -183,6 +184,9 @@ def entry_grid(part: PartResult) -> list[list[Cell]]:
     if not marks:
         return []
     values = part.answer.entries if part.answer is not None else None
+    typed = echo.entry_texts(part.raw)
+    if typed is not None and values is not None and [len(row) for row in typed] == [len(row) for row in values]:
+        values = typed  # each entry as the student typed it: 0.154, not 77/500
     matrix = any(len(index) == 2 for index in marks)
     if values is not None and not matrix:
         values = values[0]  # a vector's entries are one row

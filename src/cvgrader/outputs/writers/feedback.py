@@ -15,9 +15,10 @@ def score_text(item: ItemResult) -> str:
     return f"{points(item.score)}/{points(item.max_score)} points"
 
 
-def feedback_lines(item: ItemResult, *, with_answers: bool = True) -> list[str]:
-    """Each part not fully right as "part: feedback", then what was written and, where the spec
-    reveals it, what was expected; the item's own line when no part says more."""
+def feedback_lines(item: ItemResult, *, with_answers: bool = True, with_expected: bool = True) -> list[str]:
+    """Each part not fully right as "part: feedback", then what was written (as typed, with its
+    reading where the form differs) and, where the spec reveals it, what was expected; the item's
+    own line when no part says more."""
     lines = []
     for part in item.parts:
         if part.verdict.status is Status.CORRECT:
@@ -25,9 +26,10 @@ def feedback_lines(item: ItemResult, *, with_answers: bool = True) -> list[str]:
         label = f"{part.name}: " if part.name is not None else ""
         lines.append(f"{label}{' '.join((part.verdict.feedback or item.status.value).split())}")
         if with_answers and part.raw is not None:
-            written = part.answer.text if part.answer is not None else str(part.raw)
-            lines.append(f"  you wrote: {clip(written)}")
-        if with_answers and part.expected is not None and part.verdict.status is not Status.ERROR:
+            lines.append(f"  you wrote: {clip(str(part.written))}")
+            if part.reading is not None and part.verdict.failure is None:
+                lines.append(f"  read as: {clip(str(part.reading_text))}")
+        if with_answers and with_expected and part.expected is not None and part.verdict.status is not Status.ERROR:
             lines.append(f"  expected: {clip(part.expected.text)}")
     return lines or [" ".join(item.feedback.split())]
 

@@ -15,6 +15,7 @@ from rich.text import Text
 from cvgrader.core.formatting import points
 from cvgrader.core.results import GradedSubmission, Status
 from cvgrader.outputs.writers.base import OutputOptions, writer
+from cvgrader.outputs.writers.feedback import feedback_lines
 
 STYLES = {Status.CORRECT: "green", Status.PARTIAL: "yellow", Status.INCORRECT: "red", Status.MISSING: "magenta",
           Status.INVALID: "red", Status.MANUAL: "cyan", Status.UNDECIDED: "cyan", Status.ERROR: "bold red"}
@@ -50,7 +51,10 @@ def print_results(graded: GradedSubmission, console: Console) -> None:
     # Feedback wraps rather than being cut: in an 80-column CI log the sentence is the point.
     table.add_column("feedback", overflow="fold", ratio=1)
     for item in graded.items:
-        feedback = " ".join(item.feedback.split())
+        # Every part that is not right, each with its own feedback and what was typed: a student
+        # fixes all of them in one go, not the first one per run.
+        feedback = " ".join(item.feedback.split()) if item.status in (Status.CORRECT, Status.MISSING) else \
+            "\n".join(feedback_lines(item, with_expected=False))
         table.add_row(Text(item.exercise.id), Text(item.status.value, style=STYLES[item.status]),
                       f"{points(item.score)}/{points(item.max_score)}", Text(feedback))
     console.print(table)
