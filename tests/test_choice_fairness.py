@@ -38,7 +38,7 @@ def _class_mean(folder, course: Course, pick) -> tuple[float, float]:
     earned = 0.0
     chance = 0.0
     for student in STUDENTS:
-        mine = api.student_variants(bank, student=student, course=course)
+        mine = api.Assignment(bank, course).variants(student)
         answers = {}
         for variant in mine:
             exercise = variant.exercise
@@ -72,20 +72,20 @@ def test_each_student_sees_their_own_order_and_the_same_one_each_time():
     bank = api.load_assignment()
     orders = {}
     for student in STUDENTS[:20]:
-        first = api.student_variants(bank, student=student, course=Course())
-        again = api.student_variants(bank, student=student, course=Course())
+        first = api.Assignment(bank, Course()).variants(student)
+        again = api.Assignment(bank, Course()).variants(student)
         order = tuple(option.id for v in first for s in _single_choices(v.exercise).values() for option in s.options)
         assert order == tuple(option.id for v in again for s in _single_choices(v.exercise).values() for option in s.options)
         orders[student] = order
     assert len(set(orders.values())) == len(orders)
-    secret_order = tuple(option.id for v in api.student_variants(bank, student=STUDENTS[0], course=Course(secret="x" * 20))
+    secret_order = tuple(option.id for v in api.Assignment(bank, Course(secret="x" * 20)).variants(STUDENTS[0])
                          for s in _single_choices(v.exercise).values() for option in s.options)
     assert secret_order != orders[STUDENTS[0]]  # the secret changes the draw: it cannot be worked out without it
 
 
 def test_the_sheet_shows_options_in_the_students_order(tmp_path):
     bank = api.load_assignment()
-    mine = {v.exercise.id: v.exercise for v in api.student_variants(bank, student="jdoe", course=Course())}
+    mine = {v.exercise.id: v.exercise for v in api.Assignment(bank, Course()).variants("jdoe")}
     sheet = api.sheet(student="jdoe").text
     ids = [option.id for option in mine["4e"].answer.options]
     positions = [sheet.index(f"`{option_id}`", sheet.index("## 4e.")) for option_id in ids]

@@ -7,7 +7,8 @@ prompt: |
   Given the projection matrix $M = K[I|0]$, write the dimensions of $M$ and of the submatrices
   $K$, $I$ and $0$.
 
-  Write each as rows x columns, e.g. `{M: 2x5, K: 4x4, I: 1x2, "0": 5x1}` (the form, not the answer).
+  Write each as rows x columns (`2x5` is 2 rows and 5 columns), by name:
+  `{M: ..., K: ..., I: ..., "0": ...}`.
 params:
   space: 3
 answer:

@@ -162,7 +162,7 @@ def test_a_class_sheet_made_section_by_section_is_the_sheet_made_whole(kit: tupl
     course = load_course(config)
     bank = api.load_assignment(course=course)
     for student in STUDENTS:
-        mine = [v.exercise for v in api.student_variants(bank, student=student, course=course)]
+        mine = [v.exercise for v in api.Assignment(bank, course).variants(student)]
         whole = markdown_to_html(sheet_markdown(mine, student=student, assignment="assignment-1"))
         page = (out / student / "sheet.html").read_text(encoding="utf-8")
         assert HTML_MARK in page and whole in page
