@@ -22,7 +22,7 @@ from cvgrader.io.course import Course, CourseConfigError, LmsSettings, load_cour
 from cvgrader.spec.extensions import ExtensionError, load_extensions
 from cvgrader.spec.bank import Bank, load_bank
 from cvgrader.api.assignment import Assignment, AnswersError, KeyEntry, Sheet
-from cvgrader.grading.submission import error_item, grade_submission, unusable_submission
+from cvgrader.grading.submission import unusable_submission
 
 from cvgrader.core.model import Exercise
 from cvgrader.io.paths import assignment_title, display_path
