@@ -38,6 +38,7 @@ nav:
       - Students: student.md
       - "Instructors: grading a class": instructor.md
       - "Instructors: the roster and LMS exports": lms.md
+      - "Instructors: submission times, part names, copies": class-grading.md
       - "TAs: review, regrade, deadlines": ta.md
       - "Authors: the exercise spec": author.md
       - "Authors: the formula kind": formula.md
@@ -51,6 +52,8 @@ nav:
       - Answer notation: notation.md
       - "Course config (cvgrade.toml)": config.md
       - "Where the key lives": trust.md
+      - "Credit: follow-through and form": credit.md
+      - "Security: what is trusted": security.md
   - Benchmarks: benchmarks.md
   - Architecture: architecture.md
   - Dependencies, and why: dependencies.md
