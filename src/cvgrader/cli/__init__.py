@@ -800,3 +800,74 @@ def serve_revoke(students: tuple[str, ...], db: str) -> None:
             click.echo(f"{student}: {count} {'token' if count == 1 else 'tokens'} revoked.")
     except Exception as error:  # noqa: BLE001 - a database problem is reported, not a traceback
         _fail(error, 2)
+
+
+@serve.command("roster")
+@click.option("--from-lms", "from_lms", is_flag=True, required=True,
+              help="Read the class list from the LMS (LTI Names and Role Provisioning).")
+@click.option("--out", type=click.Path(dir_okay=False, path_type=Path), required=True,
+              help="The roster CSV to fill: kept, and added to, when it exists.")
+@click.option("--url", metavar="URL", help="The course's memberships address (default: the one the LMS sent "
+              "with its last launch).")
+@_DB
+@_CONFIG
+def serve_roster(from_lms: bool, out: Path, url: str | None, db: str, config: Path | None) -> None:
+    """Fill the roster from the LMS's class list: each learner's name, username and email, and their LMS id."""
+    try:
+        from cvgrader.io.course import load_course  # lazy for start-up time: the server package and the LTI libraries
+        from cvgrader.server.lti.roster_sync import sync_roster  # lazy, as above
+        from cvgrader.server.store import Store  # lazy, as above
+
+        lti = load_course(config).lti
+        if not lti.enabled:
+            raise ValueError("the course config has no [lti] section: see docs/lti.md")
+        store = Store.open(db)
+        try:
+            learners, new = sync_roster(lti=lti, store=store, out=out, url=url)
+        finally:
+            store.close()
+    except Exception as error:  # noqa: BLE001 - a config, LMS or database problem is reported, not a traceback
+        _fail(error, 2)
+    click.echo(f"{out}: {learners} {'learner' if learners == 1 else 'learners'} from the LMS, {new} new on the roster.")
+
+
+@serve.command("lti-config")
+@click.option("--base-url", required=True, metavar="URL", help="The server's address, e.g. https://grader.example.edu.")
+def serve_lti_config(base_url: str) -> None:
+    """Print the JSON a Canvas developer key takes and the values Moodle's external tool form asks for."""
+    from cvgrader.server.lti.config import tool_configuration_text  # lazy for start-up time
+
+    if not base_url.startswith(("https://", "http://")):
+        _fail(ValueError("--base-url: give the full address, e.g. https://grader.example.edu"), 2)
+    click.echo(tool_configuration_text(base_url), nl=False)
+
+
+@serve.command("lti-sync")
+@click.option("--exercises", "directories", multiple=True, type=_DIR,
+              help="The assignment folders the server serves (default: Assignment 1).")
+@_CONFIG
+@_DB
+def serve_lti_sync(directories: tuple[Path, ...], config: Path | None, db: str) -> None:
+    """Send the LMS every score a regrade or review import changed, and every score still waiting, now
+    (the running server does the same every minute)."""
+    try:
+        from cvgrader.server import cli_support  # lazy for start-up time: the server package
+        from cvgrader.server.grader import load_bank  # lazy, as above
+        from cvgrader.server.lti.service import LtiService  # lazy, as above: the LTI libraries
+        from cvgrader.server.store import Store  # lazy, as above
+
+        settings = cli_support.settings(exercises=directories, config=config, roster=None, db=db, graders=1,
+                                        templates=None, secure_cookies=False)
+        bank = load_bank(settings)
+        if not bank.course.lti.enabled:
+            raise ValueError("the course config has no [lti] section: see docs/lti.md")
+        store = Store.open(settings.db)
+        try:
+            sent, waiting = LtiService(lti=bank.course.lti, settings=settings, bank=bank, store=store).sync()
+        finally:
+            store.close()
+    except Exception as error:  # noqa: BLE001 - reported, not a traceback
+        _fail(error, 2)
+    click.echo(f"{sent} {'score' if sent == 1 else 'scores'} sent to the LMS; {waiting} still waiting.")
+    if waiting:
+        sys.exit(1)

@@ -97,6 +97,30 @@ class LmsSettings:
 
 ATTEMPT_POLICIES = ("best", "last", "first")  # which of a student's checks of an item counts
 
+LTI_MATCHES = ("canvas_id", "username", "email")  # the roster column an LTI launch's user is matched on
+_LTI_TEXT = ("issuer", "client_id", "auth_login_url", "auth_token_url", "key_set_url", "private_key_file", "match")
+_LTI_LISTS = ("deployment_ids", "contexts")
+
+
+@dataclass(frozen=True, slots=True)
+class LtiSettings:
+    """The course config's [lti]: the one LMS registration the course server trusts (cvgrader.server.lti).
+    Empty (issuer None) when the course does not use LTI."""
+
+    issuer: str | None = None  # the platform's iss, e.g. https://canvas.instructure.com
+    client_id: str = ""  # the developer key's Client ID (Canvas) or the tool's Client ID (Moodle)
+    deployment_ids: tuple[str, ...] = ()
+    auth_login_url: str = ""  # the platform's OIDC authorization endpoint
+    auth_token_url: str = ""  # its OAuth2 token endpoint (for roster and grades)
+    key_set_url: str = ""  # its public keys (JWKS)
+    private_key_file: Path | None = None  # the tool's RSA key (PEM); its public half is served as the tool's JWKS
+    contexts: tuple[str, ...] = ()  # the LMS course ids (context ids) this course server serves
+    match: str = "username"  # one of LTI_MATCHES
+
+    @property
+    def enabled(self) -> bool:
+        return self.issuer is not None
+
 
 @dataclass(frozen=True, slots=True)
 class AttemptSettings:
@@ -122,6 +146,7 @@ class Course:
     lms: LmsSettings = LmsSettings()
     roster_csv: Path | None = None  # class.roster_file when it is a CSV roster with LMS ids (roster.read_roster)
     attempts: AttemptSettings = AttemptSettings()
+    lti: LtiSettings = LtiSettings()
 
     @property
     def folder(self) -> Path | None:
@@ -145,10 +170,10 @@ def load_course(path: Path | None = None) -> Course:
     where = display_path(path)
     data = _read(path, where)
     unknown = sorted(set(data) - {"variants", "class", "extensions", "gradescope", "github", "deadline", "lms",
-                             "attempts"})
+                             "attempts", "lti"})
     if unknown:
         raise CourseConfigError(f"{where}: unknown section {unknown[0]!r}; expected: variants, class, extensions, "
-                                "gradescope, github, deadline, lms, attempts")
+                                "gradescope, github, deadline, lms, attempts, lti")
     extensions = data.get("extensions", [])
     if not isinstance(extensions, list) or not all(isinstance(name, str) and _MODULE_NAME.match(name)
                                                    for name in extensions):
@@ -181,7 +206,36 @@ def load_course(path: Path | None = None) -> Course:
                   tuple(extensions), _gradescope(data, where), _github(data, where),
                   _deadline(_section(data, "deadline", {"due", "penalty_per_day"}, where), where),
                   _lms(_section(data, "lms", {*_LMS_TEXT, "excused"}, where), where), roster_csv,
-                  _attempts(_section(data, "attempts", {"per_item", "counts"}, where), where))
+                  _attempts(_section(data, "attempts", {"per_item", "counts"}, where), where),
+                  _lti(_section(data, "lti", {*_LTI_TEXT, *_LTI_LISTS}, where), path, where))
+
+
+def _lti(section: dict[str, Any], path: Path, where: str) -> LtiSettings:
+    if not section:
+        return LtiSettings()
+    for name in _LTI_TEXT:
+        if name in section and not isinstance(section[name], str):
+            raise CourseConfigError(f'{where}: lti.{name}: expected text, e.g. {name} = "..."')
+    for name in _LTI_LISTS:
+        value = section.get(name, [])
+        if not isinstance(value, list) or not all(isinstance(item, (str, int)) and not isinstance(item, bool)
+                                                  for item in value):
+            raise CourseConfigError(f'{where}: lti.{name}: expected a list of ids, e.g. {name} = ["1"]')
+    missing = [name for name in ("issuer", "client_id", "auth_login_url", "auth_token_url", "key_set_url",
+                                 "private_key_file") if not section.get(name)]
+    if missing:
+        raise CourseConfigError(f"{where}: lti.{missing[0]}: missing; the [lti] section needs issuer, client_id, "
+                                "auth_login_url, auth_token_url, key_set_url and private_key_file")
+    match = section.get("match", "username")
+    if match not in LTI_MATCHES:
+        raise CourseConfigError(f"{where}: lti.match: expected one of {', '.join(LTI_MATCHES)}")
+    if not section.get("contexts"):
+        raise CourseConfigError(f"{where}: lti.contexts: name the LMS course ids this server serves, "
+                                'e.g. contexts = ["4f1c..."] (a launch from any other course is refused)')
+    return LtiSettings(section["issuer"], section["client_id"], tuple(str(item) for item in section.get("deployment_ids", [])),
+                       section["auth_login_url"], section["auth_token_url"], section["key_set_url"],
+                       path.parent / section["private_key_file"], tuple(str(item) for item in section["contexts"]),
+                       match)
 
 
 def _attempts(section: dict[str, Any], where: str) -> AttemptSettings:

@@ -33,6 +33,7 @@ class ServerState:
     checks: RateLimit
     previews: RateLimit
     ready: bool = False
+    lti: Any = None  # cvgrader.server.lti.service.LtiService when the course config has [lti]
 
 
 def create_app(settings: ServerSettings, *, inline: bool = False) -> Starlette:
@@ -47,21 +48,34 @@ def create_app(settings: ServerSettings, *, inline: bool = False) -> Starlette:
         settings, size=settings.graders, pending=settings.pending_per_grader)
     state = ServerState(settings, bank, store, pool, RateLimit(settings.checks_per_minute),
                         RateLimit(settings.previews_per_minute))
+    lti_routes = []
+    if bank.course.lti.enabled:
+        # Lazy for start-up time, and so a course without [lti] runs without the LTI libraries.
+        from cvgrader.server.lti import launch
+        from cvgrader.server.lti.service import LtiService
+
+        state.lti = LtiService(lti=bank.course.lti, settings=settings, bank=bank, store=store,
+                               retry_seconds=settings.extra.get("lti_retry_seconds", 60))
+        lti_routes = launch.routes()
 
     @contextlib.asynccontextmanager
     async def lifespan(app: Starlette) -> AsyncIterator[None]:
         state.pool.warm()
+        if state.lti is not None:
+            state.lti.start()
         state.ready = True
         try:
             yield
         finally:
+            if state.lti is not None:
+                await state.lti.stop()
             state.pool.close()
             state.store.close()
 
     async def healthz(request: Request) -> Response:
         return PlainTextResponse("ok\n" if state.ready else "starting\n", status_code=200 if state.ready else 503)
 
-    routes = [Route("/healthz", healthz), *pages.routes(), *remote.routes(), *instructor.routes()]
+    routes = [Route("/healthz", healthz), *pages.routes(), *remote.routes(), *instructor.routes(), *lti_routes]
     app = Starlette(routes=routes, lifespan=lifespan,
                     middleware=[Middleware(SecurityHeaders), Middleware(BodyLimit, limit=settings.max_body_bytes)],
                     exception_handlers=pages.exception_handlers())

@@ -22,7 +22,11 @@ def settings(*, exercises: tuple[Path, ...], config: Path | None, roster: Path |
 def check(settings: ServerSettings) -> None:
     """Load the bank and open the database once, so a broken course fails here with its message,
     not in every worker. Raises what they raise."""
-    load_bank(settings)
+    bank = load_bank(settings)
+    if bank.course.lti.enabled:  # the tool's key, read and parsed once here, not in every worker's traceback
+        from cvgrader.server.lti.config import tool_conf  # lazy for start-up time: the LTI libraries
+
+        tool_conf(bank.course.lti)
     Store.open(settings.db).close()
 
 

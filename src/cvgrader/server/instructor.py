@@ -54,7 +54,9 @@ async def class_table(request: Request) -> Response:
     files = [name for name in DOWNLOADS if (folder / name).is_file()]
     return pages.html(request, "class.html.j2", session=session, assignment=chosen, rows=rows, files=files,
                       folder=str(folder), max_total=sum(exercise.points for exercise in chosen.exercises),
-                      summary=request.query_params.get("updated"))
+                      summary=request.query_params.get("updated"),
+                      lti_scores={row["student"]: row for row in state.store.lti_scores(chosen.id)}
+                      if state.lti is not None else None)
 
 
 async def update_gradebook(request: Request) -> Response:

@@ -211,7 +211,10 @@ async def exercise_post(request: Request) -> Response:
         raise
     state.store.finish_check(check_id, status=outcome.status, score=outcome.score, max_score=outcome.max_score,
                              parts=outcome.parts, feedback=outcome.feedback, revealed=outcome.revealed)
-    return RedirectResponse(f"/a/{quote(chosen.id)}/{quote(exercise_id)}?checked=1#feedback", status_code=303)
+    response = RedirectResponse(f"/a/{quote(chosen.id)}/{quote(exercise_id)}?checked=1#feedback", status_code=303)
+    if state.lti is not None:  # the LMS's gradebook follows as the student works, once their page has gone
+        response.background = state.lti.score_changed(session.student, chosen.id)
+    return response
 
 
 async def preview(request: Request) -> Response:

@@ -14,7 +14,7 @@ import threading
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
-from datetime import datetime, timezone
+from datetime import datetime, timedelta, timezone
 from pathlib import Path
 from typing import Any
 
@@ -70,6 +70,25 @@ CREATE TABLE IF NOT EXISTS server_group_grades (
     comment TEXT NOT NULL,
     graded_at TEXT NOT NULL,
     PRIMARY KEY (assignment, exercise, part, reading)
+);
+CREATE TABLE IF NOT EXISTS server_lti_state (
+    key TEXT PRIMARY KEY,            -- an LTI login's state and nonce, a launch, a user's LMS id, a service address
+    value TEXT NOT NULL,             -- JSON
+    expires TEXT                     -- NULL: kept
+);
+CREATE TABLE IF NOT EXISTS server_lti_scores (
+    assignment TEXT NOT NULL,
+    student TEXT NOT NULL,
+    score REAL NOT NULL,             -- what goes to the LMS line item: after any late penalty
+    max_score REAL NOT NULL,
+    state TEXT NOT NULL,             -- waiting or sent
+    tries INTEGER NOT NULL,          -- failed posts of this score
+    error TEXT,                      -- why the last post failed
+    queued_at TEXT NOT NULL,
+    sent_at TEXT,
+    sent_score REAL,                 -- the score the LMS last accepted
+    gradebook_score REAL,            -- the batch gradebook's score last queued (a regrade or review changes it)
+    PRIMARY KEY (assignment, student)
 );
 """
 GRADING = "grading"
@@ -263,7 +282,6 @@ class Store:
                       tuple(json.loads(row[9])), row[10], row[11], bool(row[12]))
                 for row in self._backend.query(query + " ORDER BY student, exercise, attempt", args)]
 
-
     # --- a person's grade of an answer group --------------------------------------------------
 
     def grade_group(self, assignment: str, exercise: str, part: str, reading: str, *, score: float,
@@ -279,6 +297,79 @@ class Store:
         return {(row[0], row[1], row[2]): (row[3], row[4]) for row in self._backend.query(
             "SELECT exercise, part, reading, score, comment FROM server_group_grades WHERE assignment = ?",
             (assignment,))}
+
+
+    # --- LTI: the login's state and nonces, launches, LMS ids, and the scores going to the LMS -----
+
+    def lti_put(self, key: str, value: Any, *, seconds: int | None = None) -> None:
+        stamp = datetime.now(timezone.utc)
+        expires = None if seconds is None else (stamp + timedelta(seconds=seconds)).isoformat()
+        with self._backend.transaction() as run:
+            # Logins' states and nonces last minutes: the expired go as new ones come, so the table stays small.
+            run("DELETE FROM server_lti_state WHERE expires IS NOT NULL AND expires < ?", (stamp.isoformat(),))
+            run("INSERT INTO server_lti_state (key, value, expires) VALUES (?, ?, ?) ON CONFLICT (key) "
+                "DO UPDATE SET value = excluded.value, expires = excluded.expires", (key, json.dumps(value), expires))
+
+    def lti_get(self, key: str, *, take: bool = False) -> Any:
+        """The value at `key` (None when missing or expired); with `take`, also removed, so it is used once."""
+        with self._backend.transaction() as run:
+            rows = run("SELECT value, expires FROM server_lti_state WHERE key = ?", (key,))
+            if take and rows:
+                run("DELETE FROM server_lti_state WHERE key = ?", (key,))
+        if not rows or (rows[0][1] is not None and rows[0][1] < datetime.now(timezone.utc).isoformat()):
+            return None
+        return json.loads(rows[0][0])
+
+    def lti_keys(self, prefix: str) -> dict[str, Any]:
+        rows = self._backend.query("SELECT key, value FROM server_lti_state WHERE key LIKE ? AND expires IS NULL",
+                                   (prefix.replace("%", "") + "%",))
+        return {key: json.loads(value) for key, value in rows}
+
+    def queue_score(self, assignment: str, student: str, score: float, max_score: float, *,
+                    gradebook: bool = False) -> bool:
+        """Queue `score` for the LMS unless it is what the LMS already holds; returns whether it waits now.
+        With `gradebook`, the batch gradebook's score, queued only when it differs from the last one queued."""
+        with self._backend.transaction() as run:
+            rows = run("SELECT state, score, sent_score, gradebook_score FROM server_lti_scores "
+                       "WHERE assignment = ? AND student = ?", (assignment, student))
+            if gradebook and rows and rows[0][3] == score:
+                return False
+            if rows and rows[0][2] == score and rows[0][1] == score and rows[0][0] == "sent":
+                if gradebook:
+                    run("UPDATE server_lti_scores SET gradebook_score = ? WHERE assignment = ? AND student = ?",
+                        (score, assignment, student))
+                return False
+            seen = score if gradebook else (rows[0][3] if rows else None)
+            run("INSERT INTO server_lti_scores (assignment, student, score, max_score, state, tries, queued_at, "
+                "gradebook_score) VALUES (?, ?, ?, ?, 'waiting', 0, ?, ?) ON CONFLICT (assignment, student) DO UPDATE "
+                "SET score = excluded.score, max_score = excluded.max_score, state = 'waiting', tries = 0, "
+                "error = NULL, queued_at = excluded.queued_at, gradebook_score = excluded.gradebook_score",
+                (assignment, student, score, max_score, now(), seen))
+        return True
+
+    def lti_scores(self, assignment: str | None = None, *, waiting: bool = False) -> list[dict[str, Any]]:
+        query = ("SELECT assignment, student, score, max_score, state, tries, error, queued_at, sent_at, sent_score "
+                 "FROM server_lti_scores WHERE 1 = 1")
+        args: tuple[Any, ...] = ()
+        if assignment is not None:
+            query, args = query + " AND assignment = ?", (assignment,)
+        if waiting:
+            query += " AND state = 'waiting'"
+        names = ("assignment", "student", "score", "max_score", "state", "tries", "error", "queued_at", "sent_at",
+                 "sent_score")
+        return [dict(zip(names, row)) for row in self._backend.query(query + " ORDER BY assignment, student", args)]
+
+    def score_posted(self, assignment: str, student: str, score: float, *, error: str | None) -> None:
+        """Record one post of `score`: sent, or (with `error`) still waiting, one more try counted. A newer score
+        queued while this one was on its way stays waiting."""
+        with self._backend.transaction() as run:
+            if error is None:
+                run("UPDATE server_lti_scores SET state = CASE WHEN score = ? THEN 'sent' ELSE state END, "
+                    "sent_at = ?, sent_score = ?, error = NULL WHERE assignment = ? AND student = ?",
+                    (score, now(), score, assignment, student))
+            else:
+                run("UPDATE server_lti_scores SET tries = tries + 1, error = ? WHERE assignment = ? AND student = ? "
+                    "AND score = ?", (error[:500], assignment, student, score))
 
 
 class _Backend:
