@@ -46,6 +46,7 @@ nav:
       - "CI: Classroom, GitLab, Gradescope": ci.md
       - Extenders: extender.md
       - "The course server": server.md
+      - "The course server in Canvas and Moodle (LTI 1.3)": lti.md
   - Reference:
       - Commands: cli.md
       - Spec fields: spec-fields.md

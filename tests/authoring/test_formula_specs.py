@@ -114,8 +114,10 @@ def test_a_formula_spec_comes_back_whole_from_the_bank_cache(tmp_path, monkeypat
     folder.mkdir()
     write_spec("vp.yaml", VANISHING, folder=folder)
     first = api.load_assignment(exercises=folder)
-    cached = bankcache.load(fingerprint(folder))
-    assert cached is not None and cached[0] is not first[0]
+    entries = bankcache.load(fingerprint(folder))
+    assert entries is not None
+    cached = [exercise for exercise, _, _ in entries]
+    assert cached[0] is not first[0]
     assert cached[0].kind.params == first[0].kind.params and cached[0].kind.params[0].required
     assert solve(cached[0]).expected == (720, -160)
     assert for_student(cached[0], "ada", "s" * 16).solution.expected == for_student(first[0], "ada", "s" * 16).solution.expected
