@@ -6,6 +6,7 @@ from collections.abc import Callable, Collection, Iterator, Mapping
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.core import formatting
 from cvgrader.core.model import AnswerSettings, Exercise, LiteralAnswer, Mistake, Tolerance
 from cvgrader.parsing import AngleReading, AngleUnit, FormatFailure
@@ -65,7 +66,7 @@ class Diagnosis:
 RIGHT = "Right."
 
 
-class ShapeError(ValueError):
+class ShapeError(CvgraderError, ValueError):
     """A key or mistake value that is not of its answer type's shape: the spec's fault, found when it loads."""
 
 
@@ -118,6 +119,14 @@ class AnswerType:
     settings_schema: ClassVar[Mapping[str, Any]] = {}
     # The generic detectors (GENERIC) this type can recognise, so a spec may configure only these.
     generic: ClassVar[tuple[str, ...]] = ()
+    # What a batch run may assume of the type. `memoisable`: what `read` makes of a raw answer depends
+    # only on the spec (its symbols and settings), never on a student's numbers, so one reading serves
+    # every variant; it counts only where the class itself declares it (see is_memoisable), since a
+    # subclass may read in its own way. `numeric`: a value read is a number, vector or matrix of reals
+    # (copy checks fingerprint it); `scale_free`: any nonzero multiple of the key is right.
+    memoisable: ClassVar[bool] = False
+    numeric: ClassVar[bool] = False
+    scale_free: ClassVar[bool] = False
 
     def can_grade(self, kind_answer: str) -> bool:
         return kind_answer in (self.grades or {self.name})
@@ -328,3 +337,8 @@ def invalid(failure: FormatFailure) -> Verdict:
 __all__ = ["ANSWER_TYPES", "AnswerType", "Context", "Diagnosis", "GENERIC", "Match", "Noted", "RIGHT", "Reading",
            "ShapeError", "Undecided", "answer_type", "applies", "invalid", "noted", "read_and_match",
            "undecided_verdict"]
+
+
+def is_memoisable(answer_type: AnswerType) -> bool:
+    """Whether `answer_type`'s own class (not merely a base it extends) declares its reading memoisable."""
+    return bool(vars(type(answer_type)).get("memoisable", False))

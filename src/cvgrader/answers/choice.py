@@ -18,6 +18,7 @@ MAX_CHOICES = 32
 @answer_type
 class ChoiceAnswer(AnswerType):
     name = "choice"
+    memoisable = True
     example = "Write the id of an option, e.g. bigger; for select-all, a list such as [a, b]."
     hint = "an option id"
     keyed_in_spec = True

@@ -16,6 +16,7 @@ _DIMENSIONS = re.compile(r"^\s*\(?\s*(\d{1,4})\s*(?:x|X|×|\*|by|,)\s*(\d{1,4})\
 @answer_type
 class DimensionsAnswer(AnswerType):
     name = "dimensions"
+    memoisable = True
     example = "Write rows x columns, e.g. 3x4."
     hint = "rows x columns, e.g. 3x4"
     generic = ("transposed",)

@@ -14,6 +14,8 @@ class ExpressionAnswer(NumberAnswer):
     """Read and compared like a number (a scalar); what differs is what a wrong one is told."""
 
     name = "expression"
+    memoisable = True
+    numeric = False  # a formula in symbols, not numbers to fingerprint
     example = "Write one expression, e.g. L*pi/4*(d/f)^2*cos(alpha)^4."
     hint = "an expression, e.g. L*pi/4"
     wanted = "one expression"

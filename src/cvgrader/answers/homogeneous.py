@@ -48,6 +48,9 @@ class _UpToScale(AnswerType):
 @answer_type
 class HomogeneousAnswer(_UpToScale):
     name = "homogeneous"
+    memoisable = True
+    numeric = True
+    scale_free = True
     what = "homogeneous point"
     example = "Write the point as [x, y, w], e.g. [2, 4, 2]."
     hint = "homogeneous coordinates, e.g. [2, 4, 2]"
@@ -74,6 +77,9 @@ class HomogeneousAnswer(_UpToScale):
 @answer_type
 class DirectionAnswer(_UpToScale):
     name = "direction"
+    memoisable = True
+    numeric = True
+    scale_free = True
     what = "direction"
     names = ("x", "y")
     after = "; any nonzero multiple is accepted"

@@ -24,6 +24,8 @@ def _rows(value: Any) -> list[tuple]:
 @answer_type
 class MatrixAnswer(AnswerType):
     name = "matrix"
+    memoisable = True
+    numeric = True
     example = "Write the matrix as a list of rows, e.g. [[1, 0, 0], [0, 1, 0], [0, 0, 1]]."
     hint = "a list of rows, e.g. [[1, 0], [0, 1]]"
     display = "entries"

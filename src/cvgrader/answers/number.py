@@ -19,6 +19,8 @@ _NUMBER_EXAMPLES = (("0.177", "34/29"), ("0.25", "5/7"), ("0.6", "3/8"))
 @answer_type
 class NumberAnswer(AnswerType):
     name = "number"
+    memoisable = True
+    numeric = True
     example = "Write a number, e.g. 0.177 or 34/29."
     hint = "a number, e.g. 0.177 or 34/29"
     generic = ("sign_flip", "rounded_too_coarsely", "degrees_as_radians")

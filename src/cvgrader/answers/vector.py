@@ -14,6 +14,8 @@ from cvgrader.answers.numeric import (ANGLES_SETTING, UNIT_SETTING, VECTOR_SCHEM
 @answer_type
 class VectorAnswer(AnswerType):
     name = "vector"
+    memoisable = True
+    numeric = True
     example = "Write the point as [x, y], e.g. [3, 4]."
     hint = "a vector, e.g. [3, 4]"
     display = "entries"

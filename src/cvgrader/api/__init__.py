@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from cvgrader.core.errors import CvgraderError, ExitCode
 from cvgrader.outputs import gradescope_package as gradescope
 from cvgrader.grading import identity
 from cvgrader.io import paths
@@ -26,6 +27,7 @@ from cvgrader.io.paths import display_path
 from cvgrader.core.results import GradedSubmission
 from cvgrader.spec.soundness import VariantCheck, check_spec
 from cvgrader.spec import Problem, SpecError, load_exercise, load_exercises, schema_json
+from cvgrader.outputs import platforms, safety
 from cvgrader.outputs.writers import STDOUT, WRITERS, OutputError, OutputOptions, Writer
 from cvgrader.core.registry import Registry
 from cvgrader.io.roster import RosterError
@@ -38,13 +40,13 @@ if TYPE_CHECKING:
     from cvgrader.batch.review import ImportResult
     from cvgrader.outputs.preview import SpecPreview
 
-__all__ = ["AnswersFileError", "CheckReport", "CourseConfigError", "ExtensionError", "GradescopeError", "KeyEntry",
-           "LmsSettings", "NewSpec", "OutputError", "RosterError", "Sheet", "SkeletonError", "SpecError",
-           "AnswersError", "Assignment", "ValidationResult", "VariantCheck",
+__all__ = ["AnswersError", "AnswersFileError", "Assignment", "CheckReport", "CourseConfigError", "CvgraderError",
+           "ExitCode", "ExtensionError", "GradescopeError", "KeyEntry", "LmsSettings", "NewSpec", "OutputError",
+           "RosterError", "Sheet", "SkeletonError", "SpecError", "ValidationResult", "VariantCheck",
            "answers_schema", "below", "check", "check_variants", "codequality_json", "exercise_sets", "grade",
            "graded_student", "gradescope_build", "gradescope_run", "key", "load_assignment", "merge", "new_spec",
-           "platform_failure", "platform_outputs", "preview", "preview_pages", "regrade", "review_export",
-           "review_import", "schema", "sheet", "submit", "validate", "write_outputs"]
+           "preview", "preview_pages", "regrade", "review_export", "review_import", "schema", "sheet", "submit",
+           "validate", "write_outputs"]
 
 
 
@@ -143,7 +145,7 @@ def submit(*, answers: Path, exercises: Path | None = None, outputs: Mapping[str
     course = load_course(config)
     folder = exercises if exercises is not None else paths.assignment_dir()
     outputs = dict(outputs or {})
-    _check_destinations(outputs, answers, writers, force=force, platform_files=_platform_files(environ or {}))
+    safety.check_destinations(outputs, answers, writers, force=force, platform_files=safety.platform_files(environ or {}))
     who = graded_student(answers_file, student=student, environ=environ, course=course)
     if course.variants and not who:
         raise AnswersFileError(display_path(answers), None, "this course gives every student their own numbers: "
@@ -152,7 +154,7 @@ def submit(*, answers: Path, exercises: Path | None = None, outputs: Mapping[str
     timings: dict[str, float] = {}
     graded = assignment.grade(answers_file.answers, student=who, assignment=answers_file.assignment, timings=timings)
     settings = {"timings": timings, "gradescope": {"visibility": course.gradescope.visibility},
-                "annotation_path": _workspace_path(answers, environ or {}), "instructor": instructor,
+                "annotation_path": platforms.workspace_path(answers, environ or {}), "instructor": instructor,
                 **(extra or {})}
     write_outputs(graded, outputs, OutputOptions(templates=templates, answers_path=answers, lines=answers_file.lines,
                                                  extra=settings), writers=writers)
@@ -170,68 +172,6 @@ def write_outputs(graded: GradedSubmission, outputs: Mapping[str, Path | str], o
         writers[name].write_to(graded, destination, options)
 
 
-GENERATOR_MARKS = (b'<meta name="generator" content="cvgrader">', b"<!-- generator: cvgrader -->")
-_MARK_WINDOW = 4096  # bytes at the start of a file where the mark is looked for
-
-
-def _head(path: Path) -> bytes:
-    """The start of a file, where an output's own mark or header is; empty when it cannot be read."""
-    try:
-        with path.open("rb") as stream:
-            return stream.read(_MARK_WINDOW)
-    except OSError:
-        return b""
-
-
-def made_by_cvgrader(path: Path) -> bool:
-    """Whether `path` starts like a report, sheet or preview cvgrader wrote (the generator mark in its head)."""
-    head = _head(path)
-    return any(mark in head for mark in GENERATOR_MARKS)
-
-
-def check_overwrite(path: Path, *, what: str, force: bool = False,
-                    recognises: Callable[[Path], bool] = made_by_cvgrader) -> None:
-    """Refuse to write `what` to `path` through a symbolic link, or over a file that `recognises`
-    (default: the generator mark of reports, sheets and previews) does not take for cvgrader's own
-    earlier `what`, unless `force`. Raises OutputError saying what to do."""
-    if path.is_symlink():
-        raise OutputError(f"{display_path(path)} is a symbolic link; cvgrader does not write through links")
-    if path.exists() and not force and not recognises(path):
-        raise OutputError(f"{display_path(path)} exists and is not {_a(what)} cvgrader wrote; choose another file, "
-                          "or pass --force to overwrite it")
-
-
-def _a(noun: str) -> str:
-    return f"{'an' if noun[:1].lower() in 'aeiou' else 'a'} {noun}"
-
-
-def _platform_files(environ: Mapping[str, str]) -> frozenset[str]:
-    """The files a CI platform makes for each step to add to ($GITHUB_STEP_SUMMARY, $GITHUB_OUTPUT):
-    what other commands wrote there belongs there too."""
-    return frozenset(environ[name] for name in ("GITHUB_STEP_SUMMARY", "GITHUB_OUTPUT") if environ.get(name))
-
-
-def _check_destinations(outputs: Mapping[str, Path | str], answers: Path, writers: Registry[Writer], *,
-                        force: bool = False, platform_files: frozenset[str] = frozenset()) -> None:
-    """Refuse, before grading, what could only fail or destroy work afterwards."""
-    to_stdout = [name for name, destination in outputs.items() if str(destination) == STDOUT]
-    if len(to_stdout) > 1:
-        raise OutputError(f"only one output can go to standard output, not {' and '.join(to_stdout)}")
-    for name, destination in outputs.items():
-        writers[name]  # an unknown format is refused before any work
-        if str(destination) == STDOUT:
-            continue
-        path = Path(destination)
-        if path.exists() and answers.exists() and path.resolve() == answers.resolve():
-            raise OutputError(f"the {name} output {display_path(path)} is the answers file being graded; "
-                              "choose another file")
-        if path.is_symlink():
-            raise OutputError(f"{display_path(path)} is a symbolic link; cvgrader does not write through links")
-        output = writers[name]
-        if not force and str(destination) not in platform_files and not output.may_overwrite(path):
-            verb = "add to" if output.append else "overwrite"
-            raise OutputError(f"{display_path(path)} exists and is not {_a(output.noun or f'{name} output')} "
-                              f"cvgrader wrote; choose another file, or pass --force to {verb} it")
 
 
 def schema() -> str:
@@ -249,8 +189,8 @@ def new_spec(*, exercise_id: str, kind: str = "formula", folder: Path = Path("."
              config: Path | None = None) -> NewSpec:
     """Write the skeleton of a new spec, FOLDER/ID.yaml, with every field its kind needs, and validate it.
 
-    Raises SkeletonError for an id or kind that cannot be, FileExistsError for an existing file
-    (without `force`), CourseConfigError or ExtensionError for a broken course config.
+    Raises SkeletonError for an id or kind that cannot be, or an existing file (without `force`),
+    CourseConfigError or ExtensionError for a broken course config.
     """
     load_extensions(load_course(config))  # a course's own kinds can have skeletons too
     path = write_skeleton(exercise_id, kind, folder, force=force)
@@ -286,7 +226,9 @@ def preview_pages(previews: list[SpecPreview], output: Path | str) -> dict[str, 
         return {str(Path(output) / f"{item.exercise.id if item.exercise else Path(item.file).stem}.html"):
                 render_preview([item]) for item in previews}
     return {str(output): render_preview(previews)}
-# --- who is graded, and the CI platforms ------------------------------------------------------
+
+
+# --- who is graded ------------------------------------------------------------------------------
 
 def graded_student(answers_file: AnswersFile, *, student: str | None = None, environ: Mapping[str, str] | None = None,
                    course: Course | None = None) -> str | None:
@@ -304,54 +246,6 @@ def graded_student(answers_file: AnswersFile, *, student: str | None = None, env
             f"(from {who.source}). Write student: {who.student}, or delete the student: line; if your sheet "
             f"was made for {answers_file.student}, ask your teacher for the sheet of {who.student}."))
     return who.student
-
-
-def _workspace_path(answers: Path, environ: Mapping[str, str]) -> str:
-    """The answers file as GitHub annotations name it: relative to the workspace, where it lies inside."""
-    workspace = environ.get("GITHUB_WORKSPACE")
-    if workspace:
-        try:
-            return answers.resolve().relative_to(Path(workspace).resolve()).as_posix()
-        except ValueError:
-            pass
-    return Path(display_path(answers)).as_posix()
-
-
-def platform_outputs(environ: Mapping[str, str], *, classroom: bool, stdout_free: bool) -> dict[str, str]:
-    """The outputs a CI platform asks for, from its environment: under GitHub Actions the step summary
-    and annotations (on standard output, when free); with `classroom`, the Classroom result in
-    $GITHUB_OUTPUT (or on standard output outside GitHub Actions). Raises OutputError when the
-    Classroom result has nowhere to go."""
-    outputs: dict[str, str] = {}
-    in_actions = environ.get("GITHUB_ACTIONS") == "true"
-    if in_actions and environ.get("GITHUB_STEP_SUMMARY"):
-        outputs["summary"] = environ["GITHUB_STEP_SUMMARY"]
-    if classroom:
-        if environ.get("GITHUB_OUTPUT"):
-            outputs["classroom"] = environ["GITHUB_OUTPUT"]
-        elif stdout_free:
-            outputs["classroom"] = STDOUT
-            stdout_free = False
-        else:
-            raise OutputError("--classroom writes to $GITHUB_OUTPUT, which is not set, and standard output is taken")
-    if in_actions and stdout_free:
-        outputs["annotations"] = STDOUT
-    return outputs
-
-
-def platform_failure(error: AnswersFileError, *, environ: Mapping[str, str], classroom: bool) -> list[str]:
-    """When an answers file cannot be graded: append a Classroom result saying why (with `classroom`),
-    and return the error annotation to print under GitHub Actions. Raises OSError when
-    $GITHUB_OUTPUT cannot be written."""
-    from cvgrader.outputs.writers import github  # lazy for start-up time: only a failed run in CI needs it
-
-    if classroom and environ.get("GITHUB_OUTPUT"):
-        with Path(environ["GITHUB_OUTPUT"]).open("a", encoding="utf-8") as stream:
-            stream.write(github.output_line("result", github.classroom_failure(str(error), Path(error.file).name)))
-    if environ.get("GITHUB_ACTIONS") != "true":
-        return []
-    return [github.command("error", error.message, {"file": Path(error.file).as_posix(), "line": error.line,
-                                                    "title": "cvgrade: the answers file cannot be graded"})]
 
 
 def below(graded: GradedSubmission, percent: float) -> bool:
@@ -389,34 +283,9 @@ def check(*, directory: Path | None = None, solutions: Path | None = None, sampl
     return check_sets(folders, solutions=solutions, samples=samples, secret="cvgrade-check")
 
 
-def check_annotations(report: CheckReport, environ: Mapping[str, str]) -> list[str]:
-    """The findings as GitHub annotations at their files and lines (none outside GitHub Actions)."""
-    from cvgrader.outputs.writers import github  # lazy for start-up time: only a check in CI needs it
-
-    if environ.get("GITHUB_ACTIONS") != "true":
-        return []
-    kinds = {"info": "notice", "minor": "warning"}
-    entries = [(kinds.get(finding.severity, "error"), f"{finding.file}:{finding.line or ''}", finding.message,
-                {"file": finding.file, "line": finding.line, "title": f"cvgrade check: {finding.check}"})
-               for finding in report.findings]
-    return github.capped(entries, lambda kind, names: github.command(
-        kind, f"{len(names)} more problems: {', '.join(names)}. The log lists each.", {"title": "cvgrade check"}))
-
-
 def codequality_json(report: CheckReport) -> str:
     """The findings as GitLab Code Quality JSON text."""
     return json.dumps(codequality(report.findings), indent=2, ensure_ascii=False, allow_nan=False) + "\n"
-
-
-def is_codequality_report(path: Path) -> bool:
-    """Whether `path` is Code Quality JSON as codequality_json writes it: a list of cvgrade-* issues. Raises nothing."""
-    try:
-        with path.open("rb") as stream:
-            head = stream.read(_MARK_WINDOW).decode("utf-8", "replace")
-    except OSError:
-        return False
-    return head.strip() == "[]" or (head.startswith('[\n  {\n    "description": ')
-                                    and '\n    "check_name": "cvgrade-' in head)
 
 
 # --- Gradescope -------------------------------------------------------------------------------
@@ -432,7 +301,7 @@ def gradescope_build(*, output: Path, exercises: Path | None = None, config: Pat
     an `output` that is a link or a file other than an autograder zip (unless `force`), OSError when
     a file cannot be read or written.
     """
-    check_overwrite(output, what="autograder zip", force=force, recognises=gradescope.is_autograder_zip)
+    safety.check_overwrite(output, what="autograder zip", force=force, recognises=gradescope.is_autograder_zip)
     course = load_course(config)
     folder = exercises if exercises is not None else paths.assignment_dir()
     load_assignment(exercises=folder, course=course)  # a set that does not load must not reach students
@@ -486,8 +355,7 @@ def gradescope_run(*, root: Path) -> dict[str, Any]:
         return json.loads(results.read_text(encoding="utf-8"))
     except AnswersFileError as error:
         message = f"Your answers file could not be graded: {str(error).rstrip('.')}. Fix it and submit again."
-    except (identity.IdentityError, gradescope.GradescopeError, SpecError, CourseConfigError, ExtensionError,
-            OutputError, OSError) as error:
+    except (CvgraderError, OSError) as error:  # the package's or the platform's fault, not the student's
         print(f"cvgrader: the autograder is misconfigured: {error}", file=sys.stderr)
         message = ("The autograder could not grade your submission because of its own setup, not because of "
                    "your answers. Your teacher has been told; you do not need to submit again.")
@@ -520,7 +388,7 @@ def grade(*, submissions: list[Path], out: Path, db: Path | None = None, workers
     Assignment 1); the summary's notes say so. Returns the run's BatchSummary. Raises
     DiscoveryError for a missing input, SpecError, CourseConfigError or ExtensionError for an
     unusable bank or course, RosterError, GradebookBusy when another run holds the gradebook,
-    OutputError (ClassOutputError: settings an export cannot use), ValueError.
+    OutputError (ClassOutputError: settings an export cannot use).
     """
     from cvgrader.batch import grade_class  # lazy for start-up time: sqlite3 and multiprocessing
 
@@ -534,8 +402,8 @@ def regrade(*, db: Path, exercises: Path | None = None, config: Path | None = No
     """Grade every stored answer again (with the exercises the gradebook remembers, unless others are
     given); returns a RegradeResult (whose score changes, by how much, and notes on the exercises
     used). Only with `write` are the results stored and the reports and class files rewritten.
-    Raises GradebookBusy, GradebookError, FileNotFoundError, SpecError, CourseConfigError,
-    RosterError, OutputError, ValueError."""
+    Raises GradebookBusy, GradebookError, SpecError, CourseConfigError,
+    RosterError, OutputError."""
     from cvgrader.batch.regrade import regrade as run  # lazy for start-up time: sqlite3 and multiprocessing
 
     return run(db=db, exercises=exercises, config=config, write=write, out=out, roster=roster, lms=lms)
@@ -543,15 +411,15 @@ def regrade(*, db: Path, exercises: Path | None = None, config: Path | None = No
 
 def review_export(*, db: Path, out: Path, force: bool = False) -> tuple[Path, Path, int]:
     """Write the review CSV (and a readable .html beside it) of the items that need a person.
-    Returns both paths and the number of rows. Raises GradebookError, FileNotFoundError, and
+    Returns both paths and the number of rows. Raises GradebookError, and
     OutputError for a file at either place that is not an earlier review (unless `force`)."""
     from cvgrader.batch.review import COLUMNS, REVIEW_PAGE_MARK, export  # lazy for start-up time: sqlite3
 
     header, mark = ",".join(COLUMNS).encode(), REVIEW_PAGE_MARK.encode()
-    check_overwrite(out, what="review CSV", force=force,
-                    recognises=lambda path: (head := _head(path)).startswith(header) or not head)
-    check_overwrite(out.with_suffix(".html"), what="review page", force=force,
-                    recognises=lambda path: mark in (head := _head(path)) or not head)
+    safety.check_overwrite(out, what="review CSV", force=force,
+                           recognises=lambda path: (head := safety.head(path)).startswith(header) or not head)
+    safety.check_overwrite(out.with_suffix(".html"), what="review page", force=force,
+                           recognises=lambda path: mark in (head := safety.head(path)) or not head)
     return export(db=db, out=out)
 
 
@@ -561,7 +429,7 @@ def review_import(*, review: Path, db: Path, out: Path | None = None, exercises:
     """Bring a filled-in review CSV back: returns an ImportResult; totals, reports and class files
     follow (with the exercises, roster and exports' settings the gradebook remembers, unless others
     are given). Raises ReviewError (every problem, nothing changed), GradebookBusy, GradebookError,
-    RosterError, OutputError, ValueError."""
+    RosterError, OutputError."""
     from cvgrader.batch.review import import_reviews  # lazy for start-up time: sqlite3
 
     return import_reviews(review=review, db=db, out=out, exercises=exercises, config=config, roster=roster, lms=lms)
@@ -571,7 +439,7 @@ def merge(*, shards: list[Path], out: Path, exercises: Path | None = None, confi
           roster: Path | None = None, lms: LmsSettings | None = None) -> BatchSummary:
     """Combine shards' gradebooks and reports into OUT, check copies across them and write the class
     files (with `roster` and `lms`, else those remembered); returns a BatchSummary. Raises
-    GradebookError, GradebookBusy, OutputError, RosterError, ValueError."""
+    GradebookError, GradebookBusy, OutputError, RosterError."""
     from cvgrader.batch.merge import merge as run  # lazy for start-up time: sqlite3 and multiprocessing
 
     return run(shards=shards, out=out, exercises=exercises, config=config, roster=roster, lms=lms)

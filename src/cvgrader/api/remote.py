@@ -15,6 +15,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from cvgrader.core.errors import CvgraderError
+
 from cvgrader.io.answers_file import MAX_BYTES
 from cvgrader.io.paths import display_path
 
@@ -22,7 +24,7 @@ API_VERSION = 1  # the server's cvgrader.server.remote.API_VERSION this client r
 NETWORK_TIMEOUT = 120.0  # seconds to wait for the server: a dead network, not a slow answer (graded by counts)
 
 
-class RemoteError(Exception):
+class RemoteError(CvgraderError):
     """The answers could not be graded by the server (network, server, or the server refused them)."""
 
 

@@ -17,11 +17,10 @@ from typing import Any
 
 import sympy
 
+from cvgrader.answers import ANSWER_TYPES
 from cvgrader.answers.tolerance import numeric
 from cvgrader.core.model import AnswerSettings, Exercise, Tolerance, ToleranceMode
 
-NUMERIC_TYPES = frozenset({"number", "vector", "matrix", "homogeneous", "direction"})
-SCALE_FREE_TYPES = frozenset({"homogeneous", "direction"})
 ZERO = 1e-6  # entries closer to zero than this share one cell
 _STEP = math.log1p(0.1)  # cells 10 % wide, five times a default tolerance's window: most answers fall in one
 UNIT_CELL = 0.1  # cells of a unit vector's entries (answers right up to scale)
@@ -62,8 +61,15 @@ def _entries(value: Any) -> list[float] | None:
     return found
 
 
+def _numeric(settings: AnswerSettings) -> bool:
+    """Whether the part's answer type reads numbers to fingerprint (AnswerType.numeric)."""
+    answer_type = ANSWER_TYPES.get(settings.type)
+    return answer_type is not None and answer_type.numeric
+
+
 def _scale_free(settings: AnswerSettings) -> bool:
-    return settings.type in SCALE_FREE_TYPES or settings.up_to_scale
+    answer_type = ANSWER_TYPES.get(settings.type)
+    return (answer_type is not None and answer_type.scale_free) or settings.up_to_scale
 
 
 def _unit(entries: list[float]) -> list[float] | None:
@@ -73,7 +79,7 @@ def _unit(entries: list[float]) -> list[float] | None:
 
 def points(value: Any, settings: AnswerSettings) -> list[Point]:
     """The fingerprints of a right answer (both signs of its direction where any multiple is right)."""
-    if settings.type not in NUMERIC_TYPES:
+    if not _numeric(settings):
         return []
     entries = _entries(value)
     if entries is None:
@@ -100,7 +106,7 @@ def _window(x: float, tolerance: Tolerance) -> float:
 def ranges(value: Any, settings: AnswerSettings, tolerance: Tolerance) -> Ranges | None:
     """For an answer as read: per entry, the cells a classmate's right entry could be in; None when
     the part cannot be fingerprinted."""
-    if settings.type not in NUMERIC_TYPES:
+    if not _numeric(settings):
         return None
     entries = _entries(value)
     if entries is None:

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.io.answers_file import MAX_BYTES
 from cvgrader.io.paths import display_path
 
@@ -65,7 +66,7 @@ def file_hash(data: bytes) -> str:
     return hashlib.sha256(data).hexdigest()
 
 
-class DiscoveryError(ValueError):
+class DiscoveryError(CvgraderError):
     """SUBMISSIONS names nothing that could hold answers."""
 
 

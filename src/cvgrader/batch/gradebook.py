@@ -22,6 +22,7 @@ try:
 except ImportError:  # pragma: no cover - Windows: SQLite's own locking still keeps the file whole
     fcntl = None  # type: ignore[assignment]
 
+from cvgrader.core.errors import CvgraderError, ExitCode
 from cvgrader.io.paths import display_path
 
 POLICIES = ("best", "last", "first")
@@ -138,12 +139,15 @@ def _statements(sql: str) -> list[str]:
     return [statement for statement in statements if statement]
 
 
-class GradebookBusy(RuntimeError):
-    """Another run holds the gradebook."""
+class GradebookBusy(CvgraderError):
+    """Another run holds the gradebook: wait, then run again."""
+
+    exit_code = ExitCode.BUSY
 
 
-class GradebookError(ValueError):
-    """A file that is not a cvgrader gradebook, or one of a newer schema."""
+class GradebookError(CvgraderError):
+    """A gradebook that cannot be used: none there, a file that is not one, one of a newer schema, or one that
+    remembers a folder or file that is gone."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -200,10 +204,10 @@ class Gradebook:
         """Open (and with `create`, make) the gradebook at `path`; a writer takes its lock first.
 
         Raises GradebookBusy when another run holds the lock, GradebookError for a file that is not a
-        gradebook, FileNotFoundError when it does not exist and `create` is off.
+        gradebook or when it does not exist and `create` is off.
         """
         if not create and not path.exists():
-            raise FileNotFoundError(f"{display_path(path)}: no gradebook there")
+            raise GradebookError(f"{display_path(path)}: no gradebook there", path=display_path(path))
         lock = _lock(path) if write else None
         try:
             connection = sqlite3.connect(path, timeout=60, isolation_level=None)

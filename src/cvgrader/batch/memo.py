@@ -13,6 +13,7 @@ from collections import OrderedDict
 from typing import Any
 
 from cvgrader.answers import ANSWER_TYPES, AnswerType, Context
+from cvgrader.answers.base import is_memoisable
 from cvgrader.grading.submission import grade_isolated
 from cvgrader.spec.bank import Bank
 from cvgrader.core.registry import Registry
@@ -59,21 +60,17 @@ class ItemMemo:
         return found
 
 
-# Built-in answer types whose reading of a raw answer depends only on the spec (its symbols and
-# settings), never on a student's numbers: what they read is the same for every variant.
-READ_ALIKE = frozenset({"number", "vector", "matrix", "homogeneous", "direction", "expression", "dimensions", "choice"})
 _MISSING = object()
 
 
 def remembering_reads(registry: Registry[AnswerType], size: int = 16384) -> Registry[AnswerType]:
-    """`registry` with its READ_ALIKE built-in types remembering what they read, by (exercise id,
+    """`registry` with its memoisable types (AnswerType.memoisable) remembering what they read, by (exercise id,
     part, raw answer): with variants on, each student's items differ, but the class writes the same
     answers, and a copy check reads one answer against many classmates' numbers."""
     reads: OrderedDict[tuple[str, str | None, str, str], Any] = OrderedDict()
     made: Registry[AnswerType] = Registry(registry.what)
     for name, answer_type in registry.items():
-        built_in = type(answer_type).__module__.startswith("cvgrader.answers.")
-        made.add(name, _remembering(answer_type, reads, size) if name in READ_ALIKE and built_in else answer_type)
+        made.add(name, _remembering(answer_type, reads, size) if is_memoisable(answer_type) else answer_type)
     return made
 
 

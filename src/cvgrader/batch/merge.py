@@ -26,7 +26,7 @@ def merge(*, shards: Sequence[Path], out: Path, db: Path | None = None, exercise
     files, with the exercises, roster and exports' settings given, else those the gradebook (or
     the shards') remember. Running it again adds nothing twice. Raises GradebookError for a shard
     without a gradebook or of another assignment, GradebookBusy, OutputError, RosterError,
-    ClassOutputError, ValueError."""
+    ClassOutputError."""
     out.mkdir(parents=True, exist_ok=True)
     db = db if db is not None else out / GRADEBOOK
     notes: list[str] = []

@@ -12,6 +12,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.io.course import LmsSettings
 from cvgrader.io.paths import display_path
 from cvgrader.batch.classexport import check_class_outputs, write_if_changed
@@ -35,12 +36,15 @@ def reviewer() -> str:
         return ""
 
 
-class ReviewError(ValueError):
+class ReviewError(CvgraderError):
     """A review CSV that cannot be imported; every problem is listed, nothing was changed."""
 
-    def __init__(self, problems: Sequence[str]):
-        super().__init__("\n".join(problems))
+    def __init__(self, problems: Sequence[str], *, path: str | None = None):
+        super().__init__("\n".join(problems), path=path)
         self.problems = tuple(problems)
+
+    def lines(self) -> list[str]:
+        return list(self.problems)
 
 
 @dataclass(frozen=True, slots=True)
@@ -100,7 +104,7 @@ def _cell(value: object) -> str:
 
 def export(*, db: Path, out: Path, policy: str | None = None) -> tuple[Path, Path, int]:
     """Write the review CSV at `out` and a page to read beside it (`out` with .html). Returns both
-    paths and the number of rows. Raises GradebookError, FileNotFoundError."""
+    paths and the number of rows. Raises GradebookError."""
     with Gradebook.open(db, write=False, create=False) as book:
         rows = pending(book, policy or book.meta("policy") or "best")
         assignment = book.meta("assignment") or ""
@@ -146,13 +150,13 @@ def read_review(path: Path, book: Gradebook) -> list[ReviewRow]:
     try:
         text = path.read_text(encoding="utf-8-sig")
     except (OSError, UnicodeDecodeError) as error:
-        raise ReviewError([f"{where}: cannot read it: {error}"]) from None
+        raise ReviewError([f"{where}: cannot read it: {error}"], path=where) from None
     reader = csv.DictReader(io.StringIO(text))
     missing = [column for column in ("attempt", "exercise", "part", "score", "comment") if column not in
                (reader.fieldnames or [])]
     if missing:
         raise ReviewError([f"{where}:1: the columns {', '.join(missing)} are missing; export the file again with "
-                           "cvgrade review export"])
+                           "cvgrade review export"], path=where)
     problems, rows = [], []
     for line, cells in enumerate(reader, start=2):
         try:
@@ -187,7 +191,7 @@ def read_review(path: Path, book: Gradebook) -> list[ReviewRow]:
         rows.append(ReviewRow(attempt.student, attempt_id, cells["exercise"], part["part"], cells.get("reason", ""),
                               part["status"], "", part["max_score"], score, comment.removeprefix("'")))
     if problems:
-        raise ReviewError(problems)
+        raise ReviewError(problems, path=where)
     return rows
 
 
@@ -204,7 +208,7 @@ def import_reviews(*, review: Path, db: Path, out: Path | None = None, exercises
     """Bring a filled-in review CSV's scores and comments into the gradebook; the students' totals,
     reports and the class files follow, graded with the exercises and exported with the roster and
     settings given, else those the gradebook remembers (and then remembers). A row left as exported
-    changes nothing. Raises ReviewError (nothing changed), GradebookBusy, GradebookError, ValueError,
+    changes nothing. Raises ReviewError (nothing changed), GradebookBusy, GradebookError,
     RosterError, ClassOutputError (nothing changed)."""
     with Gradebook.open(db, create=False) as book:
         rows = read_review(review, book)

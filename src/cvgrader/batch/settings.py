@@ -15,7 +15,7 @@ from cvgrader.io.paths import display_path
 from cvgrader.io.roster import Roster, read_roster, roster_of_ids
 from cvgrader.batch.classexport import default_title
 from cvgrader.batch.discovery import safe_id
-from cvgrader.batch.gradebook import Gradebook
+from cvgrader.batch.gradebook import Gradebook, GradebookError
 from cvgrader.batch.grader import Grader, Setup, spec_hash
 
 # The gradebook's meta keys a run leaves for the next: what graded it, the exports' settings given on
@@ -88,7 +88,7 @@ def settings_for(remembered: Mapping[str, str], options: Options, *, default_exe
 
     The notes say what was taken from the gradebook, and when the exercises are another folder than
     the one remembered, whether their specs differ (with `regrade_hint`, that cvgrade regrade grades
-    earlier attempts again). Raises ValueError when the gradebook names a folder or file that is
+    earlier attempts again). Raises GradebookError when the gradebook names a folder or file that is
     gone, or when there are no exercises to grade with.
     """
     used: list[str] = []  # what was taken from the gradebook, for the note that says so
@@ -106,7 +106,7 @@ def settings_for(remembered: Mapping[str, str], options: Options, *, default_exe
     elif default_exercises is not None:
         folder = default_exercises.resolve()
     else:
-        raise ValueError("this gradebook does not say which exercises graded it; give --exercises DIR")
+        raise GradebookError("this gradebook does not say which exercises graded it; give --exercises DIR")
 
     old_config = remembered.get("config")
     if options.config is not None:
@@ -143,8 +143,8 @@ def _shown(value: str | list[str]) -> str:
 def _still_there(path: Path, what: str, option: str, *, is_dir: bool) -> Path:
     if path.is_dir() if is_dir else path.is_file():
         return path
-    raise ValueError(f"this gradebook remembers the {what} {display_path(path)}, which is not there any more; "
-                     f"give {option}")
+    raise GradebookError(f"this gradebook remembers the {what} {display_path(path)}, which is not there any more; "
+                         f"give {option}")
 
 
 def _moved(folder: Path, old: Path, old_hash: str | None, regrade_hint: bool) -> str:

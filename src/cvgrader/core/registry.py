@@ -5,10 +5,12 @@ from __future__ import annotations
 from collections.abc import Callable, Iterator
 from typing import Generic, TypeVar
 
+from cvgrader.core.errors import CvgraderError
+
 T = TypeVar("T")
 
 
-class RegistryError(LookupError):
+class RegistryError(CvgraderError):
     """A name that is missing from, or already in, a registry."""
 
 

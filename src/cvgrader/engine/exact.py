@@ -6,11 +6,12 @@ from collections.abc import Mapping
 
 import sympy
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.parsing import FormatFailure, parse_expression, parse_product
 from cvgrader.core.values import Product
 
 
-class ValueProblem(ValueError):
+class ValueProblem(CvgraderError, ValueError):
     """A spec value that cannot be read; the message says what was expected."""
 
 

@@ -9,11 +9,13 @@ from datetime import datetime
 from pathlib import Path
 from typing import Any
 
+from cvgrader.core.errors import CvgraderError
+
 MAX_METADATA_BYTES = 5_000_000  # previous_submissions can be long, but not this long
 MAX_ID_LENGTH = 200
 
 
-class IdentityError(ValueError):
+class IdentityError(CvgraderError):
     """Platform metadata that says nothing usable about who submitted."""
 
 

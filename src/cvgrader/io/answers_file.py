@@ -7,6 +7,7 @@ from datetime import date, datetime, time, timezone
 from pathlib import Path
 from typing import Any
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.io.paths import display_path
 from cvgrader.io.yamlio import YamlError, load_file
 
@@ -16,12 +17,12 @@ MAX_ID_LENGTH = 200
 TOP_LEVEL = ("student", "assignment", "answers", "explanations", "submitted")
 
 
-class AnswersFileError(Exception):
+class AnswersFileError(CvgraderError):
     """An answers file that cannot be graded at all; str() is `file:line: message`."""
 
     def __init__(self, file: str, line: int | None, message: str):
-        super().__init__(f"{file}:{line}: {message}" if line else f"{file}: {message}")
-        self.file, self.line, self.message = file, line, message
+        super().__init__(f"{file}:{line}: {message}" if line else f"{file}: {message}", path=file, line=line)
+        self.file, self.message = file, message
 
 
 @dataclass(frozen=True, slots=True)

@@ -11,6 +11,7 @@ from datetime import date, datetime, timedelta
 from pathlib import Path
 from typing import Any
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.io.paths import display_path
 from cvgrader.io.roster import RosterError, read_roster
 from cvgrader.io.yamlio import YamlError, load_file
@@ -20,7 +21,7 @@ _MODULE_NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*$"
 MIN_SECRET_LENGTH = 16  # a short secret can be brute-forced from one student's sheet
 
 
-class CourseConfigError(ValueError):
+class CourseConfigError(CvgraderError):
     """A course configuration that cannot be used; str() names the file."""
 
 
@@ -148,17 +149,17 @@ def load_course(path: Path | None = None) -> Course:
                              "attempts"})
     if unknown:
         raise CourseConfigError(f"{where}: unknown section {unknown[0]!r}; expected: variants, class, extensions, "
-                                "gradescope, github, deadline, lms, attempts")
+                                "gradescope, github, deadline, lms, attempts", path=where)
     extensions = data.get("extensions", [])
     if not isinstance(extensions, list) or not all(isinstance(name, str) and _MODULE_NAME.match(name)
                                                    for name in extensions):
         raise CourseConfigError(f"{where}: extensions: expected a list of Python module names, "
-                                'e.g. extensions = ["course_kinds"]')
+                                'e.g. extensions = ["course_kinds"]', path=where)
     variants = _section(data, "variants", {"enabled", "secret", "secret_env"}, where)
     roster_section = _section(data, "class", {"roster", "roster_file"}, where)
     enabled = variants.get("enabled", False)
     if not isinstance(enabled, bool):
-        raise CourseConfigError(f"{where}: variants.enabled: expected true or false")
+        raise CourseConfigError(f"{where}: variants.enabled: expected true or false", path=where)
     secret = variants.get("secret")
     # Messages name the setting the config used, and never the secret's value.
     setting = "variants.secret"
@@ -167,15 +168,15 @@ def load_course(path: Path | None = None) -> Course:
         setting = f"variants.secret_env (the environment variable {variable})"
         secret = os.environ.get(variable)
         if enabled and secret is None:
-            raise CourseConfigError(f"{where}: variants.secret_env: the environment variable {variable} is not set")
+            raise CourseConfigError(f"{where}: variants.secret_env: the environment variable {variable} is not set", path=where)
     if secret is not None:
         secret = str(secret)
     if enabled and secret is None:
         raise CourseConfigError(f"{where}: variants are enabled but there is no secret; set variants.secret "
-                                "or variants.secret_env")
+                                "or variants.secret_env", path=where)
     if secret is not None and len(secret) < MIN_SECRET_LENGTH:
         state = "is empty" if not secret else "is too short"
-        raise CourseConfigError(f"{where}: {setting} {state}; use at least {MIN_SECRET_LENGTH} characters")
+        raise CourseConfigError(f"{where}: {setting} {state}; use at least {MIN_SECRET_LENGTH} characters", path=where)
     roster, roster_csv = _roster(roster_section, path, where)
     return Course(enabled, secret, roster, path,
                   tuple(extensions), _gradescope(data, where), _github(data, where),
@@ -188,10 +189,10 @@ def _attempts(section: dict[str, Any], where: str) -> AttemptSettings:
     per_item = section.get("per_item")
     if per_item is not None and (isinstance(per_item, bool) or not isinstance(per_item, int) or per_item < 1):
         raise CourseConfigError(f"{where}: attempts.per_item: expected a whole number of checks, at least 1, "
-                                "e.g. per_item = 3")
+                                "e.g. per_item = 3", path=where)
     counts = section.get("counts", "best")
     if counts not in ATTEMPT_POLICIES:
-        raise CourseConfigError(f"{where}: attempts.counts: expected one of {', '.join(ATTEMPT_POLICIES)}")
+        raise CourseConfigError(f"{where}: attempts.counts: expected one of {', '.join(ATTEMPT_POLICIES)}", path=where)
     return AttemptSettings(per_item, counts)
 
 
@@ -202,10 +203,10 @@ def _lms(section: dict[str, Any], where: str) -> LmsSettings:
         if value is None:
             continue
         if isinstance(value, bool) or not isinstance(value, (str, int)) or not str(value).strip():
-            raise CourseConfigError(f"{where}: lms.{name}: expected text, e.g. {name} = \"{_LMS_EXAMPLES[name]}\"")
+            raise CourseConfigError(f"{where}: lms.{name}: expected text, e.g. {name} = \"{_LMS_EXAMPLES[name]}\"", path=where)
         values[name] = str(value).strip()  # an LMS id written as a number is still an id
     if values.get("moodle_identifier", "username") not in MOODLE_IDENTIFIERS:
-        raise CourseConfigError(f"{where}: lms.moodle_identifier: expected one of {', '.join(MOODLE_IDENTIFIERS)}")
+        raise CourseConfigError(f"{where}: lms.moodle_identifier: expected one of {', '.join(MOODLE_IDENTIFIERS)}", path=where)
     excused = section.get("excused")
     if excused is not None:
         if not isinstance(excused, list) or not all(isinstance(student, str) and student.strip() for student in excused):
@@ -232,10 +233,10 @@ def _deadline(section: dict[str, Any], where: str) -> Deadline | None:
         due = None  # a day alone leaves the hour and the time zone to guess
     if not isinstance(due, datetime) or due.tzinfo is None:
         raise CourseConfigError(f"{where}: deadline.due: give a date and time with its time zone, "
-                                "e.g. due = 2026-03-01T23:59:00+01:00")
+                                "e.g. due = 2026-03-01T23:59:00+01:00", path=where)
     penalty = section.get("penalty_per_day", 0.0)
     if isinstance(penalty, bool) or not isinstance(penalty, (int, float)) or not 0 <= penalty <= 1:
-        raise CourseConfigError(f"{where}: deadline.penalty_per_day: expected a fraction from 0 to 1, e.g. 0.1")
+        raise CourseConfigError(f"{where}: deadline.penalty_per_day: expected a fraction from 0 to 1, e.g. 0.1", path=where)
     return Deadline(due, float(penalty))
 
 
@@ -244,24 +245,24 @@ def _read(path: Path, where: str) -> dict[str, Any]:
         try:
             data = tomllib.loads(path.read_text(encoding="utf-8"))
         except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as error:
-            raise CourseConfigError(f"{where}: {error}") from None
+            raise CourseConfigError(f"{where}: {error}", path=where) from None
     else:
         try:
             data = load_file(path).data or {}
         except YamlError as error:
-            raise CourseConfigError(f"{where}:{error.line}: {error.message}" if error.line else f"{where}: {error.message}") from None
+            raise CourseConfigError(f"{where}:{error.line}: {error.message}" if error.line else f"{where}: {error.message}", path=where, line=error.line) from None
     if not isinstance(data, dict):
-        raise CourseConfigError(f"{where}: expected sections such as [variants]")
+        raise CourseConfigError(f"{where}: expected sections such as [variants]", path=where)
     return data
 
 
 def _section(data: dict[str, Any], name: str, keys: set[str], where: str) -> dict[str, Any]:
     section = data.get(name, {})
     if not isinstance(section, dict):
-        raise CourseConfigError(f"{where}: {name}: expected a section")
+        raise CourseConfigError(f"{where}: {name}: expected a section", path=where)
     unknown = sorted(set(section) - keys)
     if unknown:
-        raise CourseConfigError(f"{where}: {name}.{unknown[0]}: unknown key; expected one of: {', '.join(sorted(keys))}")
+        raise CourseConfigError(f"{where}: {name}.{unknown[0]}: unknown key; expected one of: {', '.join(sorted(keys))}", path=where)
     return section
 
 
@@ -269,9 +270,9 @@ def _gradescope(data: dict[str, Any], where: str) -> GradescopeSettings:
     section = _section(data, "gradescope", {"visibility", "student"}, where)
     settings = GradescopeSettings(**section)
     if settings.visibility not in VISIBILITIES:
-        raise CourseConfigError(f"{where}: gradescope.visibility: expected one of {', '.join(VISIBILITIES)}")
+        raise CourseConfigError(f"{where}: gradescope.visibility: expected one of {', '.join(VISIBILITIES)}", path=where)
     if settings.student not in GRADESCOPE_ID_FIELDS:
-        raise CourseConfigError(f"{where}: gradescope.student: expected one of {', '.join(GRADESCOPE_ID_FIELDS)}")
+        raise CourseConfigError(f"{where}: gradescope.student: expected one of {', '.join(GRADESCOPE_ID_FIELDS)}", path=where)
     return settings
 
 
@@ -280,7 +281,7 @@ def _github(data: dict[str, Any], where: str) -> GitHubSettings:
     prefix = section.get("repository_prefix")
     if prefix is not None and (not isinstance(prefix, str) or not prefix.strip()):
         raise CourseConfigError(f"{where}: github.repository_prefix: expected the start of the repository names, "
-                                'e.g. "assignment-1"')
+                                'e.g. "assignment-1"', path=where)
     return GitHubSettings(prefix.strip() if prefix else None)
 
 
@@ -292,13 +293,13 @@ def _roster(section: dict[str, Any], path: Path, where: str) -> tuple[tuple[str,
             try:
                 return tuple(entry.student for entry in read_roster(file)), file
             except RosterError as error:
-                raise CourseConfigError(f"{where}: class.roster_file: {error}") from None
+                raise CourseConfigError(f"{where}: class.roster_file: {error}", path=where) from None
         try:
             lines = file.read_text(encoding="utf-8").splitlines()
         except (OSError, UnicodeDecodeError) as error:
-            raise CourseConfigError(f"{where}: class.roster_file: cannot read {file}: {error}") from None
+            raise CourseConfigError(f"{where}: class.roster_file: cannot read {file}: {error}", path=where) from None
         return tuple(line.strip() for line in lines if line.strip() and not line.startswith("#")), None
     roster = section.get("roster", [])
     if not isinstance(roster, list):
-        raise CourseConfigError(f"{where}: class.roster: expected a list of student ids")
+        raise CourseConfigError(f"{where}: class.roster: expected a list of student ids", path=where)
     return tuple(str(student) for student in roster), None

@@ -9,6 +9,7 @@ from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.io.paths import display_path
 
 MAX_ROSTER_BYTES = 10_000_000  # a roster of 100,000 students is a few megabytes
@@ -23,7 +24,7 @@ _NOT_EXCUSED_WORDS = {"", "no", "false", "0"}
 _DIGITS = re.compile(r"^[0-9]+$")
 
 
-class RosterError(ValueError):
+class RosterError(CvgraderError):
     """A roster CSV that cannot be used; str() names the file and line."""
 
 
@@ -86,12 +87,12 @@ def read_roster(path: Path) -> Roster:
     where = display_path(path)
     try:
         if path.stat().st_size > MAX_ROSTER_BYTES:
-            raise RosterError(f"{where}: the roster is larger than {MAX_ROSTER_BYTES // 1_000_000} MB")
+            raise RosterError(f"{where}: the roster is larger than {MAX_ROSTER_BYTES // 1_000_000} MB", path=where)
         text = path.read_bytes().decode("utf-8")
     except UnicodeDecodeError as error:
-        raise RosterError(f"{where}: the roster is not UTF-8 text ({error.reason}); save it as CSV UTF-8") from None
+        raise RosterError(f"{where}: the roster is not UTF-8 text ({error.reason}); save it as CSV UTF-8", path=where) from None
     except OSError as error:
-        raise RosterError(f"{where}: cannot read the roster: {error.strerror}") from None
+        raise RosterError(f"{where}: cannot read the roster: {error.strerror}", path=where) from None
     return parse_roster(text, where=where, source=path)
 
 
@@ -101,36 +102,36 @@ def parse_roster(text: str, *, where: str = "roster", source: Path | None = None
     try:
         header = next(reader, None)
         if header is None:
-            raise RosterError(f"{where}: the roster is empty; its first row names the columns, e.g. student,name")
+            raise RosterError(f"{where}: the roster is empty; its first row names the columns, e.g. student,name", path=where)
         # Canvas's own exports name the columns "SIS User ID" and so on: spaces stand for underscores.
         columns = [re.sub(r"[\s-]+", "_", name.strip().casefold()) for name in header]
         unknown = [name for name in columns if name not in COLUMNS]
         if unknown:
-            raise RosterError(f"{where}:1: unknown column {unknown[0]!r}; the columns are: {', '.join(COLUMNS)}")
+            raise RosterError(f"{where}:1: unknown column {unknown[0]!r}; the columns are: {', '.join(COLUMNS)}", path=where, line=1)
         if "student" not in columns:
-            raise RosterError(f"{where}:1: the roster needs a 'student' column with each student's id")
+            raise RosterError(f"{where}:1: the roster needs a 'student' column with each student's id", path=where, line=1)
         twice = sorted({name for name in columns if columns.count(name) > 1})
         if twice:
-            raise RosterError(f"{where}:1: the column {twice[0]!r} appears twice")
+            raise RosterError(f"{where}:1: the column {twice[0]!r} appears twice", path=where, line=1)
         entries: dict[str, RosterEntry] = {}
         for row in reader:
             line = reader.line_num
             if len(entries) >= MAX_ROSTER_ROWS:
-                raise RosterError(f"{where}:{line}: the roster has more than {MAX_ROSTER_ROWS} students")
+                raise RosterError(f"{where}:{line}: the roster has more than {MAX_ROSTER_ROWS} students", path=where, line=line)
             if not any(cell.strip() for cell in row):
                 continue
             if len(row) > len(columns):
-                raise RosterError(f"{where}:{line}: {len(row)} cells, but the header names {len(columns)} columns")
+                raise RosterError(f"{where}:{line}: {len(row)} cells, but the header names {len(columns)} columns", path=where, line=line)
             cells = {name: cell.strip() for name, cell in zip(columns, row)}
             too_long = next((name for name, cell in cells.items() if len(cell) > MAX_CELL_LENGTH), None)
             if too_long:
-                raise RosterError(f"{where}:{line}: {too_long}: longer than {MAX_CELL_LENGTH} characters")
+                raise RosterError(f"{where}:{line}: {too_long}: longer than {MAX_CELL_LENGTH} characters", path=where, line=line)
             entry = _entry(cells, where, line)
             if entry.student in entries:
-                raise RosterError(f"{where}:{line}: the student {entry.student!r} is listed twice")
+                raise RosterError(f"{where}:{line}: the student {entry.student!r} is listed twice", path=where, line=line)
             entries[entry.student] = entry
     except csv.Error as error:
-        raise RosterError(f"{where}:{reader.line_num}: not valid CSV: {error}") from None
+        raise RosterError(f"{where}:{reader.line_num}: not valid CSV: {error}", path=where, line=reader.line_num) from None
     return Roster(entries, source)
 
 
@@ -138,10 +139,10 @@ def _entry(cells: dict[str, str], where: str, line: int) -> RosterEntry:
     student = cells.get("student", "")
     if not student:
         raise RosterError(f"{where}:{line}: the student column is empty; give the id the student writes "
-                          "in their answers file")
+                          "in their answers file", path=where, line=line)
     canvas_id = cells.get("canvas_id", "")
     if canvas_id and not _DIGITS.match(canvas_id):
-        raise RosterError(f"{where}:{line}: canvas_id: expected Canvas's numeric user ID, got {canvas_id!r}")
+        raise RosterError(f"{where}:{line}: canvas_id: expected Canvas's numeric user ID, got {canvas_id!r}", path=where, line=line)
     return RosterEntry(
         student=student, name=cells.get("name", ""), first_name=cells.get("first_name", ""),
         last_name=cells.get("last_name", ""), canvas_id=canvas_id, sis_user_id=cells.get("sis_user_id", ""),

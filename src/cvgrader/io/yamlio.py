@@ -12,6 +12,8 @@ from pathlib import Path
 
 import yaml
 
+from cvgrader.core.errors import CvgraderError
+
 # The C parser is several times faster; fall back quietly where libyaml is missing. Only its
 # event stream is used: values are built here, so both parsers give the same data and messages.
 _Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
@@ -47,13 +49,11 @@ _BOMS = ((codecs.BOM_UTF32_LE, "utf-32-le", "UTF-32"), (codecs.BOM_UTF32_BE, "ut
          (codecs.BOM_UTF16_BE, "utf-16-be", "UTF-16"))
 
 
-class YamlError(Exception):
-    """A YAML document that cannot be used, with the line it went wrong on."""
+class YamlError(CvgraderError):
+    """A YAML document that cannot be used, with the line it went wrong on (its reader names the file)."""
 
     def __init__(self, message: str, line: int | None = None):
-        super().__init__(message)
-        self.message = message
-        self.line = line
+        super().__init__(message, line=line)
 
 
 @dataclass(slots=True)

@@ -15,6 +15,7 @@ from typing import Any
 
 import yaml
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.io import paths
 from cvgrader.io.course import Course
 
@@ -81,7 +82,7 @@ exit 0
 """
 
 
-class GradescopeError(Exception):
+class GradescopeError(CvgraderError):
     """An autograder package that cannot be built (no checkout to build cvgrader from, an unusable wheel)."""
 
 

@@ -18,6 +18,7 @@ from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.server.tokens import INSTRUCTOR, ROLES, token_hash
 
 _TABLES = """
@@ -115,7 +116,7 @@ class NoAttemptsLeft(Exception):
     """The item's attempts are used up."""
 
 
-class StoreError(ValueError):
+class StoreError(CvgraderError):
     """A database the server cannot use; str() says what to do."""
 
 

@@ -15,12 +15,13 @@ import sys
 from pathlib import Path
 from types import ModuleType
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.io.course import Course
 
 ENTRY_POINT_GROUP = "cvgrader.kinds"
 
 
-class ExtensionError(Exception):
+class ExtensionError(CvgraderError):
     """A course extension that cannot be imported; str() names the module and the cause."""
 
 

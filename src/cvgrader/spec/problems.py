@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.io.yamlio import Located
 
 
@@ -21,12 +22,17 @@ class Problem:
         return f"{where}: {self.path}: {self.message}" if self.path else f"{where}: {self.message}"
 
 
-class SpecError(Exception):
-    """The instructor's mistakes in one or more exercise files, all of them."""
+class SpecError(CvgraderError):
+    """The instructor's mistakes in one or more exercise files, all of them; located at the first."""
 
     def __init__(self, problems: list[Problem]):
-        super().__init__("\n".join(str(problem) for problem in problems))
+        first = problems[0] if problems else None
+        super().__init__("\n".join(str(problem) for problem in problems),
+                         path=first.file if first else None, line=first.line if first else None)
         self.problems = problems
+
+    def lines(self) -> list[str]:
+        return [str(problem) for problem in self.problems]
 
 
 class Collector:

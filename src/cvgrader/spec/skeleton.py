@@ -10,6 +10,7 @@ from typing import Any
 
 import yaml
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.io import paths
 from cvgrader.answers import ANSWER_TYPES, AnswerType
 from cvgrader.engine.kinds import KINDS
@@ -62,8 +63,8 @@ _FORMULA_SKELETON: tuple[tuple[str, str], ...] = (
 )
 
 
-class SkeletonError(ValueError):
-    """A skeleton that cannot be made: an id no spec may have, or a kind that does not exist."""
+class SkeletonError(CvgraderError):
+    """A skeleton that cannot be made: an id no spec may have, a kind that does not exist, a file already there."""
 
 
 def skeleton(exercise_id: str, kind_name: str = FORMULA, *, kinds: Registry[Kind] = KINDS,
@@ -185,12 +186,12 @@ def _yaml(value: Mapping[str, Any]) -> list[str]:
 def write_skeleton(exercise_id: str, kind_name: str, folder: Path, *, force: bool = False) -> Path:
     """Write the skeleton as FOLDER/ID.yaml (making FOLDER); returns its path.
 
-    Raises SkeletonError for a bad id or kind, FileExistsError for an existing file without `force`.
+    Raises SkeletonError for a bad id or kind, or an existing file without `force`.
     """
     text = skeleton(exercise_id, kind_name)
     path = folder / f"{exercise_id}.yaml"
     if path.exists() and not force:
-        raise FileExistsError(f"{path} exists; pass --force to overwrite it")
+        raise SkeletonError(f"{path} exists; pass --force to overwrite it", path=str(path))
     folder.mkdir(parents=True, exist_ok=True)
     path.write_text(text, encoding="utf-8")
     return path

@@ -9,8 +9,10 @@ from __future__ import annotations
 import hashlib
 import hmac
 
+from cvgrader.core.errors import CvgraderError
 
-class VariantError(ValueError):
+
+class VariantError(CvgraderError, ValueError):
     """A spec whose variants cannot be drawn (constraints never met, a range that is empty)."""
 
 

@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TextIO, TypeVar
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.answers import ANSWER_TYPES, AnswerType
 from cvgrader.core.registry import Registry
 from cvgrader.core.results import GradedSubmission
@@ -23,7 +24,7 @@ HEAD_BYTES = 65_536  # of an existing file: enough to tell whether a writer wrot
 Destination = Path | str
 
 
-class OutputError(Exception):
+class OutputError(CvgraderError):
     """A destination a writer refuses (standard output for a binary format, a symlink, the input itself)."""
 
 
