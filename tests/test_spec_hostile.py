@@ -64,11 +64,12 @@ def test_points_must_be_a_sensible_finite_number(tmp_path: Path, points: str) ->
     assert result.exit_code == 1 and "2d.yaml:4: points" in result.stderr, result.output
 
 
-@pytest.mark.parametrize("command", ["validate", "check-variants"])
-def test_a_folder_with_no_specs_fails_the_gate(tmp_path: Path, command: str) -> None:
+# validate reports the specs it finds wrong (1); check-variants cannot check specs that do not load (2).
+@pytest.mark.parametrize("command, code", [("validate", 1), ("check-variants", 2)])
+def test_a_folder_with_no_specs_fails_the_gate(tmp_path: Path, command: str, code: int) -> None:
     (tmp_path / "empty-subfolder").mkdir()
     result = CliRunner().invoke(main, [command, str(tmp_path)])
-    assert result.exit_code == 1 and "no exercise files" in result.stderr
+    assert result.exit_code == code and "no exercise files" in result.stderr
 
 
 @pytest.mark.parametrize("prompt, words", [

@@ -155,7 +155,7 @@ def test_a_broken_course_config_is_refused_with_its_file(tmp_path, monkeypatch, 
     monkeypatch.delenv("CVGRADE_TEST_UNSET_SECRET", raising=False)
     (tmp_path / "cvgrade.toml").write_text(config, encoding="utf-8")
     result = CliRunner().invoke(main, ["key", "--student", "alice"])
-    assert result.exit_code == 1 and message in result.output and "Traceback" not in result.output
+    assert result.exit_code == 2 and message in result.output and "Traceback" not in result.output
 
 
 def test_the_secret_may_come_from_the_environment(tmp_path, monkeypatch):
@@ -185,7 +185,7 @@ def test_sheet_shows_the_students_numbers_and_writes_a_template(course, tmp_path
     # a filled-in answers file is never overwritten without --force
     again = CliRunner().invoke(main, ["sheet", "--student", "alice", "--output", str(tmp_path / "s.md"),
                                       "--answers", str(tmp_path / "answers.yaml")])
-    assert again.exit_code == 1 and "exists" in again.output
+    assert again.exit_code == 2 and "exists" in again.output
 
 
 def test_sheet_as_html_has_math_and_escapes_the_student_id(course, tmp_path):

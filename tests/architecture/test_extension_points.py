@@ -225,7 +225,7 @@ def test_a_course_adds_its_own_kind_from_its_folder(tmp_path: Path) -> None:
     assert json.loads(graded.stdout)["items"][0]["diagnosis"] == "summed"
     (tmp_path / "cvgrade.toml").write_text('extensions = ["missing_module"]\n', encoding="utf-8")
     refused = cvgrade("validate", "set")
-    assert refused.returncode == 1 and "extension 'missing_module'" in refused.stderr and "Traceback" not in refused.stderr
+    assert refused.returncode == 2 and "extension 'missing_module'" in refused.stderr and "Traceback" not in refused.stderr
 
 
 def test_installed_packages_register_kinds_through_an_entry_point(monkeypatch: pytest.MonkeyPatch,

@@ -53,7 +53,7 @@ def test_new_refuses_a_bad_id_an_unknown_kind_and_an_existing_file(tmp_path):
     assert first.exit_code == 0 and f"cvgrade preview {tmp_path / 'vp-01.yaml'}" in first.output
     (tmp_path / "vp-01.yaml").write_text("my own work\n", encoding="utf-8")
     again = runner.invoke(main, ["new", "vp-01", "--set", str(tmp_path)])
-    assert again.exit_code == 1 and "exists; pass --force" in again.output
+    assert again.exit_code == 2 and "exists; pass --force" in again.output
     assert (tmp_path / "vp-01.yaml").read_text(encoding="utf-8") == "my own work\n"
     assert runner.invoke(main, ["new", "vp-01", "--set", str(tmp_path), "--force"]).exit_code == 0
 

@@ -11,6 +11,7 @@ from pathlib import Path
 import pytest
 
 from cvgrader import api
+from cvgrader.outputs import safety
 from cvgrader.outputs.writers import WRITERS
 from cvgrader.outputs.writers.base import HEAD_BYTES
 
@@ -137,7 +138,7 @@ def test_preview_output_refuses_a_persons_file_unless_forced(tmp_path):
     page = tmp_path / "page.html"
     page.write_text(MINE, encoding="utf-8")
     refused = cvgrade(["preview", str(spec), "--output", str(page)], cwd=tmp_path)
-    assert refused.returncode == 1 and "page.html exists and is not a preview cvgrader wrote" in refused.stderr
+    assert refused.returncode == 2 and "page.html exists and is not a preview cvgrader wrote" in refused.stderr
     assert page.read_text(encoding="utf-8") == MINE
     assert cvgrade(["preview", str(spec), "--output", str(page), "--force"], cwd=tmp_path).returncode == 0
     assert '<meta name="generator" content="cvgrader">' in page.read_text(encoding="utf-8")
@@ -148,7 +149,7 @@ def test_preview_output_refuses_a_persons_file_unless_forced(tmp_path):
     first = sorted(spec.glob("*.yaml"))[0].stem
     (folder / f"{first}.html").write_text(MINE, encoding="utf-8")
     refused = cvgrade(["preview", str(spec), "--output", str(folder)], cwd=tmp_path)
-    assert refused.returncode == 1 and f"{first}.html exists and is not a preview" in refused.stderr
+    assert refused.returncode == 2 and f"{first}.html exists and is not a preview" in refused.stderr
     assert [path.name for path in folder.iterdir()] == [f"{first}.html"]
 
 
@@ -162,7 +163,7 @@ def test_gradescope_build_output_refuses_a_persons_file_unless_forced(tmp_path):
     before = output.read_bytes()
     base = ["gradescope", "build", "--exercises", str(week), "-o", str(output), "--wheel", str(wheel)]
     refused = cvgrade(base, cwd=tmp_path)
-    assert refused.returncode == 1 and "exists and is not an autograder zip cvgrader wrote" in refused.stderr
+    assert refused.returncode == 2 and "exists and is not an autograder zip cvgrader wrote" in refused.stderr
     assert output.read_bytes() == before
     assert cvgrade([*base, "--force"], cwd=tmp_path).returncode == 0
     assert cvgrade(base, cwd=tmp_path).returncode == 0  # its own zip is rebuilt
@@ -176,7 +177,7 @@ def test_check_codequality_refuses_a_persons_file_or_a_link_and_replaces_its_own
     report = course / "cq.json"
     report.write_text(MINE, encoding="utf-8")
     refused = cvgrade(["check", "exercises", "--codequality", "cq.json"], cwd=course)
-    assert refused.returncode == 1 and "cq.json exists and is not a Code Quality report cvgrader wrote" in refused.stderr
+    assert refused.returncode == 2 and "cq.json exists and is not a Code Quality report cvgrader wrote" in refused.stderr
     assert "checked:" not in refused.stdout  # refused before the checks ran
     assert report.read_text(encoding="utf-8") == MINE
     assert cvgrade(["check", "exercises", "--codequality", "cq.json", "--force"], cwd=course).returncode == 0
@@ -185,12 +186,12 @@ def test_check_codequality_refuses_a_persons_file_or_a_link_and_replaces_its_own
     spec.write_text(spec.read_text(encoding="utf-8").replace("points: 1", "points: -1"), encoding="utf-8")
     found = cvgrade(["check", "exercises", "--codequality", "cq.json"], cwd=course)  # its own report, now with issues
     assert found.returncode == 1 and json.loads(report.read_text(encoding="utf-8"))
-    assert api.is_codequality_report(report)
+    assert safety.is_codequality_report(report)
 
     target = tmp_path / "target.txt"
     target.write_text(MINE, encoding="utf-8")
     report.unlink()
     report.symlink_to(target)
     linked = cvgrade(["check", "exercises", "--codequality", "cq.json", "--force"], cwd=course)
-    assert linked.returncode == 1 and "symbolic link" in linked.stderr
+    assert linked.returncode == 2 and "symbolic link" in linked.stderr
     assert target.read_text(encoding="utf-8") == MINE

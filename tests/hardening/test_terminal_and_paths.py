@@ -136,7 +136,7 @@ def test_sheet_output_refuses_a_file_cvgrader_did_not_write_unless_forced(tmp_pa
     mine.write_text("my essay", encoding="utf-8")
     args = ["sheet", "--student", "jdoe", "--exercises", str(bank), "--format", fmt, "--output", str(mine)]
     refused = cvgrade(args, cwd=tmp_path)
-    assert refused.returncode == 1 and "is not a sheet cvgrader wrote" in refused.stderr
+    assert refused.returncode == 2 and "is not a sheet cvgrader wrote" in refused.stderr
     assert mine.read_text(encoding="utf-8") == "my essay" and not (tmp_path / "answers.yaml").exists()
     assert cvgrade([*args, "--force"], cwd=tmp_path).returncode == 0
     (tmp_path / "answers.yaml").unlink()
@@ -153,7 +153,7 @@ def test_sheet_refuses_links_and_one_file_for_both(tmp_path):
     linked_sheet = cvgrade([*base, "--output", "link.md"], cwd=tmp_path)
     linked_answers = cvgrade([*base, "--answers", "link.md"], cwd=tmp_path)
     same = cvgrade([*base, "--output", "a.yaml", "--answers", "a.yaml"], cwd=tmp_path)
-    assert linked_sheet.returncode == linked_answers.returncode == same.returncode == 1
+    assert linked_sheet.returncode == linked_answers.returncode == same.returncode == 2
     assert "symbolic link" in linked_sheet.stderr and "symbolic link" in linked_answers.stderr
     assert "give them different files" in same.stderr
     assert target.read_text(encoding="utf-8") == "keep" and not (tmp_path / "a.yaml").exists()

@@ -13,13 +13,14 @@ from pathlib import Path
 
 from cvgrader.core.errors import CvgraderError
 from cvgrader.io.answers_file import MAX_BYTES
+from cvgrader.outputs.classwriters import CLASS_WRITERS
 from cvgrader.io.paths import display_path
 
 ANSWERS_NAME = "answers.yaml"  # the file a per-student folder (a student's repository) holds
 _UNSAFE = re.compile(r"[^A-Za-z0-9._-]")
 MAX_ID_LENGTH = 64
 # Names of what a run writes at the top of OUT: a student of that name must not collide with them.
-RESERVED = frozenset({"grades.csv", "canvas.csv", "moodle.csv", "blackboard.tsv", "class-report.html",
+RESERVED = frozenset({*(writer.filename for writer in (CLASS_WRITERS[name] for name in CLASS_WRITERS)),
                       "gradebook.sqlite", "gradebook.sqlite-wal", "gradebook.sqlite-shm", "gradebook.sqlite.lock",
                       "review.csv", "review.html"})
 

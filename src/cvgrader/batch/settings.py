@@ -11,6 +11,7 @@ from pathlib import Path
 
 from cvgrader.grading.class_results import ClassResults, SubmissionRecord
 from cvgrader.io.course import LmsSettings, find_config
+from cvgrader.io.lms import LMS_SETTINGS
 from cvgrader.io.paths import display_path
 from cvgrader.io.roster import Roster, read_roster, roster_of_ids
 from cvgrader.batch.classexport import default_title
@@ -74,10 +75,10 @@ def remembered_lms(remembered: Mapping[str, str]) -> LmsSettings:
         given = json.loads(remembered.get("lms") or "{}")
     except json.JSONDecodeError:
         return LmsSettings()
-    known = {field.name for field in dataclasses.fields(LmsSettings)}
-    values = {name: value for name, value in given.items() if name in known} if isinstance(given, dict) else {}
-    if "excused" in values:
-        values["excused"] = tuple(values["excused"])
+    values = {name: value for name, value in given.items() if name in LMS_SETTINGS} if isinstance(given, dict) else {}
+    for name, value in values.items():
+        if isinstance(value, list):  # a setting of many ids, kept in JSON as a list
+            values[name] = tuple(value)
     return LmsSettings(**values)
 
 
@@ -127,7 +128,7 @@ def settings_for(remembered: Mapping[str, str], options: Options, *, default_exe
 
     earlier = remembered_lms(remembered)
     lms = options.lms.over(earlier)
-    kept = {name: value for name, value in earlier.given().items() if getattr(options.lms, name) is None}
+    kept = {name: value for name, value in earlier.given().items() if options.lms.get(name) is None}
     used += [f"--{name.replace('_', '-')} {_shown(value)}" for name, value in kept.items()]
     if used:
         notes.insert(0, "using what this gradebook remembers of earlier runs: " + ", ".join(used)
@@ -193,8 +194,9 @@ def class_export(grader: Grader, lms: LmsSettings) -> ClassExport:
     else:
         roster = None
     settings: dict[str, object] = {name: value for name, value in chosen.given().items() if name != "title"}
-    if chosen.excused is not None:
-        settings["excused"] = tuple(safe_id(student) for student in chosen.excused)
+    excused = chosen.get("excused")
+    if excused is not None:
+        settings["excused"] = tuple(safe_id(student) for student in excused)
     return ClassExport(_by_safe_id(roster) if roster is not None else None, chosen.title, settings)
 
 

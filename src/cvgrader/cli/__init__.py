@@ -11,8 +11,8 @@ import click
 
 from cvgrader import api
 from cvgrader.cli.faults import CvgradeGroup, traceback_beside
-from cvgrader.cli.options import (DIR, Destination, Shard, config_option, exercises_option, force_option,
-                                  gradebook_option, templates_option)
+from cvgrader.cli.options import (DIR, Destination, Shard, config_option, exercises_option, export_options,
+                                  force_option, gradebook_option, lms_settings, templates_option)
 from cvgrader.core import formatting
 from cvgrader.core.errors import CvgraderError, ExitCode
 from cvgrader.core.results import Status
@@ -370,43 +370,6 @@ def preview(specs: tuple[Path, ...], student: str | None, output: Path, force: b
 
 # --- a whole class ----------------------------------------------------------------------------------
 
-def _export_options(command):  # noqa: ANN001, ANN201 - a click command
-    """The options of the commands that write a class's LMS exports: the roster and each LMS's settings.
-    Each is remembered by the gradebook for the commands after it; an empty value ("") drops one."""
-    options = [
-        click.option("--roster", type=click.Path(exists=True, dir_okay=False, path_type=Path),
-                     help="The class roster CSV (student, name, canvas_id, sis_user_id, sis_login_id, section, "
-                          "username, idnumber, email, excused): whom the LMS exports list and how they name them."),
-        click.option("--title", help="The assignment's name in the exports' columns (default: from the exercises "
-                                     "folder, e.g. Assignment 1)."),
-        click.option("--canvas-assignment-id", metavar="N",
-                     help="The number in the assignment's Canvas address (…/assignments/N)."),
-        click.option("--moodle-identifier", type=click.Choice(["username", "idnumber", "email", ""]),
-                     metavar="[username|idnumber|email]",
-                     help="The roster column Moodle matches students by (default: username)."),
-        click.option("--moodle-item", metavar="NAME", help="The grade item's name as Moodle's gradebook shows it "
-                                                           "(default: Assignment: <title>)."),
-        click.option("--blackboard-column", metavar="NAME", help="The Grade Center column's name (default: the title)."),
-        click.option("--blackboard-column-id", metavar="N", help="Its Column ID, the number after '|' in a Grade "
-                                                                 "Center download's header."),
-        click.option("--excused", metavar="ID", multiple=True,
-                     help="A student excused from this assignment (EX in Canvas); repeat for more."),
-    ]
-    for option in reversed(options):
-        command = option(command)
-    return command
-
-
-def _lms(title: str | None, canvas_assignment_id: str | None, moodle_identifier: str | None,
-         moodle_item: str | None, blackboard_column: str | None, blackboard_column_id: str | None,
-         excused: tuple[str, ...]) -> api.LmsSettings:
-    named = tuple(student for student in excused if student.strip())
-    return api.LmsSettings(title=title, canvas_assignment_id=canvas_assignment_id,
-                           moodle_identifier=moodle_identifier, moodle_item=moodle_item,
-                           blackboard_column=blackboard_column, blackboard_column_id=blackboard_column_id,
-                           excused=(named if excused else None))
-
-
 def _counted(names: tuple[str, ...], noun: str) -> str:
     return f"{len(names)} {noun}{'' if len(names) == 1 else 's'}"
 
@@ -460,7 +423,7 @@ def _print_summary(summary) -> None:  # noqa: ANN001 - a batch.BatchSummary
 @click.option("--ids", type=click.Choice(["name", "file"]), default="name", show_default=True,
               help="Who a submission is: its folder's or file's name (a student: line that disagrees is reported, "
                    "not believed), or the file's student: line, where the names say nothing.")
-@_export_options
+@export_options
 def grade(submissions: tuple[Path, ...], out: Path, db: Path | None, workers: int, policy: str,
           directory: Path | None, templates: Path | None, config: Path | None, shard: tuple[int, int] | None,
           dask_address: str | None, quiet: bool, ids: str, roster: Path | None,
@@ -494,7 +457,7 @@ def grade(submissions: tuple[Path, ...], out: Path, db: Path | None, workers: in
         summary = api.grade(
             submissions=list(submissions), out=out, db=db, workers=workers, policy=policy, exercises=directory,
             config=config, templates=templates, shard=shard, dask=dask_address, progress=progress, roster=roster,
-            lms=_lms(**lms), ids=ids)
+            lms=lms_settings(lms), ids=ids)
     finally:
         if bar is not None:
             bar.stop()
@@ -510,7 +473,7 @@ def grade(submissions: tuple[Path, ...], out: Path, db: Path | None, workers: in
 @click.option("--out", type=click.Path(file_okay=False, path_type=Path), help="Where the reports are (default: the "
               "gradebook's folder).")
 @click.option("--yes", is_flag=True, help="Store the new results; without it, only show what would change.")
-@_export_options
+@export_options
 def regrade(db: Path, directory: Path | None, config: Path | None, out: Path | None, yes: bool, roster: Path | None,
             **lms: str | tuple[str, ...] | None) -> None:
     """Grade every stored answer again (after an exercise is fixed) and show whose score changes and by
@@ -518,7 +481,7 @@ def regrade(db: Path, directory: Path | None, config: Path | None, out: Path | N
     from cvgrader.batch.regrade import changes_table  # lazy for start-up time: sqlite3
 
     traceback_beside(out if out is not None else db.parent)
-    result = api.regrade(db=db, exercises=directory, config=config, write=yes, out=out, roster=roster, lms=_lms(**lms))
+    result = api.regrade(db=db, exercises=directory, config=config, write=yes, out=out, roster=roster, lms=lms_settings(lms))
     if not yes:
         for note in result.notes:
             click.echo(f"  note: {note}", err=True)
@@ -556,14 +519,14 @@ def review_export(db: Path, out: Path, force: bool) -> None:
               "gradebook's folder).")
 @exercises_option("The exercises (default: those that graded it).")
 @config_option
-@_export_options
+@export_options
 def review_import(review_csv: Path, db: Path | None, out: Path | None, directory: Path | None, config: Path | None,
                   roster: Path | None, **lms: str | tuple[str, ...] | None) -> None:
     """Bring REVIEW_CSV's scores and comments into the gradebook; totals, reports and exports follow."""
     db = db if db is not None else review_csv.parent / "gradebook.sqlite"
     traceback_beside(db.parent)
     result = api.review_import(review=review_csv, db=db, out=out, exercises=directory, config=config, roster=roster,
-                               lms=_lms(**lms))
+                               lms=lms_settings(lms))
     click.echo(f"{result.changed} reviewed answers changed"
                + (f", for {', '.join(result.students)}." if result.students else "."))
     if result.summary is not None:
@@ -575,13 +538,13 @@ def review_import(review_csv: Path, db: Path | None, out: Path | None, directory
 @click.option("--out", required=True, type=click.Path(file_okay=False, path_type=Path), help="The merged folder.")
 @exercises_option("The exercises (default: those that graded the shards).")
 @config_option
-@_export_options
+@export_options
 def merge(shards: tuple[Path, ...], out: Path, directory: Path | None, config: Path | None, roster: Path | None,
           **lms: str | tuple[str, ...] | None) -> None:
     """Combine the folders of `cvgrade grade --shard` runs into one gradebook, reports and class files."""
     traceback_beside(out)
     summary = api.merge(shards=list(shards), out=out, exercises=directory, config=config, roster=roster,
-                        lms=_lms(**lms))
+                        lms=lms_settings(lms))
     _print_summary(summary)
 
 

@@ -8,6 +8,9 @@ from typing import Any, TypeVar
 
 import click
 
+from cvgrader.io.lms import LMS_SETTINGS, LmsSettings, Setting
+from cvgrader.outputs import classwriters  # noqa: F401 - importing the exports declares their settings
+
 F = TypeVar("F", bound=Callable[..., Any])
 
 DIR = click.Path(exists=True, file_okay=False, path_type=Path)
@@ -67,3 +70,39 @@ class Shard(click.ParamType):
         if not 1 <= index <= count:
             self.fail(f"{value!r}: i must be from 1 to N, e.g. 2/4", param, ctx)
         return index, count
+
+
+def _lms_option(setting: Setting) -> Callable[[F], F]:
+    """The command-line option of one declared LMS setting; an empty value ("") drops a remembered one."""
+    if setting.many:
+        return click.option(setting.option, setting.name, metavar=setting.metavar, multiple=True, help=setting.help)
+    kind = click.Choice([*setting.choices, ""]) if setting.choices else None
+    return click.option(setting.option, setting.name, type=kind, metavar=setting.metavar, help=setting.help)
+
+
+def export_options(command: F) -> F:
+    """The options of the commands that write a class's LMS exports: the roster and each export's declared
+    settings (cvgrader.io.lms). Each is remembered by the gradebook for the commands after it; an empty
+    value ("") drops one."""
+    options = [
+        click.option("--roster", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+                     help="The class roster CSV (student, name, canvas_id, sis_user_id, sis_login_id, section, "
+                          "username, idnumber, email, excused): whom the LMS exports list and how they name them."),
+        *(_lms_option(setting) for setting in LMS_SETTINGS),
+    ]
+    for option in reversed(options):
+        command = option(command)
+    return command
+
+
+def lms_settings(given: dict[str, Any]) -> LmsSettings:
+    """The LMS settings a command line gave (its declared options' values, by name); None is one not given."""
+    chosen: dict[str, Any] = {}
+    for setting in LMS_SETTINGS:
+        value = given.get(setting.name)
+        if setting.many:
+            named = tuple(student for student in value or () if student.strip())
+            chosen[setting.name] = named if value else None
+        else:
+            chosen[setting.name] = value
+    return LmsSettings(**chosen)

@@ -33,7 +33,7 @@ class CvgraderError(Exception):
         self.line = line
 
     @property
-    def where(self) -> str | None:
+    def location(self) -> str | None:
         """`file:line` (or the file alone), when the error has a file."""
         if self.path is None:
             return None

@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from cvgrader.core.errors import CvgraderError
+from cvgrader.io.lms import LmsSettings, parse_section
 from cvgrader.io.paths import display_path
 from cvgrader.io.roster import RosterError, read_roster
 from cvgrader.io.yamlio import YamlError, load_file
@@ -59,41 +60,6 @@ class Deadline:
     def penalty(self, submitted: datetime) -> float:
         """The fraction of the score taken off, 0..1."""
         return min(1.0, self.late_days(submitted) * self.penalty_per_day)
-
-
-MOODLE_IDENTIFIERS = ("username", "idnumber", "email")  # the user fields Moodle's CSV grade import matches on
-_LMS_TEXT = ("title", "canvas_assignment_id", "moodle_identifier", "moodle_item", "blackboard_column",
-             "blackboard_column_id")
-
-
-@dataclass(frozen=True, slots=True)
-class LmsSettings:
-    """How a class's LMS exports name the assignment and whom they excuse: the course config's [lms], or
-    command-line options. None is a setting not given; the exports' writers check each value."""
-
-    title: str | None = None  # the assignment's name in the exports' columns, e.g. Assignment 1
-    canvas_assignment_id: str | None = None  # the number in the assignment's Canvas address
-    moodle_identifier: str | None = None  # one of MOODLE_IDENTIFIERS
-    moodle_item: str | None = None  # the grade item's name as Moodle's gradebook shows it
-    blackboard_column: str | None = None  # the Grade Center column's name
-    blackboard_column_id: str | None = None  # its Column ID, from a Grade Center download
-    excused: tuple[str, ...] | None = None  # student ids excused from the assignment
-
-    def over(self, base: LmsSettings) -> LmsSettings:
-        """These settings where given, `base`'s elsewhere; an empty value ("" or no ids) takes one back
-        to unset, so that a command line can drop a value an earlier one gave."""
-        chosen = {}
-        for name in (*_LMS_TEXT, "excused"):
-            mine = getattr(self, name)
-            chosen[name] = getattr(base, name) if mine is None else mine or None
-        return LmsSettings(**chosen)
-
-    def given(self) -> dict[str, str | list[str]]:
-        """The settings given, by name (excused as a list): what a gradebook remembers of a command line."""
-        found: dict[str, str | list[str]] = {name: value for name in _LMS_TEXT if (value := getattr(self, name)) is not None}
-        if self.excused is not None:
-            found["excused"] = list(self.excused)
-        return found
 
 
 ATTEMPT_POLICIES = ("best", "last", "first")  # which of a student's checks of an item counts
@@ -181,7 +147,7 @@ def load_course(path: Path | None = None) -> Course:
     return Course(enabled, secret, roster, path,
                   tuple(extensions), _gradescope(data, where), _github(data, where),
                   _deadline(_section(data, "deadline", {"due", "penalty_per_day"}, where), where),
-                  _lms(_section(data, "lms", {*_LMS_TEXT, "excused"}, where), where), roster_csv,
+                  _lms(_section(data, "lms", None, where), where), roster_csv,
                   _attempts(_section(data, "attempts", {"per_item", "counts"}, where), where))
 
 
@@ -197,27 +163,10 @@ def _attempts(section: dict[str, Any], where: str) -> AttemptSettings:
 
 
 def _lms(section: dict[str, Any], where: str) -> LmsSettings:
-    values: dict[str, Any] = {}
-    for name in _LMS_TEXT:
-        value = section.get(name)
-        if value is None:
-            continue
-        if isinstance(value, bool) or not isinstance(value, (str, int)) or not str(value).strip():
-            raise CourseConfigError(f"{where}: lms.{name}: expected text, e.g. {name} = \"{_LMS_EXAMPLES[name]}\"", path=where)
-        values[name] = str(value).strip()  # an LMS id written as a number is still an id
-    if values.get("moodle_identifier", "username") not in MOODLE_IDENTIFIERS:
-        raise CourseConfigError(f"{where}: lms.moodle_identifier: expected one of {', '.join(MOODLE_IDENTIFIERS)}", path=where)
-    excused = section.get("excused")
-    if excused is not None:
-        if not isinstance(excused, list) or not all(isinstance(student, str) and student.strip() for student in excused):
-            raise CourseConfigError(f'{where}: lms.excused: expected a list of student ids, e.g. excused = ["jdoe"]')
-        values["excused"] = tuple(student.strip() for student in excused)
-    return LmsSettings(**values)
-
-
-_LMS_EXAMPLES = {"title": "Assignment 1", "canvas_assignment_id": "4321", "moodle_identifier": "username",
-                 "moodle_item": "Assignment: Assignment 1", "blackboard_column": "Assignment 1",
-                 "blackboard_column_id": "664617"}
+    try:
+        return parse_section(section)  # each key as the export that reads it declares it (cvgrader.io.lms)
+    except ValueError as error:
+        raise CourseConfigError(f"{where}: {error}", path=where) from None
 
 
 def _deadline(section: dict[str, Any], where: str) -> Deadline | None:
@@ -256,10 +205,13 @@ def _read(path: Path, where: str) -> dict[str, Any]:
     return data
 
 
-def _section(data: dict[str, Any], name: str, keys: set[str], where: str) -> dict[str, Any]:
+def _section(data: dict[str, Any], name: str, keys: set[str] | None, where: str) -> dict[str, Any]:
+    """The table `name` of the config; with `keys`, refusing any other key (None: its reader checks them)."""
     section = data.get(name, {})
     if not isinstance(section, dict):
         raise CourseConfigError(f"{where}: {name}: expected a section", path=where)
+    if keys is None:
+        return section
     unknown = sorted(set(section) - keys)
     if unknown:
         raise CourseConfigError(f"{where}: {name}.{unknown[0]}: unknown key; expected one of: {', '.join(sorted(keys))}", path=where)

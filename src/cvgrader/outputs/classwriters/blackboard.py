@@ -17,12 +17,18 @@ from __future__ import annotations
 import re
 from typing import TextIO
 
+from cvgrader.io.lms import Setting, declare
 from cvgrader.grading.class_results import ClassResults
 from cvgrader.outputs.classwriters.base import ClassOutputError, ClassOutputOptions, Notes, class_writer, number_cell, setting, text_cell
 from cvgrader.outputs.classwriters.lms import checked_identifier, lms_rows
 
 _DIGITS = re.compile(r"^[0-9]+$")
 _SPLITS_A_ROW = re.compile(r"[\t\r\n\"]+")
+
+COLUMN = declare(Setting("blackboard_column", "The Grade Center column's name (default: the title).", "Assignment 1",
+                         "blackboard", metavar="NAME"))
+COLUMN_ID = declare(Setting("blackboard_column_id", "The Grade Center column's Column ID, the number after '|' in a "
+                            "Grade Center download's header.", "664617", "blackboard", metavar="N"))
 
 
 def grade_column(results: ClassResults) -> str:

@@ -24,6 +24,7 @@ import csv
 import re
 from typing import TextIO
 
+from cvgrader.io.lms import Setting, declare
 from cvgrader.grading.class_results import ClassResults
 from cvgrader.outputs.classwriters.base import ClassOutputError, ClassOutputOptions, Notes, class_writer, number_cell, setting, text_cell
 from cvgrader.outputs.classwriters.lms import LeftOut, LmsRow, checked_identifier, lms_rows
@@ -36,6 +37,9 @@ NOT_AN_ASSIGNMENT = ("Current Score", "Current Points", "Current Grade", "Final 
                      "Final Grade", "Override Score", "Override Grade", "Override Status")
 _TITLE_WITH_ID = re.compile(r"\A(.*)\s\((\d+)\)\Z", re.DOTALL)
 _DIGITS = re.compile(r"^[0-9]+$")
+
+ASSIGNMENT_ID = declare(Setting("canvas_assignment_id", "The number in the assignment's Canvas address "
+                                "(…/assignments/N).", "4321", "canvas", metavar="N"))
 
 
 def assignment_column(results: ClassResults) -> str:

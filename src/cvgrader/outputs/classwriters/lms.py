@@ -5,11 +5,18 @@ from __future__ import annotations
 from collections import defaultdict
 from dataclasses import dataclass
 
+from cvgrader.io.lms import Setting, declare
 from cvgrader.grading.class_results import ClassResults, GradingStatus, SubmissionRecord
 from cvgrader.io.roster import RosterEntry
 from cvgrader.outputs.classwriters.base import ClassOutputError, Notes, identifier_cell
 
 NAMES_SHOWN = 20  # students named in one note before "and N more"
+
+# The settings every LMS export reads (each export declares its own in its module).
+TITLE = declare(Setting("title", "The assignment's name in the exports' columns (default: from the exercises "
+                                 "folder, e.g. Assignment 1).", "Assignment 1", "all"))
+EXCUSED = declare(Setting("excused", "A student excused from this assignment (EX in Canvas); repeat for more.",
+                          "jdoe", "all", many=True, metavar="ID"))
 
 
 @dataclass(frozen=True, slots=True)

@@ -22,6 +22,7 @@ import csv
 import html
 from typing import TextIO
 
+from cvgrader.io.lms import Setting, declare
 from cvgrader.grading.class_results import ClassResults
 from cvgrader.core.formatting import points
 from cvgrader.core.results import GradedSubmission, Status
@@ -33,6 +34,11 @@ IDENTIFIERS = {"username": ("username", "Username"), "idnumber": ("idnumber", "I
                "email": ("email", "Email address")}
 MOODLE_MAX_GRADE = 100  # gradepointmax, unless the site sets unlimitedgrades
 MAX_FEEDBACK = 1500  # characters; the report has the rest
+
+IDENTIFIER = declare(Setting("moodle_identifier", "The roster column Moodle matches students by (default: username).",
+                             "username", "moodle", choices=tuple(IDENTIFIERS), metavar="[username|idnumber|email]"))
+ITEM = declare(Setting("moodle_item", "The grade item's name as Moodle's gradebook shows it (default: Assignment: "
+                       "<title>).", "Assignment: Assignment 1", "moodle", metavar="NAME"))
 
 
 def item_name(results: ClassResults) -> str:
