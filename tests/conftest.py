@@ -37,6 +37,7 @@ def _make_private(root: Path) -> PrivateFolders:
 def _environment(folders: PrivateFolders) -> dict[str, str]:
     return {"HOME": str(folders.home), "XDG_CACHE_HOME": str(folders.home / ".cache"),
             "XDG_CONFIG_HOME": str(folders.home / ".config"), "XDG_DATA_HOME": str(folders.home / ".local" / "share"),
+            "XDG_STATE_HOME": str(folders.home / ".local" / "state"),
             "CVGRADER_CACHE_DIR": str(folders.cache), "TMPDIR": str(folders.tmp)}
 
 
