@@ -24,7 +24,16 @@ from cvgrader.outputs.writers.base import atomic_text
 @click.group(cls=CvgradeGroup, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="cvgrader")
 def main() -> None:
-    """Grade computer-vision exercises exactly, and say what went wrong."""
+    """Grade computer-vision exercises exactly, and say what went wrong.
+
+    \b
+    Exit status, the same in every command (docs/exit-codes.md):
+      0  done
+      1  what the command checks failed (invalid specs, problems, below --fail-under)
+      2  unusable input: the message says what to fix
+      3  cvgrader's own fault: the message says where its traceback is saved
+      4  another run holds the gradebook
+    """
 
 
 @main.command()

@@ -13,7 +13,7 @@ from cvgrader.engine.prompts import render_label, render_prompt
 from cvgrader.core.registry import Registry
 from cvgrader.outputs.report.mathml import markdown_to_html
 
-# How a later `cvgrade sheet` knows a file is a sheet it may overwrite (see api.made_by_cvgrader).
+# How a later `cvgrade sheet` knows a file is a sheet it may overwrite (see outputs.safety.made_by_cvgrader).
 MARKDOWN_MARK = "<!-- generator: cvgrader -->"
 HTML_MARK = '<meta name="generator" content="cvgrader">'
 MAX_NAME_CHARACTERS = 100  # of the student id in a default file name; file systems allow 255 bytes
