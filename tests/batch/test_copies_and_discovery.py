@@ -14,7 +14,7 @@ import sympy
 from cvgrader import api
 from cvgrader.io import paths
 from cvgrader.io.answers_file import read_answers
-from cvgrader.batch import discover, safe_id
+from cvgrader.batch import DiscoveryError, discover, safe_id
 from cvgrader.batch.copyindex import ClassIndex, points, ranges
 from cvgrader.grading.copies import note_other_variants
 from cvgrader.io.course import load_course
@@ -131,7 +131,7 @@ def test_nothing_is_written_outside_out_whatever_the_ids(tmp_path, ids):
 def test_a_folder_of_files_and_a_list_of_files_find_the_same_submissions(generated):
     files = sorted(generated.glob("*.yaml"))
     assert [s.name for s in discover([generated])] == [s.name for s in discover(files)] == [f.stem for f in files]
-    with pytest.raises(ValueError, match="no such file or folder"):
+    with pytest.raises(DiscoveryError, match="no such file or folder"):
         discover([generated / "nobody.yaml"])
 
 

@@ -22,6 +22,8 @@ class EquationsAnswer(MatrixAnswer):
     """
 
     name = "equations"
+    # Rows right up to a factor each and in any order: entry-by-entry fingerprints (copy checks) say nothing.
+    numeric = False
     example = ("Write the equations as a list of rows of coefficients, one row per equation, "
                "e.g. [[1, 2, 0, -1], [0, 1, 3, 2]].")
     hint = "a list of rows, one equation each, e.g. [[1, 2, 0, -1], [0, 1, 3, 2]]"
