@@ -50,6 +50,7 @@ nav:
       - Spec fields: spec-fields.md
       - Answer notation: notation.md
       - "Course config (cvgrade.toml)": config.md
+      - Exit codes: exit-codes.md
       # - "Where the key lives": trust.md       (the lead adds this page)
   - Benchmarks: benchmarks.md
   - Architecture: architecture.md

@@ -34,7 +34,7 @@ def test_every_lms_export_declares_what_it_reads_and_each_setting_is_an_option_o
 
 
 def test_the_docs_table_is_the_one_the_declarations_make() -> None:
-    page = (ROOT / "docs" / "lms-settings.md").read_text(encoding="utf-8")
+    page = (ROOT / "docs" / "config.md").read_text(encoding="utf-8")
     assert settings_table() in page
 
 
