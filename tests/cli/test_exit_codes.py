@@ -22,7 +22,11 @@ BUNDLED = ROOT / "exercises" / "assignment-1"
 def _all_error_classes() -> list[type[CvgraderError]]:
     for module in pkgutil.walk_packages(cvgrader.__path__, "cvgrader."):
         if module.name != "cvgrader.__main__":
-            importlib.import_module(module.name)
+            try:
+                importlib.import_module(module.name)
+            except ModuleNotFoundError as missing:  # an optional extra not installed (the server's, dask)
+                if (missing.name or "").startswith("cvgrader"):
+                    raise
     found, todo = [], [CvgraderError]
     while todo:
         for sub in todo.pop().__subclasses__():
