@@ -55,6 +55,7 @@ nav:
       - "Where the key lives": trust.md
       - "Credit: follow-through and form": credit.md
       - "Security: what is trusted": security.md
+      - Exit codes: exit-codes.md
   - Benchmarks: benchmarks.md
   - Architecture: architecture.md
   - Dependencies, and why: dependencies.md

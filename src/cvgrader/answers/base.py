@@ -9,6 +9,7 @@ from typing import Any, ClassVar
 
 import sympy
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.core import formatting
 from cvgrader.core.model import AnswerSettings, Exercise, LiteralAnswer, Mistake, Param, ParamType, Tolerance
 from cvgrader.engine.prompts import placeholders
@@ -73,7 +74,7 @@ CONCEALED_MISTAKE = ("Your answer matches a common mistake. Its explanation give
                      "see it when your course shows the answers; until then, check each step of your working.")
 
 
-class ShapeError(ValueError):
+class ShapeError(CvgraderError, ValueError):
     """A key or mistake value that is not of its answer type's shape: the spec's fault, found when it loads."""
 
 
@@ -126,6 +127,14 @@ class AnswerType:
     settings_schema: ClassVar[Mapping[str, Any]] = {}
     # The generic detectors (GENERIC) this type can recognise, so a spec may configure only these.
     generic: ClassVar[tuple[str, ...]] = ()
+    # What a batch run may assume of the type. `memoisable`: what `read` makes of a raw answer depends
+    # only on the spec (its symbols and settings), never on a student's numbers, so one reading serves
+    # every variant; it counts only where the class itself declares it (see is_memoisable), since a
+    # subclass may read in its own way. `numeric`: a value read is a number, vector or matrix of reals
+    # (copy checks fingerprint it); `scale_free`: any nonzero multiple of the key is right.
+    memoisable: ClassVar[bool] = False
+    numeric: ClassVar[bool] = False
+    scale_free: ClassVar[bool] = False
 
     def can_grade(self, kind_answer: str) -> bool:
         return kind_answer in (self.grades or {self.name})
@@ -394,3 +403,8 @@ __all__ = ["ANSWER_TYPES", "AnswerType", "Context", "Diagnosis", "GENERIC", "Mat
            "ShapeError", "Undecided", "answer_type", "applies", "given_back", "given_parameters", "invalid", "noted",
            "read_and_match",
            "undecided_verdict"]
+
+
+def is_memoisable(answer_type: AnswerType) -> bool:
+    """Whether `answer_type`'s own class (not merely a base it extends) declares its reading memoisable."""
+    return bool(vars(type(answer_type)).get("memoisable", False))

@@ -20,6 +20,7 @@ LEFT_OUT_SOME = "You left out some options that apply: read each one again."
 @answer_type
 class ChoiceAnswer(AnswerType):
     name = "choice"
+    memoisable = True
     example = "Write the id of an option, e.g. bigger; for select-all, a list such as [a, b]."
     hint = "an option id"
     keyed_in_spec = True

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.core import formatting
 from cvgrader.core.model import Exercise
 from cvgrader.core.results import GradedSubmission, ItemResult
@@ -25,7 +26,7 @@ MAX_ANSWER_VALUES = 50_000
 MAX_ANSWER_DEPTH = 32
 
 
-class AnswersError(ValueError):
+class AnswersError(CvgraderError, ValueError):
     """An answers mapping that cannot be graded: not plain data, too large or too deep."""
 
 

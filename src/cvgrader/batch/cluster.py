@@ -17,13 +17,14 @@ from pathlib import Path
 from typing import Any
 from urllib.parse import urlsplit
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.batch.grader import Outcome
 
 CONNECT_TIMEOUT = "30s"  # to reach the scheduler; grading itself is bounded by counts, not by this
 _LOOPBACK_NAMES = frozenset({"localhost", "localhost.localdomain", "ip6-localhost"})
 
 
-class DaskError(RuntimeError):
+class DaskError(CvgraderError, RuntimeError):
     """The Dask cluster cannot be used: not installed, refused by the trust policy, unreachable, or speaking
     something that is not Dask's protocol. str() says what happened and what to check."""
 

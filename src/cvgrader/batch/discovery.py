@@ -13,7 +13,9 @@ from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.io.answers_file import MAX_BYTES
+from cvgrader.outputs.classwriters import CLASS_WRITERS
 from cvgrader.io.paths import display_path
 from cvgrader.core.safetext import normal_id
 
@@ -21,7 +23,7 @@ ANSWERS_NAME = "answers.yaml"  # the file a per-student folder (a student's repo
 _UNSAFE = re.compile(r"[^A-Za-z0-9._-]")
 MAX_ID_LENGTH = 64
 # Names of what a run writes at the top of OUT: a student of that name must not collide with them.
-RESERVED = frozenset({"grades.csv", "canvas.csv", "moodle.csv", "blackboard.tsv", "class-report.html",
+RESERVED = frozenset({*(writer.filename for writer in (CLASS_WRITERS[name] for name in CLASS_WRITERS)),
                       "gradebook.sqlite", "gradebook.sqlite-wal", "gradebook.sqlite-shm", "gradebook.sqlite.lock",
                       "review.csv", "review.html"})
 
@@ -84,7 +86,7 @@ def file_hash(data: bytes) -> str:
     return hashlib.sha256(data).hexdigest()
 
 
-class DiscoveryError(ValueError):
+class DiscoveryError(CvgraderError):
     """SUBMISSIONS names nothing that could hold answers."""
 
 

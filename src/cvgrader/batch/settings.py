@@ -12,11 +12,12 @@ from pathlib import Path
 
 from cvgrader.grading.class_results import ClassResults, SubmissionRecord
 from cvgrader.io.course import LmsSettings, find_config
+from cvgrader.io.lms import LMS_SETTINGS
 from cvgrader.io.paths import display_path
 from cvgrader.io.roster import Roster, read_roster, roster_of_ids
 from cvgrader.batch.classexport import default_title
 from cvgrader.batch.discovery import safe_id
-from cvgrader.batch.gradebook import Gradebook
+from cvgrader.batch.gradebook import Gradebook, GradebookError
 from cvgrader.batch.grader import Grader, Setup, spec_hash
 
 # The gradebook's meta keys a run leaves for the next: what graded it, the exports' settings given on
@@ -81,10 +82,10 @@ def remembered_lms(remembered: Mapping[str, str]) -> LmsSettings:
         given = json.loads(remembered.get("lms") or "{}")
     except json.JSONDecodeError:
         return LmsSettings()
-    known = {field.name for field in dataclasses.fields(LmsSettings)}
-    values = {name: value for name, value in given.items() if name in known} if isinstance(given, dict) else {}
-    if "excused" in values:
-        values["excused"] = tuple(values["excused"])
+    values = {name: value for name, value in given.items() if name in LMS_SETTINGS} if isinstance(given, dict) else {}
+    for name, value in values.items():
+        if isinstance(value, list):  # a setting of many ids, kept in JSON as a list
+            values[name] = tuple(value)
     return LmsSettings(**values)
 
 
@@ -95,7 +96,7 @@ def settings_for(remembered: Mapping[str, str], options: Options, *, default_exe
 
     The notes say what was taken from the gradebook, and when the exercises are another folder than
     the one remembered, whether their specs differ (with `regrade_hint`, that cvgrade regrade grades
-    earlier attempts again). Raises ValueError when the gradebook names a folder or file that is
+    earlier attempts again). Raises GradebookError when the gradebook names a folder or file that is
     gone, or when there are no exercises to grade with.
     """
     used: list[str] = []  # what was taken from the gradebook, for the note that says so
@@ -113,7 +114,7 @@ def settings_for(remembered: Mapping[str, str], options: Options, *, default_exe
     elif default_exercises is not None:
         folder = default_exercises.resolve()
     else:
-        raise ValueError("this gradebook does not say which exercises graded it; give --exercises DIR")
+        raise GradebookError("this gradebook does not say which exercises graded it; give --exercises DIR")
 
     old_config = remembered.get("config")
     if options.config is not None:
@@ -150,7 +151,7 @@ def settings_for(remembered: Mapping[str, str], options: Options, *, default_exe
 
     earlier = remembered_lms(remembered)
     lms = options.lms.over(earlier)
-    kept = {name: value for name, value in earlier.given().items() if getattr(options.lms, name) is None}
+    kept = {name: value for name, value in earlier.given().items() if options.lms.get(name) is None}
     used += [f"--{name.replace('_', '-')} {_shown(value)}" for name, value in kept.items()]
     if used:
         notes.insert(0, "using what this gradebook remembers of earlier runs: " + ", ".join(used)
@@ -169,8 +170,8 @@ def _shown(value: str | list[str]) -> str:
 def _still_there(path: Path, what: str, option: str, *, is_dir: bool) -> Path:
     if path.is_dir() if is_dir else path.is_file():
         return path
-    raise ValueError(f"this gradebook remembers the {what} {display_path(path)}, which is not there any more; "
-                     f"give {option}")
+    raise GradebookError(f"this gradebook remembers the {what} {display_path(path)}, which is not there any more; "
+                         f"give {option}")
 
 
 def _moved(folder: Path, old: Path, old_hash: str | None, regrade_hint: bool) -> str:
@@ -219,8 +220,9 @@ def class_export(grader: Grader, lms: LmsSettings) -> ClassExport:
     else:
         roster = None
     settings: dict[str, object] = {name: value for name, value in chosen.given().items() if name != "title"}
-    if chosen.excused is not None:
-        settings["excused"] = tuple(safe_id(student) for student in chosen.excused)
+    excused = chosen.get("excused")
+    if excused is not None:
+        settings["excused"] = tuple(safe_id(student) for student in excused)
     return ClassExport(_by_safe_id(roster) if roster is not None else None, chosen.title, settings)
 
 

@@ -12,6 +12,7 @@ from datetime import datetime, timezone
 from email.utils import parsedate_to_datetime
 from pathlib import Path
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.batch.discovery import safe_id
 from cvgrader.io.paths import display_path
 
@@ -25,7 +26,7 @@ _DESCRIBED = {"mtime": "the answers files' modification times", "commit": "the l
               NONE: "no source of submission times"}
 
 
-class TimesError(ValueError):
+class TimesError(CvgraderError, ValueError):
     """A times file that cannot be used; str() lists each problem as file:line: message."""
 
 

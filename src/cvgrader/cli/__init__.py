@@ -10,16 +10,18 @@ from pathlib import Path
 import click
 
 from cvgrader import api
+from cvgrader.cli.faults import CvgradeGroup, traceback_beside
+from cvgrader.cli.options import (DIR, Destination, Shard, config_option, exercises_option, export_options,
+                                  force_option, gradebook_option, lms_settings, templates_option)
 from cvgrader.core import formatting
-from cvgrader.io.paths import display_path
+from cvgrader.core.errors import CvgraderError, ExitCode
 from cvgrader.core.results import Status
 from cvgrader.core.safetext import terminal_text
+from cvgrader.io.paths import display_path
+from cvgrader.outputs import platforms, safety
 from cvgrader.outputs.writers import WRITERS, OutputOptions
 from cvgrader.outputs.writers.base import atomic_text
 
-_DIR = click.Path(exists=True, file_okay=False, path_type=Path)
-_CONFIG = click.option("--config", type=click.Path(exists=True, dir_okay=False, path_type=Path),
-                       help="The course config (default: cvgrade.toml or cvgrade.yaml here, if any).")
 
 
 
@@ -29,21 +31,27 @@ def _echo(message: object = "", *, err: bool = False, nl: bool = True) -> None:
     click.echo(terminal_text(message, keep_newlines=True), err=err, nl=nl)
 
 
-@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.group(cls=CvgradeGroup, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="cvgrader")
 def main() -> None:
-    """Grade computer-vision exercises exactly, and say what went wrong."""
+    """Grade computer-vision exercises exactly, and say what went wrong.
+
+    \b
+    Exit status, the same in every command (docs/exit-codes.md):
+      0  done
+      1  what the command checks failed (invalid specs, problems, below --fail-under)
+      2  unusable input: the message says what to fix
+      3  cvgrader's own fault: the message says where its traceback is saved
+      4  another run holds the gradebook
+    """
 
 
 @main.command()
-@click.argument("directory", required=False, type=_DIR)
-@_CONFIG
+@click.argument("directory", required=False, type=DIR)
+@config_option
 def validate(directory: Path | None, config: Path | None) -> None:
     """Check every exercise spec in DIRECTORY (default: the bundled bank); exit 1 if any is invalid."""
-    try:
-        result = api.validate(exercises=directory, config=config)
-    except (api.CourseConfigError, api.ExtensionError) as error:
-        _fail(error, 1)
+    result = api.validate(exercises=directory, config=config)
     for problem in result.problems:
         _echo(str(problem), err=True)
     files = len(result.exercises) + len({problem.file for problem in result.problems})
@@ -54,29 +62,17 @@ def validate(directory: Path | None, config: Path | None) -> None:
         # A spec that loads can still have problems (feedback that gives its key away): count each file once.
         files = len({display_path(e.source) for e in result.exercises if e.source} | {p.file for p in result.problems})
         _echo(f"{bad} of {files} spec files have problems ({len(result.problems)} in all).", err=True)
-        sys.exit(1)
-
-
-
-
-def _fail(error: Exception, code: int) -> None:
-    problems = getattr(error, "problems", None)
-    for line in ([str(problem) for problem in problems] if problems else [f"error: {error}"]):
-        _echo(line, err=True)
-    sys.exit(code)
+        sys.exit(ExitCode.FAILED)
 
 
 @main.command()
-@click.option("--exercises", "directory", type=_DIR, help="An assignment folder of specs (default: Assignment 1).")
+@exercises_option()
 @click.option("--student", help="Show this student's own parameters and answers (variants).")
-@_CONFIG
+@config_option
 @click.option("--json", "as_json", is_flag=True, help="Print the key as JSON.")
 def key(directory: Path | None, student: str | None, config: Path | None, as_json: bool) -> None:
     """Print each exercise's exact expected answer, with LaTeX and decimal forms."""
-    try:
-        entries = api.key(exercises=directory, student=student, config=config)
-    except (api.SpecError, api.CourseConfigError, api.ExtensionError) as error:
-        _fail(error, 1)
+    entries = api.key(exercises=directory, student=student, config=config)
     if as_json:
         click.echo(json.dumps([entry.as_dict() for entry in entries], indent=2, ensure_ascii=False, allow_nan=False))
         return
@@ -96,46 +92,29 @@ def key(directory: Path | None, student: str | None, config: Path | None, as_jso
                 _echo(f"      {' ' * len(label)}LaTeX: {forms['latex']}")
 
 
-EXIT_GRADED, EXIT_BELOW_GATE, EXIT_UNUSABLE, EXIT_GRADER_FAULT = 0, 1, 2, 3
-
-
-class _Destination(click.ParamType):
-    """A file path, "-" for standard output, or "none" for no output."""
-
-    name = "PATH|-|none"
-
-    def convert(self, value, param, ctx):  # noqa: ANN001, ANN201 - click's signature
-        if isinstance(value, Path) or value is None:
-            return value
-        if value.lower() == "none":
-            return None
-        return value if value == "-" else Path(value)
-
-
 @main.command()
 @click.argument("answers", type=click.Path(dir_okay=False, path_type=Path))
-@click.option("--exercises", "directory", type=_DIR, help="An assignment folder of specs (default: Assignment 1).")
-@click.option("--report", type=_Destination(), default="report.html", show_default=True,
+@exercises_option()
+@click.option("--report", type=Destination(), default="report.html", show_default=True,
               help="Where to write the HTML feedback report: a file, - for standard output, or none.")
-@click.option("--json", "json_path", type=_Destination(), help="Also write the results as JSON to this file, or - "
+@click.option("--json", "json_path", type=Destination(), help="Also write the results as JSON to this file, or - "
               "for standard output.")
-@click.option("--junit", "junit_path", type=_Destination(), help="Also write JUnit XML (GitLab, GitHub reporters).")
-@click.option("--gradescope", "gradescope_path", type=_Destination(), help="Also write Gradescope's results.json.")
+@click.option("--junit", "junit_path", type=Destination(), help="Also write JUnit XML (GitLab, GitHub reporters).")
+@click.option("--gradescope", "gradescope_path", type=Destination(), help="Also write Gradescope's results.json.")
 @click.option("--classroom", is_flag=True, help="Write the GitHub Classroom grader result (`result`) to "
               "$GITHUB_OUTPUT, or to standard output where that is not set.")
 @click.option("--fail-under", type=click.FloatRange(0, 100), metavar="PCT",
               help="Exit 1 when the score is below PCT percent of the points (a CI gate).")
 @click.option("--student", help="Grade as this student id; a different student: in the file is an error.")
-@click.option("--templates", type=_DIR, help="A folder of report templates that override the bundled ones.")
-@click.option("--force", is_flag=True, help="Let each output overwrite (or add to) a file that is not that output as "
-              "cvgrader wrote it before.")
+@templates_option
+@force_option("Let each output overwrite (or add to) a file that is not that output as cvgrader wrote it before.")
 @click.option("--instructor", is_flag=True, help="Name in the JSON the classmates whose numbers a wrong answer is "
               "right for (copy checks). For your own runs only: never for a file a student sees.")
 @click.option("--server", metavar="URL", help="Grade on the course server at URL (where the key is), not here.")
 @click.option("--token", envvar="CVGRADER_TOKEN", metavar="TOKEN", help="With --server: your personal token "
               "(default: $CVGRADER_TOKEN).")
 @click.option("--assignment", help="With --server: the assignment to grade, where the server has several.")
-@_CONFIG
+@config_option
 def submit(answers: Path, directory: Path | None, report: Path | str | None, json_path: Path | str | None,
            junit_path: Path | str | None, gradescope_path: Path | str | None, classroom: bool,
            fail_under: float | None, student: str | None, templates: Path | None, force: bool, instructor: bool,
@@ -166,9 +145,9 @@ def submit(answers: Path, directory: Path | None, report: Path | str | None, jso
         if click.get_current_context().get_parameter_source("report") is not click.core.ParameterSource.DEFAULT:
             given.append("--report")
         if given:
-            _fail(api.OutputError(f"{directory} is a student kit's bank, which has no key: it checks that your answers "
+            raise api.OutputError(f"{directory} is a student kit's bank, which has no key: it checks that your answers "
                                   f"can be read, and writes no grades ({', '.join(given)}); leave "
-                                  f"{'that option' if len(given) == 1 else 'those options'} out"), EXIT_UNUSABLE)
+                                  f"{'that option' if len(given) == 1 else 'those options'} out")
         _kit_check(answers, directory)
         return
     outputs = {name: destination for name, destination in (("html", report), ("json", json_path),
@@ -180,9 +159,9 @@ def submit(answers: Path, directory: Path | None, report: Path | str | None, jso
         return
     # The table goes to standard output unless another output does; then to standard error.
     table_stream = sys.stderr if any(str(d) == "-" for d in outputs.values()) else sys.stdout
+    outputs |= platforms.platform_outputs(os.environ, classroom=classroom,
+                                          stdout_free=not any(str(d) == "-" for d in outputs.values()))
     try:
-        outputs |= api.platform_outputs(os.environ, classroom=classroom,
-                                        stdout_free=not any(str(d) == "-" for d in outputs.values()))
         graded = api.submit(answers=answers, exercises=directory, outputs=outputs, templates=templates, config=config,
                             student=student, environ=os.environ, force=force, instructor=instructor)
     except api.AnswersFileError as error:
@@ -194,11 +173,7 @@ def submit(answers: Path, directory: Path | None, report: Path | str | None, jso
             lines = []
         for line in lines:
             click.echo(line)  # a workflow command, every part escaped by its writer
-        _fail(error, EXIT_UNUSABLE)
-    except (api.SpecError, api.CourseConfigError, api.ExtensionError, api.OutputError) as error:
-        _fail(error, EXIT_UNUSABLE)
-    except OSError as error:
-        _fail(error, EXIT_UNUSABLE)
+        raise  # the exit is the errors' one place (cli.faults)
     if outputs.get("classroom") == "-":
         table_stream = sys.stderr
     WRITERS["table"].write(graded, table_stream, OutputOptions())
@@ -206,11 +181,11 @@ def submit(answers: Path, directory: Path | None, report: Path | str | None, jso
         _echo(f"Report: {report}", err=table_stream is sys.stderr)
     if any(item.status is Status.ERROR for item in graded.items):
         _echo("error: cvgrader failed to grade some answers (status error); tell your teacher", err=True)
-        sys.exit(EXIT_GRADER_FAULT)
+        sys.exit(ExitCode.FAULT)
     if fail_under is not None and api.below(graded, fail_under):
         _echo(f"Below the pass mark: {formatting.points(graded.score)} of {formatting.points(graded.max_score)} "
                    f"points is under {fail_under:g} %.", err=True)
-        sys.exit(EXIT_BELOW_GATE)
+        sys.exit(ExitCode.FAILED)
 
 
 def _submit_remote(answers: Path, *, server: str, token: str | None, assignment: str | None,
@@ -220,57 +195,49 @@ def _submit_remote(answers: Path, *, server: str, token: str | None, assignment:
     from cvgrader.api.remote import RemoteError, submit_remote  # lazy for start-up time: only --server needs it
 
     if not token:
-        _fail(api.OutputError("--server needs your token: --token TOKEN, or set CVGRADER_TOKEN"), EXIT_UNUSABLE)
+        raise api.OutputError("--server needs your token: --token TOKEN, or set CVGRADER_TOKEN")
     if "gradescope" in outputs:
-        _fail(api.OutputError("--gradescope is for Gradescope's own autograder, not for --server"), EXIT_UNUSABLE)
-    try:
-        for name, destination in outputs.items():
-            if str(destination) != "-":
-                writer = WRITERS[name]
-                if not force and not writer.may_overwrite(Path(destination)):
-                    raise api.OutputError(f"{destination} exists and is not a {writer.noun} cvgrader wrote; choose "
-                                          "another file, or pass --force to overwrite it")
-        result = submit_remote(answers=answers, server=server, token=token.strip(), assignment=assignment)
-        table_stream = sys.stderr if any(str(d) == "-" for d in outputs.values()) else sys.stdout
-        for name, destination in outputs.items():
-            text = result.outputs.get(name)
-            if text is None:
-                raise RemoteError(f"the server sent no {name} output; update the server's cvgrader")
-            if str(destination) == "-":
-                click.echo(text, nl=False)
-            else:
-                with atomic_text(Path(destination)) as stream:
-                    stream.write(text)
-    except RemoteError as error:
-        _fail(error, EXIT_UNUSABLE)
-    except (api.OutputError, OSError) as error:
-        _fail(error, EXIT_UNUSABLE)
+        raise api.OutputError("--gradescope is for Gradescope's own autograder, not for --server")
+    for name, destination in outputs.items():
+        if str(destination) != "-":
+            writer = WRITERS[name]
+            if not force and not writer.may_overwrite(Path(destination)):
+                raise api.OutputError(f"{destination} exists and is not a {writer.noun} cvgrader wrote; choose "
+                                      "another file, or pass --force to overwrite it")
+    result = submit_remote(answers=answers, server=server, token=token.strip(), assignment=assignment)
+    table_stream = sys.stderr if any(str(d) == "-" for d in outputs.values()) else sys.stdout
+    for name, destination in outputs.items():
+        text = result.outputs.get(name)
+        if text is None:
+            raise RemoteError(f"the server sent no {name} output; update the server's cvgrader")
+        if str(destination) == "-":
+            click.echo(text, nl=False)
+        else:
+            with atomic_text(Path(destination)) as stream:
+                stream.write(text)
     click.echo(result.outputs.get("table", ""), nl=False, file=table_stream)
     if isinstance(outputs.get("html"), Path):
         click.echo(f"Report: {outputs['html']}", err=table_stream is sys.stderr)
     if result.faulted:
         click.echo("error: cvgrader failed to grade some answers (status error); tell your teacher", err=True)
-        sys.exit(EXIT_GRADER_FAULT)
+        sys.exit(ExitCode.FAULT)
     if fail_under is not None and result.below(fail_under):
         click.echo(f"Below the pass mark: {formatting.points(result.score)} of {formatting.points(result.max_score)} "
                    f"points is under {fail_under:g} %.", err=True)
-        sys.exit(EXIT_BELOW_GATE)
+        sys.exit(ExitCode.FAILED)
 
 
 def _kit_check(answers: Path, directory: Path) -> None:
     """cvgrade submit against a kit's key-less bank: whether every answer can be read, never whether it is right."""
     # lazy for start-up time: only a kit's check needs these
-    from cvgrader.outputs.kit import KitError
     from cvgrader.outputs.writers import github
 
     try:
         found = api.kit_check(answers=answers, exercises=directory)
     except api.AnswersFileError as error:
-        for line in api.platform_failure(error, environ=os.environ, classroom=False):
-            click.echo(line)
-        _fail(error, EXIT_UNUSABLE)
-    except KitError as error:
-        _fail(error, EXIT_UNUSABLE)
+        for line in api.platform_failure(error, outputs={}, answers=answers, environ=os.environ):
+            click.echo(line)  # under GitHub Actions, the error annotation at its line
+        raise
     shown = display_path(answers)
     in_actions = os.environ.get("GITHUB_ACTIONS") == "true"
     for problem in found.problems:
@@ -287,7 +254,7 @@ def _kit_check(answers: Path, directory: Path) -> None:
         click.echo(f"{len(found.problems)} of your answers cannot be read as written: fix "
                    f"{'it' if len(found.problems) == 1 else 'each'} as the message says, then run this again. "
                    "This check cannot tell whether an answer is right.", err=True)
-        sys.exit(EXIT_BELOW_GATE)
+        sys.exit(ExitCode.FAILED)
     what = (f"each of its {found.answered} answers can be read and has the shape asked for" if found.answered
             else "it holds no answer yet")
     click.echo(f"{shown} is readable: {what}. It will be graded when you hand it in; this check cannot tell "
@@ -299,9 +266,9 @@ def _kit_check(answers: Path, directory: Path) -> None:
               help="The students: a roster CSV, or one id a line.")
 @click.option("--out", required=True, type=click.Path(file_okay=False, path_type=Path),
               help="The kit's folder: OUT/<id>/ for each student, OUT/exercises/ for the key-less bank.")
-@click.option("--exercises", "directory", type=_DIR, help="An assignment folder of specs (default: Assignment 1).")
-@click.option("--force", is_flag=True, help="Overwrite files there that cvgrader did not write (a filled-in answers file).")
-@_CONFIG
+@exercises_option()
+@force_option("Overwrite files there that cvgrader did not write (a filled-in answers file).")
+@config_option
 def release(roster: Path, out: Path, directory: Path | None, force: bool, config: Path | None) -> None:
     """Write the student kit: each student's sheet and answers template, and a bank without the key.
 
@@ -312,11 +279,7 @@ def release(roster: Path, out: Path, directory: Path | None, force: bool, config
                                    --exercises OUT/exercises` checks that answers
                                    can be read, never whether they are right
     """
-    try:
-        made = api.release(out=out, roster=roster, exercises=directory, config=config, force=force)
-    except (api.SpecError, api.CourseConfigError, api.ExtensionError, api.RosterError, api.OutputError,
-            OSError) as error:
-        _fail(error, 1)
+    made = api.release(out=out, roster=roster, exercises=directory, config=config, force=force)
     count = f"{len(made.students)} student{'' if len(made.students) == 1 else 's'}"
     click.echo(f"Kit for {count}: {out}/<id>/ (sheet.md, sheet.html, answers.yaml) and the key-less bank "
                f"{display_path(made.bank.parent)}/.")
@@ -329,79 +292,52 @@ def release(roster: Path, out: Path, directory: Path | None, force: bool, config
 @click.option("--out", type=click.Path(file_okay=False, path_type=Path),
               help="With --roster: the folder to write OUT/<id>/sheet.<format> and OUT/<id>/answers.yaml into.")
 @click.option("--format", "fmt", type=click.Choice(["md", "html"]), default="md", show_default=True)
-@click.option("--exercises", "directory", type=_DIR, help="An assignment folder of specs (default: Assignment 1).")
+@exercises_option()
 @click.option("--output", type=click.Path(dir_okay=False, allow_dash=True, path_type=Path),
               help="Where to write the sheet (default: sheet-STUDENT.md or .html; - for standard output).")
 @click.option("--answers", "answers_path", type=click.Path(dir_okay=False, path_type=Path), default=Path("answers.yaml"),
               show_default=True, help="Where to write the answers template.")
-@click.option("--force", is_flag=True, help="Overwrite an existing answers template, and a sheet file cvgrader did "
-              "not write.")
-@_CONFIG
+@force_option("Overwrite an existing answers template, and a sheet file cvgrader did not write.")
+@config_option
 def sheet(student: str | None, roster: Path | None, out: Path | None, fmt: str, directory: Path | None,
           output: Path | None, answers_path: Path, force: bool, config: Path | None) -> None:
     """Render a student's personal assignment and write their answers.yaml template (with --roster and
     --out: every roster student's, into OUT/<id>/)."""
     from cvgrader.outputs.sheets import sheet_file_name  # lazy for start-up: it brings Markdown and MathML
-    from cvgrader.outputs.writers.base import atomic_text  # lazy for start-up time, as above
 
     if roster is not None or out is not None:
         if roster is None or out is None or student is not None:
-            _fail(click.UsageError("give --roster FILE and --out DIR together, without --student"), 2)
-        try:
-            made = api.roster_sheets(roster=roster, out=out, exercises=directory, config=config, formats=(fmt,),
-                                     force=force)
-        except (api.SpecError, api.CourseConfigError, api.ExtensionError, api.RosterError, api.OutputError,
-                OSError) as error:
-            _fail(error, 1)
+            raise click.UsageError("give --roster FILE and --out DIR together, without --student")
+        made = api.roster_sheets(roster=roster, out=out, exercises=directory, config=config, formats=(fmt,),
+                                 force=force)
         click.echo(f"Sheets of {len(made.students)} students: {out}/<id>/sheet.{fmt} and answers.yaml", err=True)
         return
     if student is None:
-        _fail(click.UsageError("give --student ID, or --roster FILE with --out DIR"), 2)
+        raise click.UsageError("give --student ID, or --roster FILE with --out DIR")
 
     # The default name is built from the id, which may hold / or ..: it must stay in this folder.
     output = output or Path(sheet_file_name(student, fmt))
-    if answers_path.is_symlink():
-        _fail(api.OutputError(f"{answers_path} is a symbolic link; cvgrader does not write through links"), 1)
-    if answers_path.exists() and not force:
-        # A filled-in answers file is a student's work: never overwrite it silently.
-        _echo(f"error: {answers_path} exists; pass --force to overwrite it, or --answers PATH", err=True)
-        sys.exit(1)
-    if str(output) != "-":
-        if output.absolute() == answers_path.absolute():
-            _fail(api.OutputError(f"--output and --answers are both {output}; give them different files"), 1)
-        try:
-            api.check_overwrite(output, what="sheet", force=force)
-        except api.OutputError as error:
-            _fail(error, 1)
-    try:
-        made = api.sheet(student=student, exercises=directory, config=config, format=fmt)
-    except (api.SpecError, api.CourseConfigError, api.ExtensionError) as error:
-        _fail(error, 1)
-    try:
-        if str(output) == "-":
-            click.echo(made.text, nl=False)
-        else:
-            with atomic_text(output) as stream:
-                stream.write(made.text)
-            _echo(f"Sheet: {output}", err=True)
-        with atomic_text(answers_path) as stream:
-            stream.write(made.answers_template)
-    except (api.OutputError, OSError) as error:
-        _fail(error, 1)
+    safety.check_sheet(output, answers_path, force=force)
+    made = api.sheet(student=student, exercises=directory, config=config, format=fmt)
+    if str(output) == "-":
+        click.echo(made.text, nl=False)
+    else:
+        with atomic_text(output) as stream:
+            stream.write(made.text)
+        _echo(f"Sheet: {output}", err=True)
+    with atomic_text(answers_path) as stream:
+        stream.write(made.answers_template)
     _echo(f"Answers template: {answers_path}", err=True)
 
 
 @main.command("check-variants")
-@click.argument("directory", required=False, type=_DIR)
+@click.argument("directory", required=False, type=DIR)
 @click.option("--samples", type=click.IntRange(1, 100_000), default=100, show_default=True,
               help="Variants to draw per spec.")
-@_CONFIG
+@config_option
 def check_variants(directory: Path | None, samples: int, config: Path | None) -> None:
     """Draw variants of every spec and prove each solvable, within its constraints, and each mistake distinguishable."""
-    try:
-        checks = api.check_variants(exercises=directory, samples=samples, config=config)
-    except (api.SpecError, api.CourseConfigError, api.ExtensionError) as error:
-        _fail(error, 1)
+    checks = api.check_variants(exercises=directory, samples=samples, config=config)
     bad = [check for check in checks if check.problems]
     for check in bad:
         for problem in check.problems:
@@ -410,28 +346,25 @@ def check_variants(directory: Path | None, samples: int, config: Path | None) ->
     _echo(f"{len(checks)} specs checked, {varying} with variants ({samples} drawn each): "
                f"{'all sound' if not bad else f'{len(bad)} with problems'}.")
     if bad:
-        sys.exit(1)
+        sys.exit(ExitCode.FAILED)
 
 
 @main.command()
 @click.option("--answers", "for_answers", is_flag=True,
               help="Print the JSON Schema of an assignment's answers file instead (its ids, parts and value shapes).")
-@click.option("--exercises", "directory", type=_DIR, help="With --answers: the assignment folder (default: Assignment 1).")
-@_CONFIG
+@exercises_option("With --answers: the assignment folder (default: Assignment 1).")
+@config_option
 def schema(for_answers: bool, directory: Path | None, config: Path | None) -> None:
     """Print the JSON Schema of exercise spec files (or, with --answers, of an answers file), for editors."""
     if not for_answers:
         click.echo(api.schema(), nl=False)
         return
-    try:
-        click.echo(api.answers_schema(exercises=directory, config=config), nl=False)
-    except (api.SpecError, api.CourseConfigError, api.ExtensionError) as error:
-        _fail(error, 1)
+    click.echo(api.answers_schema(exercises=directory, config=config), nl=False)
 
 
 @main.command()
-@click.argument("directory", required=False, type=_DIR)
-@click.option("--solutions", type=_DIR, help="The folder of keys, <set>.yaml (default: solutions/ beside the "
+@click.argument("directory", required=False, type=DIR)
+@click.option("--solutions", type=DIR, help="The folder of keys, <set>.yaml (default: solutions/ beside the "
               "exercises folder).")
 @click.option("--samples", type=click.IntRange(1, 10_000), default=20, show_default=True,
               help="Variants to draw per spec when comparing mistakes with the right answer.")
@@ -439,9 +372,8 @@ def schema(for_answers: bool, directory: Path | None, config: Path | None) -> No
               help="Students' variants to draw per spec, proving each is accepted and tests its skill (0: skip).")
 @click.option("--codequality", "codequality_path", type=click.Path(dir_okay=False, path_type=Path),
               help="Also write the problems as GitLab Code Quality JSON to this file.")
-@click.option("--force", is_flag=True, help="Let --codequality overwrite a file that is not a Code Quality report "
-              "cvgrader wrote.")
-@_CONFIG
+@force_option("Let --codequality overwrite a file that is not a Code Quality report cvgrader wrote.")
+@config_option
 def check(directory: Path | None, solutions: Path | None, samples: int, draws: int, codequality_path: Path | None,
           force: bool, config: Path | None) -> None:
     """Check an exercise repository: specs, solutions, mistakes, rendering, choice bias; exit 1 on any problem.
@@ -453,28 +385,22 @@ def check(directory: Path | None, solutions: Path | None, samples: int, draws: i
     runs with the job's rights. Check an untrusted pull request only where that is harmless (a job
     without secrets, on `pull_request`, not `pull_request_target`); see docs/security.md.
     """
-    try:
-        if codequality_path is not None:  # before the checks, which take a while
-            api.check_overwrite(codequality_path, what="Code Quality report", force=force,
-                                recognises=api.is_codequality_report)
-        report = api.check(directory=directory, solutions=solutions, samples=samples, draws=draws, config=config)
-    except (api.CourseConfigError, api.ExtensionError, api.OutputError) as error:
-        _fail(error, 1)
-    for line in api.check_annotations(report, os.environ):
+    if codequality_path is not None:  # before the checks, which take a while
+        safety.check_overwrite(codequality_path, what="Code Quality report", force=force,
+                               recognises=safety.is_codequality_report)
+    report = api.check(directory=directory, solutions=solutions, samples=samples, draws=draws, config=config)
+    for line in platforms.check_annotations(report.findings, os.environ):
         click.echo(line)  # a workflow command, every part escaped by its writer
     for finding in report.findings:
         _echo(str(finding), err=True)
     for sentence in report.checked:
         _echo(f"checked: {sentence}")
     if codequality_path is not None:
-        try:
-            with atomic_text(codequality_path) as stream:
-                stream.write(api.codequality_json(report))
-        except (api.OutputError, OSError) as error:
-            _fail(error, 1)
+        with atomic_text(codequality_path) as stream:
+            stream.write(api.codequality_json(report))
     if report.findings:
         _echo(f"{len(report.findings)} problems found.", err=True)
-        sys.exit(1)
+        sys.exit(ExitCode.FAILED)
     _echo("No problems found.")
 
 
@@ -484,23 +410,19 @@ def gradescope() -> None:
 
 
 @gradescope.command("build")
-@click.option("--exercises", "directory", type=_DIR, help="The assignment folder (default: Assignment 1).")
-@_CONFIG
+@exercises_option("The assignment folder (default: Assignment 1).")
+@config_option
 @click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path), default=Path("autograder.zip"),
               show_default=True, help="The zip to upload to Gradescope.")
 @click.option("--wheel", type=click.Path(exists=True, dir_okay=False, path_type=Path),
               help="A cvgrader wheel to carry (default: one built from this checkout).")
-@click.option("--dependencies", type=_DIR, help="A folder of dependency wheels to carry, so setup.sh needs no index.")
-@click.option("--force", is_flag=True, help="Overwrite a file that is not an autograder zip cvgrader built.")
+@click.option("--dependencies", type=DIR, help="A folder of dependency wheels to carry, so setup.sh needs no index.")
+@force_option("Overwrite a file that is not an autograder zip cvgrader built.")
 def gradescope_build(directory: Path | None, config: Path | None, output: Path, wheel: Path | None,
                      dependencies: Path | None, force: bool) -> None:
     """Write autograder.zip: setup.sh and run_autograder, a cvgrader wheel, the set and the course config."""
-    try:
-        notes = api.gradescope_build(output=output, exercises=directory, config=config, wheel=wheel,
-                                     dependencies=dependencies, force=force)
-    except (api.SpecError, api.CourseConfigError, api.ExtensionError, api.GradescopeError, api.OutputError,
-            OSError) as error:
-        _fail(error, 1)
+    notes = api.gradescope_build(output=output, exercises=directory, config=config, wheel=wheel,
+                                 dependencies=dependencies, force=force)
     for note in notes:
         _echo(f"note: {note}", err=True)
     _echo(f"Autograder: {output}")
@@ -522,19 +444,16 @@ def gradescope_run(root: Path) -> None:
               help="The exercise kind (cvgrade schema lists them); formula writes the answer as formulas.")
 @click.option("--set", "folder", type=click.Path(file_okay=False, path_type=Path), default=Path("."),
               show_default=True, help="The exercise set's folder to write ID.yaml into (made if missing).")
-@click.option("--force", is_flag=True, help="Overwrite an existing ID.yaml.")
-@_CONFIG
+@force_option("Overwrite an existing ID.yaml.")
+@config_option
 def new(exercise_id: str, kind: str, folder: Path, force: bool, config: Path | None) -> None:
     """Write the skeleton of a new exercise spec, every field its kind needs, commented."""
-    try:
-        made = api.new_spec(exercise_id=exercise_id, kind=kind, folder=folder, force=force, config=config)
-    except (api.SkeletonError, FileExistsError, api.CourseConfigError, api.ExtensionError) as error:
-        _fail(error, 1)
+    made = api.new_spec(exercise_id=exercise_id, kind=kind, folder=folder, force=force, config=config)
     for problem in made.problems:
         _echo(str(problem), err=True)
     _echo(f"Wrote {made.path}; see it as a student will with: cvgrade preview {made.path}")
     if made.problems:
-        sys.exit(1)
+        sys.exit(ExitCode.FAILED)
 
 
 @main.command()
@@ -544,23 +463,17 @@ def new(exercise_id: str, kind: str, folder: Path, force: bool, config: Path | N
 @click.option("--output", type=click.Path(allow_dash=True, path_type=Path), default=Path("preview.html"),
               show_default=True, help="The page to write (- for standard output), or an existing folder for "
               "one page per spec.")
-@click.option("--force", is_flag=True, help="Overwrite a file that is not a preview cvgrader wrote.")
-@_CONFIG
+@force_option("Overwrite a file that is not a preview cvgrader wrote.")
+@config_option
 def preview(specs: tuple[Path, ...], student: str | None, output: Path, force: bool, config: Path | None) -> None:
     """Write a page showing each SPEC (a file or a folder of them) as its author needs to see it: the prompt
     a student sees, the key, every mistake's value and feedback, the generic detectors, three sample
     variants. Exit 1 when a spec does not load (the page shows why)."""
-    try:
-        previews = api.preview(specs=list(specs), student=student, config=config)
-    except (api.CourseConfigError, api.ExtensionError) as error:
-        _fail(error, 1)
+    previews = api.preview(specs=list(specs), student=student, config=config)
     pages = api.preview_pages(previews, output)
-    try:
-        for destination in pages:
-            if destination != "-":
-                api.check_overwrite(Path(destination), what="preview", force=force)
-    except api.OutputError as error:
-        _fail(error, 1)
+    for destination in pages:
+        if destination != "-":
+            safety.check_overwrite(Path(destination), what="preview", force=force)
     for destination, page in pages.items():
         if destination == "-":
             click.echo(page, nl=False)
@@ -573,89 +486,10 @@ def preview(specs: tuple[Path, ...], student: str | None, output: Path, force: b
         for problem in item.problems:
             _echo(str(problem), err=True)
     if broken:
-        sys.exit(1)
+        sys.exit(ExitCode.FAILED)
 
 
 # --- a whole class ----------------------------------------------------------------------------------
-
-EXIT_BUSY = 4  # another run holds the gradebook
-
-
-class _Shard(click.ParamType):
-    """i/N: the i-th (1..N) of N shares."""
-
-    name = "i/N"
-
-    def convert(self, value, param, ctx):  # noqa: ANN001, ANN201 - click's signature
-        if isinstance(value, tuple):
-            return value
-        try:
-            index, count = (int(part) for part in str(value).split("/"))
-        except ValueError:
-            self.fail(f"{value!r} is not i/N, e.g. 2/4", param, ctx)
-        if not 1 <= index <= count:
-            self.fail(f"{value!r}: i must be from 1 to N, e.g. 2/4", param, ctx)
-        return index, count
-
-
-def _export_options(command):  # noqa: ANN001, ANN201 - a click command
-    """The options of the commands that write a class's LMS exports: the roster and each LMS's settings.
-    Each is remembered by the gradebook for the commands after it; an empty value ("") drops one."""
-    options = [
-        click.option("--roster", type=click.Path(exists=True, dir_okay=False, path_type=Path),
-                     help="The class roster CSV (student, name, canvas_id, sis_user_id, sis_login_id, section, "
-                          "username, idnumber, email, excused): whom the LMS exports list and how they name them."),
-        click.option("--title", help="The assignment's name in the exports' columns (default: from the exercises "
-                                     "folder, e.g. Assignment 1)."),
-        click.option("--canvas-assignment-id", metavar="N",
-                     help="The number in the assignment's Canvas address (…/assignments/N)."),
-        click.option("--moodle-identifier", type=click.Choice(["username", "idnumber", "email", ""]),
-                     metavar="[username|idnumber|email]",
-                     help="The roster column Moodle matches students by (default: username)."),
-        click.option("--moodle-item", metavar="NAME", help="The grade item's name as Moodle's gradebook shows it "
-                                                           "(default: Assignment: <title>)."),
-        click.option("--blackboard-column", metavar="NAME", help="The Grade Center column's name (default: the title)."),
-        click.option("--blackboard-column-id", metavar="N", help="Its Column ID, the number after '|' in a Grade "
-                                                                 "Center download's header."),
-        click.option("--excused", metavar="ID", multiple=True,
-                     help="A student excused from this assignment (EX in Canvas); repeat for more."),
-    ]
-    for option in reversed(options):
-        command = option(command)
-    return command
-
-
-def _lms(title: str | None, canvas_assignment_id: str | None, moodle_identifier: str | None,
-         moodle_item: str | None, blackboard_column: str | None, blackboard_column_id: str | None,
-         excused: tuple[str, ...]) -> api.LmsSettings:
-    named = tuple(student for student in excused if student.strip())
-    return api.LmsSettings(title=title, canvas_assignment_id=canvas_assignment_id,
-                           moodle_identifier=moodle_identifier, moodle_item=moodle_item,
-                           blackboard_column=blackboard_column, blackboard_column_id=blackboard_column_id,
-                           excused=(named if excused else None))
-
-
-def _batch_errors() -> tuple[type[Exception], ...]:
-    from cvgrader.batch import DiscoveryError, GradebookError  # lazy for start-up time: sqlite3
-    from cvgrader.batch.cluster import DaskError  # lazy for start-up time, with the line above
-
-    return (DiscoveryError, GradebookError, DaskError, api.SpecError, api.CourseConfigError, api.ExtensionError, api.OutputError,
-            FileNotFoundError, ValueError)
-
-
-def _run_batch(work):  # noqa: ANN001, ANN202 - a thunk of an api call
-    """Call `work`, turning the errors a batch command can meet into a message and an exit status."""
-    from cvgrader.batch import GradebookBusy  # lazy for start-up time: sqlite3
-
-    try:
-        return work()
-    except GradebookBusy as error:
-        _fail(error, EXIT_BUSY)
-    except _batch_errors() as error:
-        _fail(error, EXIT_UNUSABLE)
-    except OSError as error:
-        _fail(error, EXIT_UNUSABLE)
-
 
 def _counted(names: tuple[str, ...], noun: str) -> str:
     return f"{len(names)} {noun}{'' if len(names) == 1 else 's'}"
@@ -739,11 +573,10 @@ def _print_summary(summary) -> None:  # noqa: ANN001 - a batch.BatchSummary
 @click.option("--workers", type=click.IntRange(1, 256), default=1, show_default=True, help="Processes that grade.")
 @click.option("--policy", type=click.Choice(["best", "last", "first"]), default="best", show_default=True,
               help="Which of a student's attempts counts.")
-@click.option("--exercises", "directory", type=_DIR, help="An assignment folder of specs (default: the one this "
-              "gradebook remembers, else Assignment 1).")
-@click.option("--templates", type=_DIR, help="A folder of report templates that override the bundled ones.")
-@_CONFIG
-@click.option("--shard", type=_Shard(), help="Grade only the i-th of N shares (1/4 ... 4/4), for a CI matrix.")
+@exercises_option("An assignment folder of specs (default: the one this gradebook remembers, else Assignment 1).")
+@templates_option
+@config_option
+@click.option("--shard", type=Shard(), help="Grade only the i-th of N shares (1/4 ... 4/4), for a CI matrix.")
 @click.option("--dask", "dask_address", metavar="ADDRESS", help="Send the grading to this Dask scheduler: "
               "tls://host:port with certificates, or tcp://127.0.0.1:port on this machine (see docs/security.md).")
 @click.option("--dask-tls-ca", type=click.Path(exists=True, dir_okay=False, path_type=Path),
@@ -764,7 +597,7 @@ def _print_summary(summary) -> None:  # noqa: ANN001 - a batch.BatchSummary
 @click.option("--times-from", type=click.Choice(["mtime", "commit", "field", "clock", "none"]),
               help="Or take the times from the files' modification times, the repositories' last commits, the "
                    "students' own submitted: lines, or this run's clock (none: drop a remembered source).")
-@_export_options
+@export_options
 def grade(submissions: tuple[Path, ...], out: Path, db: Path | None, workers: int, policy: str,
           directory: Path | None, templates: Path | None, config: Path | None, shard: tuple[int, int] | None,
           dask_address: str | None, dask_tls_ca: Path | None, dask_tls_cert: Path | None, dask_tls_key: Path | None,
@@ -796,37 +629,38 @@ def grade(submissions: tuple[Path, ...], out: Path, db: Path | None, workers: in
             bar.update(task, completed=done, total=total)
             bar.refresh()
 
+    traceback_beside(out)
     if bar is not None:
         bar.start()
     try:
-        summary = _run_batch(lambda: api.grade(
+        summary = api.grade(
             submissions=list(submissions), out=out, db=db, workers=workers, policy=policy, exercises=directory,
             config=config, templates=templates, shard=shard, dask=dask, progress=progress, roster=roster,
-            lms=_lms(**lms), ids=ids, times=times, times_from=times_from))
+            lms=lms_settings(lms), ids=ids, times=times, times_from=times_from)
     finally:
         if bar is not None:
             bar.stop()
     _print_summary(summary)
     if summary.item_errors or summary.errors:
-        sys.exit(EXIT_GRADER_FAULT)
+        sys.exit(ExitCode.FAULT)
 
 
 @main.command()
-@click.option("--db", required=True, type=click.Path(exists=True, dir_okay=False, path_type=Path), help="The gradebook.")
-@click.option("--exercises", "directory", type=_DIR, help="The fixed exercises (default: those that graded it).")
-@_CONFIG
+@gradebook_option(required=True)
+@exercises_option("The fixed exercises (default: those that graded it).")
+@config_option
 @click.option("--out", type=click.Path(file_okay=False, path_type=Path), help="Where the reports are (default: the "
               "gradebook's folder).")
 @click.option("--yes", is_flag=True, help="Store the new results; without it, only show what would change.")
-@_export_options
+@export_options
 def regrade(db: Path, directory: Path | None, config: Path | None, out: Path | None, yes: bool, roster: Path | None,
             **lms: str | tuple[str, ...] | None) -> None:
     """Grade every stored answer again (after an exercise is fixed) and show whose score changes and by
     how much; with --yes, store it and rewrite the reports and class files."""
     from cvgrader.batch.regrade import changes_table  # lazy for start-up time: sqlite3
 
-    result = _run_batch(lambda: api.regrade(db=db, exercises=directory, config=config, write=yes, out=out,
-                                            roster=roster, lms=_lms(**lms)))
+    traceback_beside(out if out is not None else db.parent)
+    result = api.regrade(db=db, exercises=directory, config=config, write=yes, out=out, roster=roster, lms=lms_settings(lms))
     if not yes:
         for note in result.notes:
             _echo(f"  note: {note}", err=True)
@@ -846,31 +680,32 @@ def review() -> None:
 
 
 @review.command("export")
-@click.option("--db", required=True, type=click.Path(exists=True, dir_okay=False, path_type=Path), help="The gradebook.")
+@gradebook_option(required=True)
 @click.option("--out", required=True, type=click.Path(dir_okay=False, path_type=Path), help="The CSV to write "
               "(a readable .html is written beside it).")
-@click.option("--force", is_flag=True, help="Overwrite files there that are not an earlier review export.")
+@force_option("Overwrite files there that are not an earlier review export.")
 def review_export(db: Path, out: Path, force: bool) -> None:
     """Write the items that need a person (free text, undecided, grader faults, possible copies)."""
-    csv_path, page, count = _run_batch(lambda: api.review_export(db=db, out=out, force=force))
+    traceback_beside(db.parent)
+    csv_path, page, count = api.review_export(db=db, out=out, force=force)
     _echo(f"{count} answers to review: {csv_path} (fill in score and comment), {page} (to read).")
 
 
 @review.command("import")
 @click.argument("review_csv", type=click.Path(exists=True, dir_okay=False, path_type=Path))
-@click.option("--db", type=click.Path(exists=True, dir_okay=False, path_type=Path),
-              help="The gradebook (default: gradebook.sqlite beside the CSV).")
+@gradebook_option(required=False, help="The gradebook (default: gradebook.sqlite beside the CSV).")
 @click.option("--out", type=click.Path(file_okay=False, path_type=Path), help="Where the reports are (default: the "
               "gradebook's folder).")
-@click.option("--exercises", "directory", type=_DIR, help="The exercises (default: those that graded it).")
-@_CONFIG
-@_export_options
+@exercises_option("The exercises (default: those that graded it).")
+@config_option
+@export_options
 def review_import(review_csv: Path, db: Path | None, out: Path | None, directory: Path | None, config: Path | None,
                   roster: Path | None, **lms: str | tuple[str, ...] | None) -> None:
     """Bring REVIEW_CSV's scores and comments into the gradebook; totals, reports and exports follow."""
     db = db if db is not None else review_csv.parent / "gradebook.sqlite"
-    result = _run_batch(lambda: api.review_import(review=review_csv, db=db, out=out, exercises=directory,
-                                                  config=config, roster=roster, lms=_lms(**lms)))
+    traceback_beside(db.parent)
+    result = api.review_import(review=review_csv, db=db, out=out, exercises=directory, config=config, roster=roster,
+                               lms=lms_settings(lms))
     _echo(f"{result.changed} reviewed answers changed"
                + (f", for {', '.join(result.students)}." if result.students else "."))
     if result.summary is not None:
@@ -878,16 +713,17 @@ def review_import(review_csv: Path, db: Path | None, out: Path | None, directory
 
 
 @main.command()
-@click.argument("shards", nargs=-1, required=True, type=_DIR)
+@click.argument("shards", nargs=-1, required=True, type=DIR)
 @click.option("--out", required=True, type=click.Path(file_okay=False, path_type=Path), help="The merged folder.")
-@click.option("--exercises", "directory", type=_DIR, help="The exercises (default: those that graded the shards).")
-@_CONFIG
-@_export_options
+@exercises_option("The exercises (default: those that graded the shards).")
+@config_option
+@export_options
 def merge(shards: tuple[Path, ...], out: Path, directory: Path | None, config: Path | None, roster: Path | None,
           **lms: str | tuple[str, ...] | None) -> None:
     """Combine the folders of `cvgrade grade --shard` runs into one gradebook, reports and class files."""
-    summary = _run_batch(lambda: api.merge(shards=list(shards), out=out, exercises=directory, config=config,
-                                           roster=roster, lms=_lms(**lms)))
+    traceback_beside(out)
+    summary = api.merge(shards=list(shards), out=out, exercises=directory, config=config, roster=roster,
+                        lms=lms_settings(lms))
     _print_summary(summary)
 
 
@@ -898,9 +734,9 @@ _DB = click.option("--db", default="cvgrade-server.sqlite", show_default=True, m
 
 
 @main.group(invoke_without_command=True)
-@click.option("--exercises", "directories", multiple=True, type=_DIR,
+@click.option("--exercises", "directories", multiple=True, type=DIR,
               help="An assignment folder to serve (repeat for several; default: Assignment 1).")
-@_CONFIG
+@config_option
 @click.option("--roster", type=click.Path(exists=True, dir_okay=False, path_type=Path),
               help="The class roster (CSV, or ids one a line; default: the course config's).")
 @_DB
@@ -910,7 +746,7 @@ _DB = click.option("--db", default="cvgrade-server.sqlite", show_default=True, m
               help="Server processes (each with its own graders); more than one needs PostgreSQL or a local SQLite file.")
 @click.option("--graders", type=click.IntRange(1, 64), help="Grading processes per server process "
               "(default: the CPUs shared out among the workers).")
-@click.option("--templates", type=_DIR, help="A folder of templates that override the bundled ones.")
+@click.option("--templates", type=DIR, help="A folder of templates that override the bundled ones.")
 @click.option("--proxy-headers/--no-proxy-headers", default=False, show_default=True,
               help="Trust X-Forwarded-Proto/For from the reverse proxy in front (TLS ends there).")
 @click.pass_context
@@ -922,16 +758,13 @@ def serve(ctx: click.Context, directories: tuple[Path, ...], config: Path | None
     try:
         from cvgrader.server import cli_support  # lazy for start-up time: Starlette, uvicorn and the bank
     except ImportError as error:
-        _fail(ImportError(f"the course server needs its extra: pip install 'cvgrader[server]' ({error})"), 2)
+        raise CvgraderError(f"the course server needs its extra: pip install 'cvgrader[server]' ({error})") from None
 
     cpus = os.cpu_count() or 1
     settings = cli_support.settings(exercises=directories, config=config, roster=roster, db=db,
                                     graders=graders or max(1, cpus // workers), templates=templates,
                                     secure_cookies=proxy_headers)
-    try:
-        cli_support.check(settings)
-    except Exception as error:  # noqa: BLE001 - a course that cannot be served is reported, not a traceback
-        _fail(error, 2)
+    cli_support.check(settings)  # a course that cannot be served raises a CvgraderError, said in one place
     click.echo(f"Serving on http://{host}:{port} ({workers} {'process' if workers == 1 else 'processes'}); "
                "stop with Ctrl-C.", err=True)
     cli_support.run(settings, host=host, port=port, workers=workers, proxy_headers=proxy_headers)
@@ -943,7 +776,7 @@ def serve(ctx: click.Context, directories: tuple[Path, ...], config: Path | None
 @click.option("--base-url", required=True, metavar="URL", help="The server's address as students open it, "
               "e.g. https://grader.example.edu.")
 @_DB
-@_CONFIG
+@config_option
 @click.option("--instructor", "instructors", multiple=True, metavar="NAME",
               help="Issue an instructor's link for NAME instead (repeat for several).")
 @click.option("--out", type=click.Path(dir_okay=False, path_type=Path), help="Write the CSV here (default: "
@@ -953,18 +786,15 @@ def serve_tokens(roster: Path | None, base_url: str, db: str, config: Path | Non
     """Issue each student a personal sign-in link: a CSV of student,token,link (the server keeps only hashes)."""
     from cvgrader.server import admin  # lazy for start-up time: the server package
 
-    try:
-        students = list(instructors) if instructors else admin.roster_students(roster, config)
-        issued = admin.issue_tokens(db=db, students=students, base_url=base_url,
-                                    role="instructor" if instructors else "student")
-        text = admin.tokens_csv(issued)
-        if out is None:
-            click.echo(text, nl=False)
-        else:
-            with atomic_text(out) as stream:
-                stream.write(text)
-    except Exception as error:  # noqa: BLE001 - a roster, config or database problem is reported, not a traceback
-        _fail(error, 2)
+    students = list(instructors) if instructors else admin.roster_students(roster, config)
+    issued = admin.issue_tokens(db=db, students=students, base_url=base_url,
+                                role="instructor" if instructors else "student")
+    text = admin.tokens_csv(issued)
+    if out is None:
+        click.echo(text, nl=False)
+    else:
+        with atomic_text(out) as stream:
+            stream.write(text)
     click.echo(f"{len(issued)} {'link' if len(issued) == 1 else 'links'} issued"
                + (f" into {out}" if out else "") + ".", err=True)
 
@@ -976,12 +806,9 @@ def serve_revoke(students: tuple[str, ...], db: str) -> None:
     """Revoke every token of each STUDENT (or instructor) and sign them out; issue new links with `tokens`."""
     from cvgrader.server import admin  # lazy for start-up time: the server package
 
-    try:
-        for student in students:
-            count = admin.revoke(db=db, student=student)
-            click.echo(f"{student}: {count} {'token' if count == 1 else 'tokens'} revoked.")
-    except Exception as error:  # noqa: BLE001 - a database problem is reported, not a traceback
-        _fail(error, 2)
+    for student in students:
+        count = admin.revoke(db=db, student=student)
+        click.echo(f"{student}: {count} {'token' if count == 1 else 'tokens'} revoked.")
 
 
 @serve.command("roster")
@@ -992,7 +819,7 @@ def serve_revoke(students: tuple[str, ...], db: str) -> None:
 @click.option("--url", metavar="URL", help="The course's memberships address (default: the one the LMS sent "
               "with its last launch).")
 @_DB
-@_CONFIG
+@config_option
 def serve_roster(from_lms: bool, out: Path, url: str | None, db: str, config: Path | None) -> None:
     """Fill the roster from the LMS's class list: each learner's name, username and email, and their LMS id."""
     try:
@@ -1008,8 +835,8 @@ def serve_roster(from_lms: bool, out: Path, url: str | None, db: str, config: Pa
             learners, new = sync_roster(lti=lti, store=store, out=out, url=url)
         finally:
             store.close()
-    except Exception as error:  # noqa: BLE001 - a config, LMS or database problem is reported, not a traceback
-        _fail(error, 2)
+    except (ValueError, OSError) as error:  # a config, LMS or database problem: unusable, not a bug
+        raise CvgraderError(str(error)) from error
     click.echo(f"{out}: {learners} {'learner' if learners == 1 else 'learners'} from the LMS, {new} new on the roster.")
 
 
@@ -1020,27 +847,27 @@ def serve_lti_config(base_url: str) -> None:
     from cvgrader.server.lti.config import tool_configuration_text  # lazy for start-up time
 
     if not base_url.startswith(("https://", "http://")):
-        _fail(ValueError("--base-url: give the full address, e.g. https://grader.example.edu"), 2)
+        raise click.BadParameter("give the full address, e.g. https://grader.example.edu", param_hint="--base-url")
     click.echo(tool_configuration_text(base_url), nl=False)
 
 
 @serve.command("lti-sync")
-@click.option("--exercises", "directories", multiple=True, type=_DIR,
+@click.option("--exercises", "directories", multiple=True, type=DIR,
               help="The assignment folders the server serves (default: Assignment 1).")
-@_CONFIG
+@config_option
 @_DB
 def serve_lti_sync(directories: tuple[Path, ...], config: Path | None, db: str) -> None:
     """Send the LMS every score a regrade or review import changed, and every score still waiting, now
     (the running server does the same every minute)."""
     try:
         from cvgrader.server import cli_support  # lazy for start-up time: the server package
-        from cvgrader.server.grader import load_bank  # lazy, as above
+        from cvgrader.server.grader import load_course_for  # lazy, as above
         from cvgrader.server.lti.service import LtiService  # lazy, as above: the LTI libraries
         from cvgrader.server.store import Store  # lazy, as above
 
         settings = cli_support.settings(exercises=directories, config=config, roster=None, db=db, graders=1,
                                         templates=None, secure_cookies=False)
-        bank = load_bank(settings)
+        bank = load_course_for(settings)
         if not bank.course.lti.enabled:
             raise ValueError("the course config has no [lti] section: see docs/lti.md")
         store = Store.open(settings.db)
@@ -1048,8 +875,8 @@ def serve_lti_sync(directories: tuple[Path, ...], config: Path | None, db: str) 
             sent, waiting = LtiService(lti=bank.course.lti, settings=settings, bank=bank, store=store).sync()
         finally:
             store.close()
-    except Exception as error:  # noqa: BLE001 - reported, not a traceback
-        _fail(error, 2)
+    except (ValueError, OSError) as error:  # a config, LMS or database problem: unusable, not a bug
+        raise CvgraderError(str(error)) from error
     click.echo(f"{sent} {'score' if sent == 1 else 'scores'} sent to the LMS; {waiting} still waiting.")
     if waiting:
         sys.exit(1)

@@ -9,13 +9,14 @@ from datetime import datetime
 from pathlib import Path
 from typing import Any
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.core.safetext import normal_id
 
 MAX_METADATA_BYTES = 5_000_000  # previous_submissions can be long, but not this long
 MAX_ID_LENGTH = 200
 
 
-class IdentityError(ValueError):
+class IdentityError(CvgraderError):
     """Platform metadata that says nothing usable about who submitted."""
 
 

@@ -17,6 +17,7 @@ from typing import Any
 
 import yaml
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.io import paths
 from cvgrader.io.course import Course
 
@@ -83,7 +84,7 @@ exit 0
 """
 
 
-class GradescopeError(Exception):
+class GradescopeError(CvgraderError):
     """An autograder package that cannot be built (no checkout to build cvgrader from, an unusable wheel)."""
 
 

@@ -11,6 +11,7 @@ from typing import Any
 
 import sympy
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.answers import ANSWER_TYPES, AnswerType, Context
 from cvgrader.answers.base import Match
 from cvgrader.io.answers_file import AnswersFile
@@ -29,7 +30,7 @@ MAX_KIT_BYTES = 4 * 1024 * 1024
 SHAPED = frozenset({"vector", "matrix", "homogeneous", "direction"})
 
 
-class KitError(ValueError):
+class KitError(CvgraderError, ValueError):
     """A kit's bank that cannot be used; str() names the file and what to do."""
 
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 from typing import Any
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.io.course import CourseConfigError, LtiSettings
 
 JWKS_PATH = "/.well-known/jwks.json"
@@ -21,7 +22,7 @@ SCOPES = ("https://purl.imsglobal.org/spec/lti-ags/scope/lineitem",
 CANVAS_CUSTOM_FIELDS = {"canvas_user_id": "$Canvas.user.id", "username": "$Canvas.user.loginId"}
 
 
-class LtiConfigError(ValueError):
+class LtiConfigError(CvgraderError, ValueError):
     """An [lti] section whose key file cannot be used; str() says what to do."""
 
 

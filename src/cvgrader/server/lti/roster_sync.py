@@ -18,6 +18,7 @@ from typing import Any
 from pylti1p3.names_roles import NamesRolesProvisioningService
 from pylti1p3.service_connector import ServiceConnector
 
+from cvgrader.core.errors import CvgraderError
 from cvgrader.io.course import LtiSettings
 from cvgrader.io.roster import RosterEntry, read_roster
 from cvgrader.server.lti.config import tool_conf
@@ -30,7 +31,7 @@ WRITTEN = ("student", "name", "first_name", "last_name", "canvas_id", "sis_user_
 _SAFE_ID = re.compile(r"[^A-Za-z0-9._@-]+")
 
 
-class RosterSyncError(ValueError):
+class RosterSyncError(CvgraderError, ValueError):
     """The LMS could not be asked for its class list; str() says what to do."""
 
 
