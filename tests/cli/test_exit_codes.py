@@ -48,6 +48,7 @@ def _sample(cls: type[CvgraderError]) -> CvgraderError:
         "ReviewError": lambda: cls(["review.csv:2: score 'x' is not a number", "review.csv:3: score 9 is outside"],
                                    path="review.csv"),
         "FormulaProblem": lambda: cls("cannot evaluate f/0", ("answer", "formula")),
+        "ShardError": lambda: cls(["shard-1.sqlite: attempt 3 names bob but was drawn for ann"]),
     }
     made = samples.get(cls.__name__)
     return made() if made is not None else cls(f"a {cls.__name__} for the test", path="somewhere.yaml", line=5)

@@ -92,7 +92,7 @@ def prove_draws(exercise: Exercise, *, draws: int = DRAWS, secret: str) -> DrawP
         return DrawProof(exercise.id, 0, 0, 0, ())
     template = template_for(exercise)  # solved once with symbols for all the draws below
     memo: dict[str, Variant | str] = {}
-    accepted: set[int] = set()
+    accepted: set[str] = set()  # the distinct draws accepted, by their drawn values
     redrawn = 0
     problems: list[str] = []
     for index in range(draws):
@@ -104,7 +104,7 @@ def prove_draws(exercise: Exercise, *, draws: int = DRAWS, secret: str) -> DrawP
             if len(problems) >= MAX_PROBLEMS:
                 break
             continue
-        accepted.add(id(mine))
+        accepted.add(repr(sorted(mine.drawn.items())))
         redrawn += mine is not memo.get(repr(sorted(_first_draw(exercise, student, secret).items())))
     return DrawProof(exercise.id, draws, len(accepted), redrawn, tuple(problems))
 
