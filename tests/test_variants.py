@@ -131,8 +131,10 @@ def test_check_variants_finds_a_mistake_a_variant_cannot_tell_apart(tmp_path):
                                       .replace("exclude: [0]", "exclude: [0, 1, 3, 4, 5, 6, -1, -2, -3, -4, -5, -6]"),
                                       encoding="utf-8")
     result = CliRunner().invoke(main, ["check-variants", str(tmp_path), "--samples", "20"])
-    assert result.exit_code == 1
-    assert "mistake added_scale gives the right answer" in result.output
+    # Every draw would let the mistake pass for the right answer, so none is drawn: the spec is refused
+    # when it loads (a draw that does is drawn again, deterministically), with the mistake named.
+    assert result.exit_code == 2
+    assert "mistake added_scale would be within tolerance of the right answer" in result.output
 
 
 def test_submit_needs_a_student_id_when_variants_are_on(course, tmp_path):

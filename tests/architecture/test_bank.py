@@ -21,6 +21,7 @@ from cvgrader.io.course import Course
 from cvgrader.io.yamlio import load_file
 from cvgrader.spec import extensions
 from cvgrader.spec.bank import Bank, load_bank
+from test_extension_points import COURSE_KINDS
 
 PACKAGE = Path(api.__file__).resolve().parents[1]
 KEY = paths.bundled("solutions") / "assignment-1.yaml"
@@ -179,18 +180,9 @@ def test_a_failing_installed_extension_is_reported_every_time_with_its_name(monk
             extensions.load_extensions(Course())
 
 
-BUGGY_KIND = '''
-"""A course's own kind: the midpoint of two image points."""
-from cvgrader.engine.kinds.base import Param, ParamType, kind
-
-
-@kind(params=(Param("a", ParamType.VECTOR, "one point", length=2), Param("b", ParamType.VECTOR, "the other", length=2)),
-      answer="vector")
-def midpoint(params):
-    """The point halfway between a and b."""
-    return tuple((x + y) for x, y in zip(params["a"], params["b"]))
-'''
-FIXED_KIND = BUGGY_KIND.replace("(x + y) for", "(x + y) / 2 for")
+# The course's midpoint kind of the extension tests, with a bug: the sum where the half of it belongs.
+FIXED_KIND = COURSE_KINDS
+BUGGY_KIND = COURSE_KINDS.replace("(x + y) / 2 for", "(x + y) for")
 SPEC = '''
 id: m1
 title: A midpoint

@@ -71,3 +71,24 @@ def parse_command(line: str) -> tuple[str, dict[str, str], str]:
     kind, _, props = head.partition(" ")
     properties = dict(pair.split("=", 1) for pair in props.split(",")) if props else {}
     return kind, {key: unescape_command(value) for key, value in properties.items()}, unescape_command(message)
+
+
+def workflow(path: Path) -> dict:
+    """A CI workflow file, checked to be a workflow: jobs, and the events it runs on."""
+    import yaml  # the example repositories' tests only
+
+    data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    assert isinstance(data, dict) and "jobs" in data
+    assert data.get("on", data.get(True))  # PyYAML reads the key `on` as true
+    return data
+
+
+def steps(data: dict) -> list[dict]:
+    return [step for job in data["jobs"].values() for step in job["steps"]]
+
+
+def cvgrade_commands(lines: list[str]) -> list[list[str]]:
+    """The arguments of each cvgrade invocation among a CI file's shell lines."""
+    import shlex
+
+    return [words[1:] for words in map(shlex.split, lines) if words and words[0] == "cvgrade"]

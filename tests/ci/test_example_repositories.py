@@ -3,34 +3,17 @@ they need, and the cvgrade commands those steps run work on the folders as shipp
 
 from __future__ import annotations
 
-import shlex
 import shutil
 from pathlib import Path
 
 import pytest
 import yaml
 
-from ci_helpers import EXAMPLES, cvgrade
+from ci_helpers import EXAMPLES, cvgrade, cvgrade_commands, steps, workflow
 
 STUDENT = EXAMPLES / "student-repo"
 COURSE = EXAMPLES / "course-repo"
 KEY = Path(__file__).resolve().parents[2] / "solutions" / "assignment-1.yaml"
-
-
-def workflow(path: Path) -> dict:
-    data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    assert isinstance(data, dict) and "jobs" in data
-    assert data.get("on", data.get(True))  # PyYAML reads the key `on` as true
-    return data
-
-
-def steps(data: dict) -> list[dict]:
-    return [step for job in data["jobs"].values() for step in job["steps"]]
-
-
-def cvgrade_commands(lines: list[str]) -> list[list[str]]:
-    """The arguments of each cvgrade invocation among a CI file's shell lines."""
-    return [words[1:] for words in map(shlex.split, lines) if words and words[0] == "cvgrade"]
 
 
 @pytest.fixture

@@ -3,7 +3,6 @@ and GitLab workflows grade, report to Classroom and write JUnit, as shipped."""
 
 from __future__ import annotations
 
-import shlex
 import shutil
 from pathlib import Path
 
@@ -11,26 +10,10 @@ import pytest
 import yaml
 from lxml import etree
 
-from ci_helpers import EXAMPLES, FIXTURES, cvgrade, github_outputs, reporter_decode
+from ci_helpers import EXAMPLES, FIXTURES, cvgrade, cvgrade_commands, github_outputs, reporter_decode, steps, workflow
 
 STUDENT = EXAMPLES / "practice-repo"
 KEY = Path(__file__).resolve().parents[2] / "solutions" / "assignment-1.yaml"
-
-
-def workflow(path: Path) -> dict:
-    data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    assert isinstance(data, dict) and "jobs" in data
-    assert data.get("on", data.get(True))  # PyYAML reads the key `on` as true
-    return data
-
-
-def steps(data: dict) -> list[dict]:
-    return [step for job in data["jobs"].values() for step in job["steps"]]
-
-
-def cvgrade_commands(lines: list[str]) -> list[list[str]]:
-    """The arguments of each cvgrade invocation among a CI file's shell lines."""
-    return [words[1:] for words in map(shlex.split, lines) if words and words[0] == "cvgrade"]
 
 
 def _expand(words: list[str], environ: dict[str, str]) -> list[str]:
