@@ -10,6 +10,7 @@ docs/security.md says the same for instructors.
 from __future__ import annotations
 
 import asyncio
+import concurrent.futures
 import ipaddress
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
@@ -128,12 +129,24 @@ def open_client(settings: DaskSettings, timeout: str = CONNECT_TIMEOUT) -> Any:
 
     security = security_of(settings)
     try:
-        asyncio.run(_identify(settings.address, security, parse_timedelta(timeout)))
+        _run_apart(_identify(settings.address, security, parse_timedelta(timeout)))
         return Client(settings.address, security=security, timeout=timeout, set_as_default=False)
     except DaskError:
         raise
     except Exception as error:  # noqa: BLE001 - a hostile or broken peer can make any error; one message for all
         raise failure(settings, error, during=False) from error
+
+
+def _run_apart(coroutine: Any) -> None:
+    """Run a coroutine to its end: here, or in a thread of its own where this thread already runs an
+    event loop (a notebook, a test harness), since asyncio.run refuses a second loop in one thread."""
+    try:
+        asyncio.get_running_loop()
+    except RuntimeError:
+        asyncio.run(coroutine)
+        return
+    with concurrent.futures.ThreadPoolExecutor(max_workers=1) as pool:
+        pool.submit(asyncio.run, coroutine).result()
 
 
 async def _identify(address: str, security: Any, seconds: float) -> None:
