@@ -132,7 +132,28 @@ def test_check_variants_finds_a_mistake_a_variant_cannot_tell_apart(tmp_path):
                                       encoding="utf-8")
     result = CliRunner().invoke(main, ["check-variants", str(tmp_path), "--samples", "20"])
     assert result.exit_code == 1
-    assert "mistake added_scale gives the right answer" in result.output
+    # Every draw makes the mistake the key: none is accepted, and the refusal says why.
+    assert "mistake added_scale would be within tolerance of the right answer" in result.output
+
+
+def test_a_draw_on_which_a_mistake_is_the_key_is_drawn_again(tmp_path):
+    from cvgrader.spec.soundness import prove_draws
+    from cvgrader.spec import load_exercise
+    from cvgrader.engine.variants import for_student
+    from cvgrader.engine.variants.distinct import mistake_at_key
+
+    spec = (api.paths.assignment_dir() / "2b.yaml").read_text(encoding="utf-8")
+    # without its constraint, one draw in 16 makes "added the scale" equal to the right answer (s = p = 2)
+    (tmp_path / "2b.yaml").write_text(spec.split("  constraints:")[0].replace("{range: [2, 5]}", "{range: [2, 2]}")
+                                      .replace("exclude: [0]", "exclude: [0, 3, 4, 5, 6, -3, -4, -5, -6]"),
+                                      encoding="utf-8")
+    exercise = load_exercise(tmp_path / "2b.yaml")
+    proof = prove_draws(exercise, draws=400, secret="s" * 16)
+    assert proof.problems == () and proof.redrawn > 0, proof
+    for student in ("alice", "bob", "mchen"):
+        mine = for_student(exercise, student, "s" * 16)
+        assert mistake_at_key(mine.exercise, mine.solution) is None
+        assert for_student(exercise, student, "s" * 16).drawn == mine.drawn  # the same numbers every run
 
 
 def test_submit_needs_a_student_id_when_variants_are_on(course, tmp_path):

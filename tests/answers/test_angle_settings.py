@@ -87,7 +87,8 @@ def test_copy_checks_read_angles_as_grading_does(tmp_path):
 
 
 def test_soundness_reads_a_literal_mistake_as_grading_does(tmp_path):
-    varying = ROTATE + "variants:\n  draw:\n    angle: {choices: [45, 90]}\n"
+    # A varying prompt shows each student's own angle (validate refuses the printed 45 there).
+    varying = ROTATE.replace("by 45°", "by {{angle}}°") + "variants:\n  draw:\n    angle: {choices: [45, 90]}\n"
     found = check_spec(load_exercise(spec(tmp_path, varying)), samples=20, secret="s" * 16)
     # For a student whose angle is 90°, the mistake read in degrees is their right answer.
     assert any("turned_twice_as_far gives the right answer" in problem for problem in found.problems)

@@ -13,7 +13,7 @@ PACKAGE = Path(__file__).resolve().parents[2] / "src" / "cvgrader"
 LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("values", ("__init__", "registry", "paths", "yamlio", "values", "transforms", "exact", "cachedir", "course",
                 "parsing", "roster")),
-    ("model", ("model", "parameters", "results", "classresults", "formatting", "prompts")),
+    ("model", ("model", "parameters", "results", "classresults", "formatting", "prompts", "echo")),
     ("kinds and engine", ("kinds", "engine", "variants")),
     ("answer types", ("answers",)),
     ("specs and grading", ("spec", "bankcache", "grading", "copies", "soundness", "answers_file", "identity",

@@ -39,7 +39,8 @@ def test_the_example_course_passes_and_says_what_it_checked(course):
     result = cvgrade(["check", "exercises", "--draws", "200", "--codequality", "cq.json"], cwd=course)
     assert result.returncode == 0, result.stderr
     checked = [line for line in result.stdout.splitlines() if line.startswith("checked: ")]
-    assert len(checked) == 5
+    assert len(checked) == 6
+    assert any("students' variants drawn (200 for each of" in line for line in checked), checked
     assert "solutions files graded (5 answers)" in result.stdout
     assert "kinds have no examples of their own" in result.stdout
     assert "3 single-answer choice questions" in result.stdout

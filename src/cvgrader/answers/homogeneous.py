@@ -8,8 +8,8 @@ from typing import Any
 from cvgrader.core.results import Status, Verdict
 from cvgrader.answers.base import AnswerType, Context, Match, answer_type, noted
 from cvgrader.core.model import AnswerSettings
-from cvgrader.answers.numeric import (ANGLES_SETTING, VECTOR_SCHEMA, conform_vector, example_numbers, parallel_to_given, read_with_notes,
-                      same, scale_between)
+from cvgrader.answers.numeric import (ANGLES_SETTING, VECTOR_SCHEMA, conform_vector, example_numbers, parallel_to_given,
+                      read_with_notes, same, scale_between)
 
 
 class _UpToScale(AnswerType):

@@ -295,6 +295,5 @@ def degrees_as_radians_found(angle: Any) -> Diagnosis:
         return found
     radians = sympy.nsimplify(angle * sympy.pi / 180)
     shown = sympy.sstr(radians).replace("pi", "π").replace("*", "")
-    return Diagnosis(found.name, found.feedback.replace("45 means 45° = π/4 rad",
-                                                        f"{sympy.sstr(angle)} means {sympy.sstr(angle)}° = {shown} rad"),
-                     found.credit)
+    own = f"{sympy.sstr(angle)} means {sympy.sstr(angle)}° = {shown} rad"
+    return Diagnosis(found.name, found.feedback.replace("45 means 45° = π/4 rad", own), found.credit)

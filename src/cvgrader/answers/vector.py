@@ -19,8 +19,8 @@ class VectorAnswer(AnswerType):
     display = "entries"
     settings_schema = {"up_to_scale": {"type": "boolean", "description": "any nonzero multiple is right"},
                        **ANGLES_SETTING, **UNIT_SETTING}
-    generic = ("given_back", "parallel_not_perpendicular", "not_dehomogenised", "swapped_coordinates", "sign_flip", "rounded_too_coarsely", "up_to_scale",
-               "degrees_as_radians")
+    generic = ("given_back", "parallel_not_perpendicular", "not_dehomogenised", "swapped_coordinates", "sign_flip",
+               "rounded_too_coarsely", "up_to_scale", "degrees_as_radians")
 
     def conform(self, value: Any, context: Context) -> Any:
         return conform_vector(value)
