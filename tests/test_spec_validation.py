@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
 import re
 import textwrap
 from pathlib import Path
@@ -147,7 +149,9 @@ def test_validate_command_prints_problems_and_exits_1_without_traceback(tmp_path
 
 def test_published_schema_file_is_current_and_cli_prints_it():
     published = (REPO / "schema" / "exercise.schema.json").read_text(encoding="utf-8")
-    assert published == schema_json(), "regenerate with: cvgrade schema > schema/exercise.schema.json"
+    # A fresh process: a course's kinds registered by another test in this one are no part of the schema.
+    fresh = subprocess.run([sys.executable, "-m", "cvgrader", "schema"], capture_output=True, text=True, check=True)
+    assert published == fresh.stdout, "regenerate with: cvgrade schema > schema/exercise.schema.json"
     result = CliRunner().invoke(main, ["schema"])
     schema = json.loads(result.output)
     assert "rotate_about_point" in schema["properties"]["kind"]["enum"]

@@ -191,7 +191,7 @@ def test_a_student_written_in_another_unicode_form_is_one_student(tmp_path, file
     summary = api.grade(submissions=[submissions], out=tmp_path / "out", roster=roster)
     assert summary.graded == 1 and not summary.absent and not summary.off_roster and not summary.id_warnings
     rows = list(csv.reader((tmp_path / "out" / "grades.csv").open(encoding="utf-8")))
-    assert len(rows) == 2 and rows[1][-5] == "graded"
+    assert len(rows) == 2 and rows[1][rows[0].index("grading_status")] == "graded"
 
 
 @pytest.mark.parametrize("ids", ["name", "file"])

@@ -115,7 +115,7 @@ def _stranger_fingerprint(shard: Path) -> None:
 
 
 def _a_review(shard: Path) -> None:
-    _tamper(shard, "INSERT INTO reviews VALUES (?, '1a', '', 2, 'fine', '2026-01-01T00:00:00+00:00')", _first(shard)[0])
+    _tamper(shard, "INSERT INTO reviews (attempt, exercise, part, score, comment, reviewed_at) VALUES (?, '1a', '', 2, 'fine', '2026-01-01T00:00:00+00:00')", _first(shard)[0])
 
 
 def _unsafe_name(shard: Path) -> None:

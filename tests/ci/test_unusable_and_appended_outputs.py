@@ -13,6 +13,7 @@ import pytest
 from lxml import etree
 
 from cvgrader import api
+from cvgrader.outputs import platforms
 from cvgrader.outputs import gradescope_package as gradescope
 from cvgrader.io import paths
 from cvgrader.grading.submission import unusable_submission
@@ -102,7 +103,7 @@ def test_an_unusable_files_outputs_are_added_on_their_own_line_too(tmp_path, end
     try:
         api.read_answers(tmp_path / "answers.yaml")
     except api.AnswersFileError as error:
-        lines = api.platform_failure(error, outputs=api.platform_outputs(environ, classroom=True, stdout_free=True),
+        lines = api.platform_failure(error, outputs=platforms.platform_outputs(environ, classroom=True, stdout_free=True),
                                      answers=tmp_path / "answers.yaml", environ=environ)
     assert lines and lines[0].startswith("::error ")
     assert github_outputs(tmp_path / "output")["earlier"] == "kept"
