@@ -6,7 +6,6 @@ import json
 import subprocess
 import sys
 import re
-import textwrap
 from pathlib import Path
 
 import pytest
@@ -15,7 +14,6 @@ from click.testing import CliRunner
 from cvgrader import api
 from cvgrader.io import paths
 from cvgrader.cli import main
-from cvgrader.spec import schema_json
 from cvgrader.spec import load_exercise
 
 from spec_files import problems_of
