@@ -159,12 +159,25 @@ class Reader:
     @classmethod
     def follow(cls, page: Path, scenario: Scenario, folder: Path, monkeypatch: pytest.MonkeyPatch) -> Reader:
         """Build the scenario's folder with its set-up, and do each of its steps there."""
+        from cvgrader.answers import ANSWER_TYPES
+        from cvgrader.engine.kinds import KINDS
+
         folder.mkdir()
         SETUPS[scenario.setup](folder)
         monkeypatch.chdir(folder)
+        # A page's course extension (course_kinds.py) is imported into this process by the commands it
+        # runs: it stays with its scenario, so the next page's module of the same name is its own.
+        for registry in (KINDS, ANSWER_TYPES):
+            monkeypatch.setattr(registry, "_items", dict(registry._items))
+        before = set(sys.modules)
         reader = cls(page, folder)
-        for step in scenario.steps:
-            reader.do(step)
+        try:
+            for step in scenario.steps:
+                reader.do(step)
+        finally:
+            for name in set(sys.modules) - before:
+                if str(getattr(sys.modules[name], "__file__", None) or "").startswith(str(folder)):
+                    del sys.modules[name]
         return reader
 
     def where(self, step: Step) -> str:
