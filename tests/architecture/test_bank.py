@@ -21,7 +21,7 @@ from cvgrader.io.course import Course
 from cvgrader.io.yamlio import load_file
 from cvgrader.spec import extensions
 from cvgrader.spec.bank import Bank, load_bank
-from test_extension_points import COURSE_KINDS
+from test_extension_points import COURSE_KINDS, MIDPOINT_SPEC
 
 PACKAGE = Path(api.__file__).resolve().parents[1]
 KEY = paths.bundled("solutions") / "assignment-1.yaml"
@@ -183,16 +183,8 @@ def test_a_failing_installed_extension_is_reported_every_time_with_its_name(monk
 # The course's midpoint kind of the extension tests, with a bug: the sum where the half of it belongs.
 FIXED_KIND = COURSE_KINDS
 BUGGY_KIND = COURSE_KINDS.replace("(x + y) / 2 for", "(x + y) for")
-SPEC = '''
-id: m1
-title: A midpoint
-topic: image geometry
-points: 1
-kind: midpoint
-prompt: Find the midpoint of ${{a}}$ and ${{b}}$.
-params: {a: [0, 0], b: [3, 1]}
-answer: {type: vector}
-'''
+# Its spec without the mistakes: the buggy key would make the summed mistake the answer itself.
+SPEC = MIDPOINT_SPEC.split("mistakes:")[0]
 
 
 @pytest.mark.slow

@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from serverkit import write_course
+from serverkit import served, write_course
 
 from cvgrader.server import ServerSettings, create_app
 
@@ -38,40 +38,7 @@ def app(course: Path, server_db: Path) -> Iterator[Any]:
 @pytest.fixture(scope="session")
 def live_server(tmp_path_factory: pytest.TempPathFactory, course: Path) -> Iterator[tuple[str, Path]]:
     """`cvgrade serve` in its own process, grading in its own pool: (address, its database)."""
-    import os
-    import socket
-    import subprocess
-    import sys
-    import time
-
-    import httpx
-
     folder = tmp_path_factory.mktemp("live")
     db = folder / "live.sqlite"
-    with socket.socket() as probe:
-        probe.bind(("127.0.0.1", 0))
-        port = probe.getsockname()[1]
-    process = subprocess.Popen([sys.executable, "-m", "cvgrader", "serve", "--config", str(course), "--db", str(db),
-                                "--port", str(port), "--graders", "1"], cwd=folder, env=os.environ.copy(),
-                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
-    address = f"http://127.0.0.1:{port}"
-    try:
-        for _ in range(600):  # counted tries: loading the bank and starting a grader takes seconds
-            if process.poll() is not None:
-                raise AssertionError(process.stdout.read().decode() if process.stdout else "the server stopped")
-            try:
-                if httpx.get(f"{address}/healthz", timeout=2).status_code == 200:
-                    break
-            except httpx.TransportError:
-                pass
-            time.sleep(0.1)
-        else:
-            raise AssertionError("the server did not become ready")
+    with served(course, db, folder) as address:
         yield address, db
-    finally:
-        process.terminate()
-        try:
-            process.wait(15)
-        except subprocess.TimeoutExpired:
-            process.kill()
-            process.wait()

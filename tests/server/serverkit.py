@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import re
+from collections.abc import Iterator
+from contextlib import contextmanager
 import warnings
 from html.parser import HTMLParser
 from pathlib import Path
@@ -87,3 +89,43 @@ def forms_of(page: str) -> Forms:
     parser = Forms()
     parser.feed(page)
     return parser
+
+
+@contextmanager
+def served(config: Path, db: Path, folder: Path) -> Iterator[str]:
+    """`cvgrade serve` in its own process, grading in its own pool, until the block ends: its address."""
+    import os
+    import socket
+    import subprocess
+    import sys
+    import time
+
+    import httpx
+
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    process = subprocess.Popen([sys.executable, "-m", "cvgrader", "serve", "--config", str(config), "--db", str(db),
+                                "--port", str(port), "--graders", "1"], cwd=folder, env=os.environ.copy(),
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    address = f"http://127.0.0.1:{port}"
+    try:
+        for _ in range(600):  # counted tries: loading the bank and starting a grader takes seconds
+            if process.poll() is not None:
+                raise AssertionError(process.stdout.read().decode() if process.stdout else "the server stopped")
+            try:
+                if httpx.get(f"{address}/healthz", timeout=2).status_code == 200:
+                    break
+            except httpx.TransportError:
+                pass
+            time.sleep(0.1)
+        else:
+            raise AssertionError("the server did not become ready")
+        yield address
+    finally:
+        process.terminate()
+        try:
+            process.wait(15)
+        except subprocess.TimeoutExpired:
+            process.kill()
+            process.wait()

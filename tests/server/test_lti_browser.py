@@ -4,19 +4,14 @@ and the simulated LMS records their score."""
 from __future__ import annotations
 
 import json
-import os
-import socket
-import subprocess
-import sys
 import time
 from collections.abc import Iterator
 from pathlib import Path
 from urllib.parse import urlencode
 
-import httpx
 import pytest
 from lti_platform import CLIENT_ID, Platform, Running, new_key, write_lti_course
-from serverkit import key_text
+from serverkit import key_text, served
 
 from cvgrader.server.store import Store
 
@@ -29,33 +24,8 @@ def lms_and_tool(tmp_path_factory: pytest.TempPathFactory) -> Iterator[tuple[Pla
     folder = tmp_path_factory.mktemp("lti-live")
     with Running(Platform()) as platform:
         config = write_lti_course(folder, platform, new_key(), students=3)
-        with socket.socket() as probe:
-            probe.bind(("127.0.0.1", 0))
-            port = probe.getsockname()[1]
-        process = subprocess.Popen([sys.executable, "-m", "cvgrader", "serve", "--config", str(config), "--db",
-                                    str(folder / "live.sqlite"), "--port", str(port), "--graders", "1"], cwd=folder,
-                                   env=os.environ.copy(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
-        address = f"http://127.0.0.1:{port}"
-        try:
-            for _ in range(600):  # counted tries: loading the bank and starting a grader takes seconds
-                if process.poll() is not None:
-                    raise AssertionError(process.stdout.read().decode() if process.stdout else "the server stopped")
-                try:
-                    if httpx.get(f"{address}/healthz", timeout=2).status_code == 200:
-                        break
-                except httpx.TransportError:
-                    pass
-                time.sleep(0.1)
-            else:
-                raise AssertionError("the server did not become ready")
+        with served(config, folder / "live.sqlite", folder) as address:
             yield platform, address, config, folder / "live.sqlite"
-        finally:
-            process.terminate()
-            try:
-                process.wait(15)
-            except subprocess.TimeoutExpired:
-                process.kill()
-                process.wait()
 
 
 def test_a_student_launched_from_the_lms_answers_and_the_lms_records_the_score(chromium, lms_and_tool) -> None:
