@@ -126,3 +126,14 @@ def test_free_text_waiting_for_a_person_is_not_points_lost(tmp_path):
     assert "Total so far: 1 / 1 auto-graded; 1 more point to be graded by a person" in " ".join(result.stderr.split())
     page = (tmp_path / "report.html").read_text(encoding="utf-8")
     assert "1 / 1</strong> points auto-graded" in page and "more to be graded by a person" in page
+
+
+def test_the_table_prints_each_parts_feedback_on_its_own_line_not_an_escaped_newline(tmp_path):
+    # A wrong part's feedback is several lines (what to check, what was typed); the table escapes
+    # control characters of user text, but its own line breaks must stay line breaks.
+    answers = tmp_path / "answers.yaml"
+    answers.write_text("answers:\n  2c: [1.1, 2]\n  4g: 0.154\n", encoding="utf-8")
+    result = CliRunner().invoke(main, ["submit", str(answers), "--report", "none"])
+    assert result.exit_code == 0, result.output
+    assert "\\n" not in result.output
+    assert any(line.strip(" │").startswith("you wrote: [1.1, 2]") for line in result.output.splitlines())

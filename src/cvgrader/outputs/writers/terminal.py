@@ -68,7 +68,7 @@ def print_results(graded: GradedSubmission, console: Console) -> None:
         feedback = " ".join(item.feedback.split()) if item.status in (Status.CORRECT, Status.MISSING) else \
             "\n".join(feedback_lines(item, with_expected=False))
         table.add_row(Text(terminal_text(item.exercise.id)), Text(item.status.value, style=STYLES[item.status]),
-                      f"{points(item.score)}/{points(item.max_score)}", Text(terminal_text(feedback)))
+                      f"{points(item.score)}/{points(item.max_score)}", Text(terminal_text(feedback, keep_newlines=True)))
     console.print(table)
     console.print(Text(total_line(graded), style="bold"))
     for warning in graded.warnings:
